@@ -1,0 +1,215 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+Description
+    The per-step map and the sub-stepping of delaunayGraph: plain C++, no
+    CGAL, no OpenFOAM.
+
+\*---------------------------------------------------------------------------*/
+
+#include "delaunayGraph.H"
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+
+namespace delaunayGraph
+{
+
+namespace
+{
+
+typedef std::chrono::steady_clock clock;
+
+double seconds(clock::time_point since)
+{
+    return std::chrono::duration<double>(clock::now() - since).count();
+}
+
+
+template<int Dim>
+void mapIncrementDim
+(
+    const pointWeights& w,
+    const double* inc,
+    double* disp
+)
+{
+    constexpr int nv = Dim + 1;
+    const std::size_t n = w.size();
+    const int* __restrict__ v = w.vertices.data();
+    const double* __restrict__ e = w.weights.data();
+
+    for (std::size_t i = 0; i < n; ++i, v += nv, e += nv)
+    {
+        double sum[Dim] = {};
+        for (int j = 0; j < nv; ++j)
+        {
+            const double* __restrict__ d = inc + Dim*v[j];
+            for (int k = 0; k < Dim; ++k)
+            {
+                sum[k] += e[j]*d[k];
+            }
+        }
+        for (int k = 0; k < Dim; ++k)
+        {
+            disp[Dim*i + k] += sum[k];
+        }
+    }
+}
+
+
+//- Recursive halving: see move()
+void moveLevel
+(
+    const graph& g,
+    const pointWeights& w,
+    const double* X,
+    const double* Y,
+    const double* P,
+    const std::size_t n,
+    double* disp,
+    const int level,
+    const int maxLevels,
+    motionStats& stats
+)
+{
+    const int dim = g.dim();
+    const std::size_t nc = g.nControlPoints();
+
+    stats.maxLevel = std::max(stats.maxLevel, level);
+    stats.nOutside = std::max(stats.nOutside, w.nOutside);
+
+    // Moved graph valid: map and done
+    auto t0 = clock::now();
+    const std::size_t nBad = g.nInverted(Y);
+    stats.mapTime += seconds(t0);
+
+    if (nBad == 0)
+    {
+        std::vector<double> inc(dim*nc);
+        for (std::size_t i = 0; i < inc.size(); ++i)
+        {
+            inc[i] = Y[i] - X[i];
+        }
+        t0 = clock::now();
+        mapIncrement(w, dim, inc.data(), disp);
+        stats.mapTime += seconds(t0);
+        ++stats.nSubSteps;
+        return;
+    }
+
+    if (level >= maxLevels)
+    {
+        std::ostringstream os;
+        os  << nBad << " of " << g.nElements()
+            << " Delaunay graph elements invert even after " << maxLevels
+            << " halvings of the step (" << (1 << maxLevels)
+            << " sub-steps). The boundary motion of this step is too large "
+            << "or folds the boundary onto itself: check the prescribed "
+            << "displacement, take smaller time steps, or raise maxSubSteps.";
+        throw error(os.str());
+    }
+
+    // Midway control configuration
+    std::vector<double> M(dim*nc);
+    for (std::size_t i = 0; i < M.size(); ++i)
+    {
+        M[i] = 0.5*(X[i] + Y[i]);
+    }
+
+    // First half with this graph (halving further as needed)
+    std::vector<double> half(dim*n, 0.0);
+    moveLevel(g, w, X, M.data(), P, n, half.data(), level + 1, maxLevels, stats);
+
+    // Rebuild the graph at the midway configuration and locate the points
+    // where the first half put them
+    std::vector<double> PM(P, P + dim*n);
+    for (std::size_t i = 0; i < PM.size(); ++i)
+    {
+        PM[i] += half[i];
+    }
+
+    t0 = clock::now();
+    const graph gM(dim, M.data(), nc);
+    stats.buildTime += seconds(t0);
+    ++stats.nGraphBuilds;
+
+    t0 = clock::now();
+    pointWeights wM;
+    gM.locate(PM.data(), n, wM);
+    stats.locateTime += seconds(t0);
+
+    // Second half from there
+    moveLevel
+    (
+        gM, wM, M.data(), Y, PM.data(), n, half.data(), level + 1, maxLevels,
+        stats
+    );
+
+    for (std::size_t i = 0; i < half.size(); ++i)
+    {
+        disp[i] += half[i];
+    }
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+void mapIncrement
+(
+    const pointWeights& w,
+    int dim,
+    const double* increment,
+    double* disp
+)
+{
+    if (w.nVerts != dim + 1)
+    {
+        throw error("mapIncrement: weights and dimension do not match");
+    }
+    if (dim == 2)
+    {
+        mapIncrementDim<2>(w, increment, disp);
+    }
+    else
+    {
+        mapIncrementDim<3>(w, increment, disp);
+    }
+}
+
+
+void move
+(
+    const graph& g,
+    const pointWeights& w,
+    const double* X,
+    const double* Y,
+    const double* P,
+    std::size_t n,
+    double* disp,
+    int maxLevels,
+    motionStats& stats
+)
+{
+    if (w.size() != n)
+    {
+        throw error("move: the points were not located in this graph");
+    }
+
+    // Work on a copy so that disp is untouched when the motion fails
+    std::vector<double> result(disp, disp + g.dim()*n);
+    moveLevel(g, w, X, Y, P, n, result.data(), 0, maxLevels, stats);
+    std::copy(result.begin(), result.end(), disp);
+}
+
+
+} // End namespace delaunayGraph
+
+// ************************************************************************* //

@@ -1,0 +1,240 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+Namespace
+    delaunayGraph
+
+Description
+    The core of Delaunay graph mapping (Liu, Qin & Xia, J. Comput. Phys.
+    211 (2006) 405-423), free of OpenFOAM and of CGAL types:
+
+    - graph: the Delaunay triangulation (2D) or tetrahedralisation (3D) of a
+      set of control points, built with CGAL behind a pimpl;
+    - graph::locate: walk-through location of query points over spatially
+      sorted queries, each walk starting from the previous point's element,
+      into flat arrays of vertex indices and barycentric weights;
+    - graph::nInverted: exact orientation check of every element at moved
+      control-point positions;
+    - move: maps points with the graph from one control configuration to
+      another, halving the step and rebuilding the graph at the intermediate
+      configuration wherever an element would invert.
+
+    Coordinates are flat arrays of doubles, dim per point. Points outside the
+    convex hull of the control points are extrapolated linearly from the
+    element on the hull where the walk leaves it: weights of that element,
+    some of them negative. They are counted in pointWeights::nOutside.
+
+SourceFiles
+    delaunayGraph.C
+    delaunayGraphCGAL.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef delaunayGraph_H
+#define delaunayGraph_H
+
+#include <cstddef>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace delaunayGraph
+{
+
+/*---------------------------------------------------------------------------*\
+                            Class error Declaration
+\*---------------------------------------------------------------------------*/
+
+//- Failure of the core: degenerate control set, motion that cannot be made
+//  valid. The message says what and why; the caller turns it into its own
+//  error (FatalError in OpenFOAM).
+class error
+:
+    public std::runtime_error
+{
+public:
+
+    using std::runtime_error::runtime_error;
+};
+
+
+/*---------------------------------------------------------------------------*\
+                         Class pointWeights Declaration
+\*---------------------------------------------------------------------------*/
+
+//- Location of points in a graph: for each point the control-point indices
+//  of its element and the barycentric weights, (dim + 1) of each per point
+struct pointWeights
+{
+    //- Vertices per element: dim + 1
+    int nVerts = 0;
+
+    //- Control-point indices, nVerts per point
+    std::vector<int> vertices;
+
+    //- Barycentric weights, nVerts per point, summing to one
+    std::vector<double> weights;
+
+    //- Number of points outside the hull of the control points
+    std::size_t nOutside = 0;
+
+    //- Number of points located
+    std::size_t size() const
+    {
+        return nVerts ? vertices.size()/nVerts : 0;
+    }
+};
+
+
+/*---------------------------------------------------------------------------*\
+                           Class graph Declaration
+\*---------------------------------------------------------------------------*/
+
+class graph
+{
+public:
+
+    //- The CGAL side, opaque here (delaunayGraphCGAL.C)
+    class impl;
+
+
+private:
+
+    // Private data
+
+        //- The CGAL triangulation and the flat element list
+        std::unique_ptr<impl> impl_;
+
+
+public:
+
+    // Constructors
+
+        //- Build the Delaunay graph of nPoints control points in dim = 2
+        //  or 3 dimensions. Throws error for fewer than dim + 1 distinct
+        //  points or points that do not span dim dimensions.
+        graph(int dim, const double* points, std::size_t nPoints);
+
+        //- No copy construct
+        graph(const graph&) = delete;
+
+        //- No copy assignment
+        void operator=(const graph&) = delete;
+
+
+    //- Destructor
+    ~graph();
+
+
+    // Member Functions
+
+        //- Spatial dimension
+        int dim() const;
+
+        //- Number of control points given
+        std::size_t nControlPoints() const;
+
+        //- Number of graph vertices (distinct control points)
+        std::size_t nVertices() const;
+
+        //- Number of graph elements (triangles or tetrahedra)
+        std::size_t nElements() const;
+
+        //- Elements as control-point indices, dim + 1 per element, each
+        //  positively oriented at the build positions
+        const std::vector<int>& elements() const;
+
+        //- Locate n points (dim coordinates each) and store their elements
+        //  and weights. Walks from the previous point's element over the
+        //  points in spatial-sort order.
+        void locate
+        (
+            const double* points,
+            std::size_t n,
+            pointWeights& result
+        ) const;
+
+        //- Number of elements that are not positively oriented (inverted
+        //  or flat) with the control points at the given positions
+        //  (exact predicate)
+        std::size_t nInverted(const double* controlPoints) const;
+};
+
+
+/*---------------------------------------------------------------------------*\
+                          Class motionStats Declaration
+\*---------------------------------------------------------------------------*/
+
+//- What one motion did, for the log
+struct motionStats
+{
+    //- Number of sub-steps (1: the motion was valid as it was)
+    int nSubSteps = 0;
+
+    //- Deepest halving level reached
+    int maxLevel = 0;
+
+    //- Graphs built (rebuilds at intermediate configurations)
+    int nGraphBuilds = 0;
+
+    //- Points outside the hull, largest over the graphs used
+    std::size_t nOutside = 0;
+
+    //- Seconds spent building graphs, locating points and mapping
+    double buildTime = 0;
+    double locateTime = 0;
+    double mapTime = 0;
+};
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+//- disp[p] += sum_j w_pj increment[v_pj], dim components, for every point
+//  located in w: the per-step map, a gather and a weighted sum
+void mapIncrement
+(
+    const pointWeights& w,
+    int dim,
+    const double* increment,
+    double* disp
+);
+
+//- Move n points with graph g from control configuration X (g's build
+//  positions) to Y. P are the points' positions at X and w their location
+//  in g. Adds the points' displacement to disp. Where an element of a graph
+//  would invert, the step is halved: the graph moves to the midway
+//  configuration, is rebuilt there, the points are located anew and the
+//  rest is done from there, up to maxLevels halvings. Throws error if the
+//  motion cannot be made valid; disp is then left as it was.
+void move
+(
+    const graph& g,
+    const pointWeights& w,
+    const double* X,
+    const double* Y,
+    const double* P,
+    std::size_t n,
+    double* disp,
+    int maxLevels,
+    motionStats& stats
+);
+
+
+} // End namespace delaunayGraph
+
+#endif
+
+// ************************************************************************* //
