@@ -1,0 +1,829 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "displacementDelaunayGraphMotionSolver.H"
+#include "delaunayGraph.H"
+#include "addToRunTimeSelectionTable.H"
+#include "fixedValuePointPatchFields.H"
+#include "pointConstraints.H"
+#include "twoDPointCorrector.H"
+#include "emptyPolyPatch.H"
+#include "mapPolyMesh.H"
+
+#include <algorithm>
+#include <chrono>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(displacementDelaunayGraphMotionSolver, 0);
+
+    addToRunTimeSelectionTable
+    (
+        motionSolver,
+        displacementDelaunayGraphMotionSolver,
+        dictionary
+    );
+
+    addToRunTimeSelectionTable
+    (
+        displacementMotionSolver,
+        displacementDelaunayGraphMotionSolver,
+        displacement
+    );
+}
+
+
+const Foam::Enum
+<
+    Foam::displacementDelaunayGraphMotionSolver::graphUpdateType
+>
+Foam::displacementDelaunayGraphMotionSolver::graphUpdateTypeNames
+({
+    { graphUpdateType::FIXED, "fixed" },
+    { graphUpdateType::EVERY_STEP, "everyStep" },
+});
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+typedef std::chrono::steady_clock wallClock;
+
+double secondsSince(wallClock::time_point t0)
+{
+    return std::chrono::duration<double>(wallClock::now() - t0).count();
+}
+
+
+//- Concatenation of every processor's list, in processor order
+std::vector<double> gatherAll(const std::vector<double>& local)
+{
+    using namespace Foam;
+
+    if (!Pstream::parRun())
+    {
+        return local;
+    }
+
+    List<scalarList> all(Pstream::nProcs());
+    scalarList& mine = all[Pstream::myProcNo()];
+    mine.setSize(label(local.size()));
+    std::copy(local.begin(), local.end(), mine.begin());
+
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+
+    std::vector<double> result;
+    for (const scalarList& l : all)
+    {
+        result.insert(result.end(), l.begin(), l.end());
+    }
+    return result;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::labelHashSet
+Foam::displacementDelaunayGraphMotionSolver::readPatchSet
+(
+    const word& key
+) const
+{
+    const dictionary& dict = coeffDict();
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+
+    labelHashSet ids;
+
+    if (!dict.found(key))
+    {
+        return ids;
+    }
+
+    const wordRes names(dict.get<wordRes>(key));
+
+    for (const wordRe& name : names)
+    {
+        if (name.isPattern())
+        {
+            // A pattern selects what it matches, constraint patches aside
+            forAll(pbm, patchi)
+            {
+                if
+                (
+                    name.match(pbm[patchi].name())
+                 && !polyPatch::constraintType(pbm[patchi].type())
+                )
+                {
+                    ids.insert(patchi);
+                }
+            }
+            continue;
+        }
+
+        const label patchi = pbm.findPatchID(name);
+
+        if (patchi < 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown patch '" << name << "' in '" << key
+                << "'. The patches of this mesh are " << nl
+                << "    " << flatOutput(pbm.names()) << nl
+                << exit(FatalIOError);
+        }
+
+        if (polyPatch::constraintType(pbm[patchi].type()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Patch '" << name << "' in '" << key << "' is of "
+                << "constraint type '" << pbm[patchi].type() << "': its "
+                << "points follow the constraint, they cannot be control "
+                << "points. Remove it from '" << key << "'."
+                << exit(FatalIOError);
+        }
+
+        ids.insert(patchi);
+    }
+
+    if (ids.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "'" << key << " " << flatOutput(names) << "' selects no "
+            << "patch. The patches of this mesh are " << nl
+            << "    " << flatOutput(pbm.names()) << nl
+            << exit(FatalIOError);
+    }
+
+    return ids;
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
+{
+    const dictionary& dict = coeffDict();
+
+    // A misspelt keyword is an error, not a silent default
+    if (found(typeName + "Coeffs"))
+    {
+        const wordList valid
+        ({
+            "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps"
+        });
+
+        for (const entry& e : dict)
+        {
+            if (!valid.found(e.keyword()))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Unknown entry '" << e.keyword() << "' in "
+                    << dict.name() << nl
+                    << "    Valid entries: " << flatOutput(valid) << nl
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    graphUpdate_ =
+        graphUpdateTypeNames.getOrDefault("graphUpdate", dict, FIXED);
+
+    maxSubSteps_ = dict.getOrDefault<label>("maxSubSteps", 6);
+
+    if (maxSubSteps_ < 0 || maxSubSteps_ > 20)
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxSubSteps " << maxSubSteps_ << " in " << dict.name()
+            << " is out of range: it counts halvings of a step (2^n "
+            << "sub-steps), from 0 to 20." << exit(FatalIOError);
+    }
+
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+
+    cornerPatches_ = readPatchSet("cornerPointPatches");
+
+    if (dict.found("patches"))
+    {
+        controlPatches_ = readPatchSet("patches");
+    }
+    else
+    {
+        // Default: every non-constraint patch whose displacement is given
+        controlPatches_.clear();
+        forAll(pbm, patchi)
+        {
+            if
+            (
+                !polyPatch::constraintType(pbm[patchi].type())
+             && isA<fixedValuePointPatchField<vector>>
+                (
+                    pointDisplacement_.boundaryField()[patchi]
+                )
+            )
+            {
+                controlPatches_.insert(patchi);
+            }
+        }
+    }
+
+    controlPatches_ -= cornerPatches_;
+
+    // Control points move as prescribed, so their condition must prescribe
+    for (const labelHashSet* set : {&controlPatches_, &cornerPatches_})
+    {
+        for (const label patchi : set->sortedToc())
+        {
+            const pointPatchField<vector>& ppf =
+                pointDisplacement_.boundaryField()[patchi];
+
+            if (!isA<fixedValuePointPatchField<vector>>(ppf))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Control patch '" << pbm[patchi].name()
+                    << "' has pointDisplacement condition '" << ppf.type()
+                    << "', which does not prescribe the displacement. "
+                    << "Control patches need a fixed-value condition "
+                    << "(fixedValue, uniformFixedValue, "
+                    << "angularOscillatingDisplacement, ...); leave other "
+                    << "patches out of 'patches'." << exit(FatalIOError);
+            }
+        }
+    }
+
+    if (controlPatches_.empty() && cornerPatches_.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "No control patch: no patch of " << flatOutput(pbm.names())
+            << " has a fixed-value pointDisplacement condition. Give the "
+            << "moving and the fixed boundaries fixed-value conditions, or "
+            << "name them in 'patches'." << exit(FatalIOError);
+    }
+
+    controlReady_ = false;
+    graph0_.reset();
+    weights0_.reset();
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::calcGeometry()
+{
+    nDim_ = mesh().nGeometricD();
+
+    if (nDim_ == 2)
+    {
+        normal_ = twoDPointCorrector::New(mesh()).planeNormal();
+
+        // Same plane on every processor, to the bit
+        Pstream::scatter(normal_);
+
+        // e1 from the axis least aligned with the normal: exact for
+        // axis-aligned cases
+        const direction d = findMin(cmptMag(normal_));
+        vector axis(Zero);
+        axis[d] = 1;
+        e1_ = axis - (axis & normal_)*normal_;
+        e1_ /= mag(e1_);
+        e2_ = normal_ ^ e1_;
+    }
+    else if (nDim_ != 3)
+    {
+        FatalErrorInFunction
+            << "Mesh " << mesh().name() << " has " << nDim_
+            << " geometric dimension(s): Delaunay graph motion works for "
+            << "2D (one cell thick, empty front and back) and 3D meshes."
+            << exit(FatalError);
+    }
+}
+
+
+inline void Foam::displacementDelaunayGraphMotionSolver::project
+(
+    const vector& v,
+    double* x
+) const
+{
+    if (nDim_ == 2)
+    {
+        x[0] = v & e1_;
+        x[1] = v & e2_;
+    }
+    else
+    {
+        x[0] = v.x();
+        x[1] = v.y();
+        x[2] = v.z();
+    }
+}
+
+
+std::vector<double>
+Foam::displacementDelaunayGraphMotionSolver::project
+(
+    const UList<vector>& vf
+) const
+{
+    std::vector<double> x(nDim_*vf.size());
+    forAll(vf, i)
+    {
+        project(vf[i], &x[nDim_*i]);
+    }
+    return x;
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::calcControlPoints()
+{
+    calcGeometry();
+
+    const pointField& p0 = points0();
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+
+    // 2D: the graph lives in the front layer's plane
+    boolList inLayer(p0.size(), true);
+    if (nDim_ == 2)
+    {
+        const scalarField h(p0 & normal_);
+        const scalar mid = 0.5*(gMin(h) + gMax(h));
+        forAll(h, pointi)
+        {
+            inLayer[pointi] = (h[pointi] < mid);
+        }
+    }
+
+    // Points of the control patches, once each
+    boolList isCandidate(p0.size(), false);
+    for (const label patchi : controlPatches_.sortedToc())
+    {
+        for (const label pointi : pbm[patchi].meshPoints())
+        {
+            isCandidate[pointi] = inLayer[pointi];
+        }
+    }
+
+    DynamicList<label> sources;
+    std::vector<double> positions;
+    double x[3];
+
+    forAll(isCandidate, pointi)
+    {
+        if (isCandidate[pointi])
+        {
+            sources.append(pointi);
+            project(p0[pointi], x);
+            positions.insert(positions.end(), x, x + nDim_);
+        }
+    }
+
+    // Corner patches: the corners of the bounding box, each moving with the
+    // patch point nearest to it (found over all processors)
+    for (const label patchi : cornerPatches_.sortedToc())
+    {
+        const labelList& meshPoints = pbm[patchi].meshPoints();
+
+        FixedList<scalar, 3> lo(GREAT), hi(-GREAT);
+        label nPatchPoints = 0;
+        for (const label pointi : meshPoints)
+        {
+            if (!inLayer[pointi]) continue;
+            project(p0[pointi], x);
+            for (label k = 0; k < nDim_; ++k)
+            {
+                lo[k] = min(lo[k], x[k]);
+                hi[k] = max(hi[k], x[k]);
+            }
+            ++nPatchPoints;
+        }
+        for (label k = 0; k < nDim_; ++k)
+        {
+            reduce(lo[k], minOp<scalar>());
+            reduce(hi[k], maxOp<scalar>());
+        }
+        if (returnReduce(nPatchPoints, sumOp<label>()) == 0)
+        {
+            FatalIOErrorInFunction(coeffDict())
+                << "Patch '" << pbm[patchi].name() << "' in "
+                << "'cornerPointPatches' has no points." << exit(FatalIOError);
+        }
+
+        for (label c = 0; c < (1 << nDim_); ++c)
+        {
+            double corner[3];
+            for (label k = 0; k < nDim_; ++k)
+            {
+                corner[k] = ((c >> k) & 1) ? hi[k] : lo[k];
+            }
+
+            scalar best = GREAT;
+            label bestPoint = -1;
+            for (const label pointi : meshPoints)
+            {
+                if (!inLayer[pointi]) continue;
+                project(p0[pointi], x);
+                scalar d2 = 0;
+                for (label k = 0; k < nDim_; ++k)
+                {
+                    d2 += sqr(x[k] - corner[k]);
+                }
+                if (d2 < best)
+                {
+                    best = d2;
+                    bestPoint = pointi;
+                }
+            }
+
+            // The nearest over all processors; lowest processor on a tie
+            const scalar globalBest = returnReduce(best, minOp<scalar>());
+            const label owner = returnReduce
+            (
+                (bestPoint >= 0 && best == globalBest)
+              ? Pstream::myProcNo() : Pstream::nProcs(),
+                minOp<label>()
+            );
+
+            if (owner == Pstream::myProcNo())
+            {
+                sources.append(bestPoint);
+                positions.insert(positions.end(), corner, corner + nDim_);
+            }
+        }
+    }
+
+    controlSources_.transfer(sources);
+
+    // Every processor: all candidates, sorted by coordinates, merged where
+    // they coincide (points shared by patches or processors), so that the
+    // graph is the serial one
+    const std::vector<double> gathered = gatherAll(positions);
+    const label nGathered = label(gathered.size())/nDim_;
+    const label nd = nDim_;
+
+    labelList order(identity(nGathered));
+    std::stable_sort
+    (
+        order.begin(),
+        order.end(),
+        [&](const label a, const label b)
+        {
+            return std::lexicographical_compare
+            (
+                &gathered[nd*a], &gathered[nd*a] + nd,
+                &gathered[nd*b], &gathered[nd*b] + nd
+            );
+        }
+    );
+
+    DynamicList<label> unique(nGathered);
+    for (const label i : order)
+    {
+        if
+        (
+            unique.empty()
+         || !std::equal
+            (
+                &gathered[nd*i], &gathered[nd*i] + nd,
+                &gathered[nd*unique.last()]
+            )
+        )
+        {
+            unique.append(i);
+        }
+    }
+    controlGathered_.transfer(unique);
+
+    controlPoints0_.resize(nd*controlGathered_.size());
+    forAll(controlGathered_, k)
+    {
+        std::copy
+        (
+            &gathered[nd*controlGathered_[k]],
+            &gathered[nd*controlGathered_[k]] + nd,
+            &controlPoints0_[nd*k]
+        );
+    }
+
+    Info<< typeName << ": " << nDim_ << "D graph of "
+        << controlGathered_.size() << " control points from patches "
+        << flatOutput(wordList(pbm.names(), controlPatches_.sortedToc()));
+    if (cornerPatches_.size())
+    {
+        Info<< ", corners of "
+            << flatOutput(wordList(pbm.names(), cornerPatches_.sortedToc()));
+    }
+    Info<< ", graphUpdate " << graphUpdateTypeNames[graphUpdate_] << endl;
+
+    controlReady_ = true;
+    graph0_.reset();
+    weights0_.reset();
+}
+
+
+std::vector<double>
+Foam::displacementDelaunayGraphMotionSolver::controlValues
+(
+    const UList<vector>& pf
+) const
+{
+    std::vector<double> local(nDim_*controlSources_.size());
+    forAll(controlSources_, i)
+    {
+        project(pf[controlSources_[i]], &local[nDim_*i]);
+    }
+
+    const std::vector<double> gathered = gatherAll(local);
+
+    std::vector<double> values(nDim_*controlGathered_.size());
+    forAll(controlGathered_, k)
+    {
+        std::copy
+        (
+            &gathered[nDim_*controlGathered_[k]],
+            &gathered[nDim_*controlGathered_[k]] + nDim_,
+            &values[nDim_*k]
+        );
+    }
+    return values;
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::writeLog
+(
+    const delaunayGraph::motionStats& stats
+) const
+{
+    const label nOutside =
+        returnReduce(label(stats.nOutside), sumOp<label>());
+    const scalar tBuild = returnReduce(stats.buildTime, maxOp<scalar>());
+    const scalar tLocate = returnReduce(stats.locateTime, maxOp<scalar>());
+    const scalar tMap = returnReduce(stats.mapTime, maxOp<scalar>());
+
+    const delaunayGraph::graph* g = graph0_.get();
+
+    Info<< typeName << ": graph ";
+    if (g)
+    {
+        Info<< g->nVertices() << " vertices "
+            << g->nElements() << (nDim_ == 2 ? " triangles" : " tetrahedra");
+    }
+    else
+    {
+        Info<< controlGathered_.size() << " control points";
+    }
+    Info<< ", " << stats.nSubSteps << " sub-step(s)"
+        << " (" << stats.nGraphBuilds << " build(s))"
+        << ", " << nOutside << " point(s) outside the hull"
+        << "; build " << tBuild << " s, locate " << tLocate
+        << " s, map " << tMap << " s" << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::displacementDelaunayGraphMotionSolver::
+displacementDelaunayGraphMotionSolver
+(
+    const polyMesh& mesh,
+    const IOdictionary& dict
+)
+:
+    displacementMotionSolver(mesh, dict, typeName),
+    graphUpdate_(FIXED),
+    maxSubSteps_(6),
+    nDim_(3),
+    e1_(1, 0, 0),
+    e2_(0, 1, 0),
+    normal_(0, 0, 1),
+    controlReady_(false)
+{
+    readCoeffs();
+}
+
+
+Foam::displacementDelaunayGraphMotionSolver::
+displacementDelaunayGraphMotionSolver
+(
+    const polyMesh& mesh,
+    const IOdictionary& dict,
+    const pointVectorField& pointDisplacement,
+    const pointIOField& points0
+)
+:
+    displacementMotionSolver(mesh, dict, pointDisplacement, points0, typeName),
+    graphUpdate_(FIXED),
+    maxSubSteps_(6),
+    nDim_(3),
+    e1_(1, 0, 0),
+    e2_(0, 1, 0),
+    normal_(0, 0, 1),
+    controlReady_(false)
+{
+    readCoeffs();
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::displacementDelaunayGraphMotionSolver::
+~displacementDelaunayGraphMotionSolver()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::pointField>
+Foam::displacementDelaunayGraphMotionSolver::curPoints() const
+{
+    tmp<pointField> tcurPoints
+    (
+        points0() + pointDisplacement_.primitiveField()
+    );
+
+    twoDCorrectPoints(tcurPoints.ref());
+
+    return tcurPoints;
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::solve()
+{
+    if (!controlReady_)
+    {
+        calcControlPoints();
+    }
+
+    const label nPoints = mesh().nPoints();
+    const label nd = nDim_;
+
+    // Displacement at the current configuration, before the update
+    const vectorField oldDisp(pointDisplacement_.primitiveField());
+
+    // Prescribed displacement into the control points
+    pointDisplacement_.boundaryFieldRef().updateCoeffs();
+    pointDisplacement_.correctBoundaryConditions();
+
+    std::vector<double> Y(controlValues(pointDisplacement_.primitiveField()));
+    for (std::size_t i = 0; i < Y.size(); ++i)
+    {
+        Y[i] += controlPoints0_[i];
+    }
+
+    delaunayGraph::motionStats stats;
+    std::vector<double> disp;
+
+    try
+    {
+        if (graphUpdate_ == FIXED)
+        {
+            // Graph on points0 once; each step maps the total displacement
+            const std::vector<double> P0(project(points0()));
+
+            if (!graph0_)
+            {
+                auto t0 = wallClock::now();
+                graph0_.reset
+                (
+                    new delaunayGraph::graph
+                    (
+                        nd,
+                        controlPoints0_.data(),
+                        controlGathered_.size()
+                    )
+                );
+                stats.buildTime = secondsSince(t0);
+                stats.nGraphBuilds = 1;
+
+                t0 = wallClock::now();
+                weights0_.reset(new delaunayGraph::pointWeights);
+                graph0_->locate(P0.data(), nPoints, *weights0_);
+                stats.locateTime = secondsSince(t0);
+            }
+
+            disp.assign(nd*nPoints, 0.0);
+            delaunayGraph::move
+            (
+                *graph0_, *weights0_, controlPoints0_.data(), Y.data(),
+                P0.data(), nPoints, disp.data(), maxSubSteps_, stats
+            );
+        }
+        else
+        {
+            // Graph on the current configuration; maps the increment
+            std::vector<double> X(controlValues(oldDisp));
+            for (std::size_t i = 0; i < X.size(); ++i)
+            {
+                X[i] += controlPoints0_[i];
+            }
+
+            disp = project(oldDisp);
+
+            if (X != Y)
+            {
+                const std::vector<double> P(project(points0() + oldDisp));
+
+                auto t0 = wallClock::now();
+                const delaunayGraph::graph g
+                (
+                    nd,
+                    X.data(),
+                    controlGathered_.size()
+                );
+                stats.buildTime = secondsSince(t0);
+                stats.nGraphBuilds = 1;
+
+                t0 = wallClock::now();
+                delaunayGraph::pointWeights w;
+                g.locate(P.data(), nPoints, w);
+                stats.locateTime = secondsSince(t0);
+
+                delaunayGraph::move
+                (
+                    g, w, X.data(), Y.data(), P.data(), nPoints,
+                    disp.data(), maxSubSteps_, stats
+                );
+            }
+        }
+    }
+    catch (const delaunayGraph::error& err)
+    {
+        FatalErrorInFunction
+            << "Delaunay graph motion of mesh " << mesh().name()
+            << " at time " << time().timeName() << ":" << nl
+            << "    " << err.what() << nl
+            << "    Nothing was written for this time."
+            << exit(FatalError);
+    }
+
+    // Back to 3D; a 2D graph has no normal displacement
+    vectorField& D = pointDisplacement_.primitiveFieldRef();
+    if (nd == 2)
+    {
+        forAll(D, pointi)
+        {
+            D[pointi] = disp[2*pointi]*e1_ + disp[2*pointi + 1]*e2_;
+        }
+    }
+    else
+    {
+        forAll(D, pointi)
+        {
+            D[pointi] = vector
+            (
+                disp[3*pointi], disp[3*pointi + 1], disp[3*pointi + 2]
+            );
+        }
+    }
+
+    // Prescribed values exactly, constraint patches as OpenFOAM does
+    pointConstraints::New
+    (
+        pointMesh::New(mesh())
+    ).constrainDisplacement(pointDisplacement_, false);
+
+    writeLog(stats);
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::updateMesh
+(
+    const mapPolyMesh& mpm
+)
+{
+    displacementMotionSolver::updateMesh(mpm);
+
+    // Point labels and points0 changed: no stale indices
+    controlReady_ = false;
+    graph0_.reset();
+    weights0_.reset();
+}
+
+
+bool Foam::displacementDelaunayGraphMotionSolver::read()
+{
+    if (displacementMotionSolver::read())
+    {
+        readCoeffs();
+        return true;
+    }
+
+    return false;
+}
+
+
+// ************************************************************************* //
