@@ -26,6 +26,7 @@ License
 
 #include <algorithm>
 #include <chrono>
+#include <sstream>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -70,6 +71,16 @@ typedef std::chrono::steady_clock wallClock;
 double secondsSince(wallClock::time_point t0)
 {
     return std::chrono::duration<double>(wallClock::now() - t0).count();
+}
+
+
+//- Seconds with three significant digits, whatever the stream precision
+std::string formatSeconds(double t)
+{
+    std::ostringstream os;
+    os.precision(3);
+    os << t << " s";
+    return os.str();
 }
 
 
@@ -335,17 +346,58 @@ inline void Foam::displacementDelaunayGraphMotionSolver::project
 
 
 std::vector<double>
-Foam::displacementDelaunayGraphMotionSolver::project
+Foam::displacementDelaunayGraphMotionSolver::projectMapped
 (
-    const UList<vector>& vf
+    const UList<vector>& pf
 ) const
 {
-    std::vector<double> x(nDim_*vf.size());
-    forAll(vf, i)
+    std::vector<double> x(nDim_*mappedPoints_.size());
+    forAll(mappedPoints_, i)
     {
-        project(vf[i], &x[nDim_*i]);
+        project(pf[mappedPoints_[i]], &x[nDim_*i]);
     }
     return x;
+}
+
+
+bool Foam::displacementDelaunayGraphMotionSolver::pairLayers
+(
+    const boolList& inFront
+)
+{
+    const edgeList& edges = mesh().edges();
+    const labelList& normalEdges =
+        twoDPointCorrector::New(mesh()).normalEdgeIndices();
+
+    if (2*normalEdges.size() != mesh().nPoints())
+    {
+        return false;
+    }
+
+    pointToMapped_.setSize(mesh().nPoints());
+    pointToMapped_ = -1;
+    DynamicList<label> front(normalEdges.size());
+
+    for (const label edgei : normalEdges)
+    {
+        const edge& e = edges[edgei];
+        if (inFront[e.start()] == inFront[e.end()])
+        {
+            return false;
+        }
+        const label fronti = inFront[e.start()] ? e.start() : e.end();
+        const label backi = e.otherVertex(fronti);
+        if (pointToMapped_[fronti] != -1 || pointToMapped_[backi] != -1)
+        {
+            return false;
+        }
+        pointToMapped_[fronti] = front.size();
+        pointToMapped_[backi] = front.size();
+        front.append(fronti);
+    }
+
+    mappedPoints_.transfer(front);
+    return true;
 }
 
 
@@ -366,6 +418,13 @@ void Foam::displacementDelaunayGraphMotionSolver::calcControlPoints()
         {
             inLayer[pointi] = (h[pointi] < mid);
         }
+    }
+
+    // Mapped points: the front layer with its back partners, else all
+    if (nDim_ != 2 || !pairLayers(inLayer))
+    {
+        mappedPoints_ = identity(mesh().nPoints());
+        pointToMapped_ = identity(mesh().nPoints());
     }
 
     // Points of the control patches, once each
@@ -589,8 +648,9 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
     Info<< ", " << stats.nSubSteps << " sub-step(s)"
         << " (" << stats.nGraphBuilds << " build(s))"
         << ", " << nOutside << " point(s) outside the hull"
-        << "; build " << tBuild << " s, locate " << tLocate
-        << " s, map " << tMap << " s" << endl;
+        << "; build " << formatSeconds(tBuild).c_str()
+        << ", locate " << formatSeconds(tLocate).c_str()
+        << ", map " << formatSeconds(tMap).c_str() << endl;
 }
 
 
@@ -650,14 +710,8 @@ Foam::displacementDelaunayGraphMotionSolver::
 Foam::tmp<Foam::pointField>
 Foam::displacementDelaunayGraphMotionSolver::curPoints() const
 {
-    tmp<pointField> tcurPoints
-    (
-        points0() + pointDisplacement_.primitiveField()
-    );
-
-    twoDCorrectPoints(tcurPoints.ref());
-
-    return tcurPoints;
+    // No twoDCorrectPoints: see solve()
+    return points0() + pointDisplacement_.primitiveField();
 }
 
 
@@ -668,7 +722,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
         calcControlPoints();
     }
 
-    const label nPoints = mesh().nPoints();
+    const label nMapped = mappedPoints_.size();
     const label nd = nDim_;
 
     // Displacement at the current configuration, before the update
@@ -692,7 +746,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
         if (graphUpdate_ == FIXED)
         {
             // Graph on points0 once; each step maps the total displacement
-            const std::vector<double> P0(project(points0()));
+            const std::vector<double> P0(projectMapped(points0()));
 
             if (!graph0_)
             {
@@ -711,15 +765,15 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
 
                 t0 = wallClock::now();
                 weights0_.reset(new delaunayGraph::pointWeights);
-                graph0_->locate(P0.data(), nPoints, *weights0_);
+                graph0_->locate(P0.data(), nMapped, *weights0_);
                 stats.locateTime = secondsSince(t0);
             }
 
-            disp.assign(nd*nPoints, 0.0);
+            disp.assign(nd*nMapped, 0.0);
             delaunayGraph::move
             (
                 *graph0_, *weights0_, controlPoints0_.data(), Y.data(),
-                P0.data(), nPoints, disp.data(), maxSubSteps_, stats
+                P0.data(), nMapped, disp.data(), maxSubSteps_, stats
             );
         }
         else
@@ -731,11 +785,14 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
                 X[i] += controlPoints0_[i];
             }
 
-            disp = project(oldDisp);
+            disp = projectMapped(oldDisp);
 
             if (X != Y)
             {
-                const std::vector<double> P(project(points0() + oldDisp));
+                const std::vector<double> P
+                (
+                    projectMapped(points0() + oldDisp)
+                );
 
                 auto t0 = wallClock::now();
                 const delaunayGraph::graph g
@@ -749,12 +806,12 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
 
                 t0 = wallClock::now();
                 delaunayGraph::pointWeights w;
-                g.locate(P.data(), nPoints, w);
+                g.locate(P.data(), nMapped, w);
                 stats.locateTime = secondsSince(t0);
 
                 delaunayGraph::move
                 (
-                    g, w, X.data(), Y.data(), P.data(), nPoints,
+                    g, w, X.data(), Y.data(), P.data(), nMapped,
                     disp.data(), maxSubSteps_, stats
                 );
             }
@@ -772,29 +829,26 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
 
     // Back to 3D; a 2D graph has no normal displacement
     vectorField& D = pointDisplacement_.primitiveFieldRef();
-    if (nd == 2)
+    forAll(D, pointi)
     {
-        forAll(D, pointi)
-        {
-            D[pointi] = disp[2*pointi]*e1_ + disp[2*pointi + 1]*e2_;
-        }
-    }
-    else
-    {
-        forAll(D, pointi)
-        {
-            D[pointi] = vector
-            (
-                disp[3*pointi], disp[3*pointi + 1], disp[3*pointi + 2]
-            );
-        }
+        const double* d = &disp[nd*pointToMapped_[pointi]];
+        D[pointi] =
+        (
+            nd == 2
+          ? d[0]*e1_ + d[1]*e2_
+          : vector(d[0], d[1], d[2])
+        );
     }
 
-    // Prescribed values exactly, constraint patches as OpenFOAM does
-    pointConstraints::New
+    // Prescribed values exactly, constraint patches as OpenFOAM does. Not
+    // OpenFOAM's 2D correction: it averages the layers, which changes a
+    // mesh whose layers differ in the last bit even with no motion, where
+    // the map above moves both layers alike and keeps them in their planes
+    pointConstraints::New(pointMesh::New(mesh())).constrain
     (
-        pointMesh::New(mesh())
-    ).constrainDisplacement(pointDisplacement_, false);
+        pointDisplacement_,
+        false
+    );
 
     writeLog(stats);
 }

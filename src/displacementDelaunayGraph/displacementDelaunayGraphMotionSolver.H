@@ -38,8 +38,9 @@ Description
       OpenFOAM's own solvers do (pointConstraints).
 
     A case one cell thick with empty front and back patches is 2D: the graph
-    is triangulated in the plane of the front layer and both layers map
-    alike. Points outside the convex hull of the control points (possible
+    is triangulated in the plane of the front layer, the front-layer points
+    are mapped and each back-layer point takes the displacement of its front
+    partner, so both layers move alike, to the bit. Points outside the convex hull of the control points (possible
     only with cornerPointPatches or a restricted patch list) are extrapolated
     linearly from the hull element the walk ends in, and counted in the log.
 
@@ -171,10 +172,18 @@ private:
             vector e1_, e2_, normal_;
 
 
-        // Control points
+        // Control points and mapped points
 
-            //- Whether the control set below is up to date with the mesh
+            //- Whether the sets below are up to date with the mesh
             bool controlReady_;
+
+            //- Mesh points that are located and mapped: all in 3D, the
+            //  front layer in 2D
+            labelList mappedPoints_;
+
+            //- For every mesh point its index in mappedPoints_: in 2D a
+            //  back-layer point takes its front partner's displacement
+            labelList pointToMapped_;
 
             //- Local mesh points whose displacement this processor sends,
             //  one per local control candidate
@@ -214,8 +223,12 @@ private:
         //- Projection of a point or vector on the graph's space
         inline void project(const vector& v, double* x) const;
 
-        //- Projection of a field, nDim_ per entry
-        std::vector<double> project(const UList<vector>& vf) const;
+        //- Projection of the mapped points' entries of a point field,
+        //  nDim_ per entry
+        std::vector<double> projectMapped(const UList<vector>& pf) const;
+
+        //- Pair the two layers of a 2D mesh (false: they do not pair)
+        bool pairLayers(const boolList& inFront);
 
         //- Graph control-point values of a point field: gathered from all
         //  processors, in the graph's order
