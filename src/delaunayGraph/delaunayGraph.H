@@ -202,6 +202,10 @@ struct motionStats
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
+//- Whether the simplex of dim + 1 points (dim coordinates each) is
+//  positively oriented (exact predicate)
+bool positivelyOriented(int dim, const double* simplex);
+
 //- disp[p] += sum_j w_pj increment[v_pj], dim components, for every point
 //  located in w: the per-step map, a gather and a weighted sum
 void mapIncrement

@@ -486,6 +486,32 @@ std::size_t graph::nInverted(const double* controlPoints) const
 }
 
 
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+bool positivelyOriented(int dim, const double* x)
+{
+    if (dim == 2)
+    {
+        typedef Kernel::Point_2 Point;
+        return
+            CGAL::orientation
+            (
+                Point(x[0], x[1]), Point(x[2], x[3]), Point(x[4], x[5])
+            ) == CGAL::POSITIVE;
+    }
+
+    typedef Kernel::Point_3 Point;
+    return
+        CGAL::orientation
+        (
+            Point(x[0], x[1], x[2]),
+            Point(x[3], x[4], x[5]),
+            Point(x[6], x[7], x[8]),
+            Point(x[9], x[10], x[11])
+        ) == CGAL::POSITIVE;
+}
+
+
 } // End namespace delaunayGraph
 
 // ************************************************************************* //

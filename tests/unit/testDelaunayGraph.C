@@ -1,0 +1,440 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Unit tests of the CGAL core, delaunayGraph: weights, affine invariance,
+    zero displacement, inversion and sub-stepping, points outside the hull,
+    degenerate control sets. No OpenFOAM.
+\*---------------------------------------------------------------------------*/
+
+#include "delaunayGraph.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace delaunayGraph;
+
+namespace
+{
+
+typedef std::vector<double> field;
+
+//- Control points: box corners, points on the box faces and a "body" of
+//  points on a sphere (3D) or circle (2D) of radius 0.3 inside [-1, 1]^dim
+field controlPoints(int dim, int nBody, std::mt19937& rng)
+{
+    field x;
+    // Box corners
+    for (int c = 0; c < (1 << dim); ++c)
+    {
+        for (int k = 0; k < dim; ++k)
+        {
+            x.push_back(((c >> k) & 1) ? 1.0 : -1.0);
+        }
+    }
+    // Body points
+    std::normal_distribution<double> normal;
+    for (int i = 0; i < nBody; ++i)
+    {
+        double v[3] = {normal(rng), normal(rng), dim == 3 ? normal(rng) : 0};
+        const double r = std::sqrt(v[0]*v[0] + v[1]*v[1] + v[2]*v[2]);
+        for (int k = 0; k < dim; ++k)
+        {
+            x.push_back(0.3*v[k]/r);
+        }
+    }
+    return x;
+}
+
+
+//- Mesh points: random in the box, outside the body (radius 0.35)
+field meshPoints(int dim, int n, std::mt19937& rng)
+{
+    std::uniform_real_distribution<double> u(-0.999, 0.999);
+    field p;
+    while (int(p.size()) < dim*n)
+    {
+        double v[3] = {u(rng), u(rng), dim == 3 ? u(rng) : 0};
+        if (v[0]*v[0] + v[1]*v[1] + v[2]*v[2] > 0.35*0.35)
+        {
+            p.insert(p.end(), v, v + dim);
+        }
+    }
+    return p;
+}
+
+
+//- y = A x + b for every point
+field affine(int dim, const field& x, const double A[3][3], const double b[3])
+{
+    field y(x.size());
+    for (std::size_t i = 0; i < x.size()/dim; ++i)
+    {
+        for (int r = 0; r < dim; ++r)
+        {
+            double s = b[r];
+            for (int c = 0; c < dim; ++c)
+            {
+                s += A[r][c]*x[dim*i + c];
+            }
+            y[dim*i + r] = s;
+        }
+    }
+    return y;
+}
+
+
+//- Rotation about z (2D and 3D) by angle a
+void rotation(double a, double A[3][3])
+{
+    const double c = std::cos(a), s = std::sin(a);
+    const double R[3][3] = {{c, -s, 0}, {s, c, 0}, {0, 0, 1}};
+    std::copy(&R[0][0], &R[0][0] + 9, &A[0][0]);
+}
+
+
+class coreTest
+:
+    public ::testing::TestWithParam<int>
+{
+protected:
+    std::mt19937 rng{12345};
+};
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * Tests * * * * * * * * * * * * * * * * //
+
+TEST_P(coreTest, weightsSumToOneAndReproduceThePoint)
+{
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 200, rng);
+    const field P = meshPoints(dim, 5000, rng);
+
+    const graph g(dim, X.data(), X.size()/dim);
+    EXPECT_EQ(g.nVertices(), X.size()/dim);
+    EXPECT_EQ(g.nInverted(X.data()), 0u) << "elements not positive at build";
+
+    pointWeights w;
+    g.locate(P.data(), P.size()/dim, w);
+    ASSERT_EQ(w.size(), P.size()/dim);
+    EXPECT_EQ(w.nOutside, 0u);
+
+    for (std::size_t i = 0; i < w.size(); ++i)
+    {
+        double sum = 0;
+        double x[3] = {0, 0, 0};
+        for (int j = 0; j <= dim; ++j)
+        {
+            const double e = w.weights[(dim + 1)*i + j];
+            const int v = w.vertices[(dim + 1)*i + j];
+            ASSERT_GE(e, -1e-12) << "point " << i << " not in its element";
+            sum += e;
+            for (int k = 0; k < dim; ++k)
+            {
+                x[k] += e*X[dim*v + k];
+            }
+        }
+        ASSERT_NEAR(sum, 1.0, 1e-14);
+        for (int k = 0; k < dim; ++k)
+        {
+            // 5e-14 of the domain: thin elements amplify round-off
+            ASSERT_NEAR(x[k], P[dim*i + k], 1e-13);
+        }
+    }
+}
+
+
+TEST_P(coreTest, affineMotionsAreReproducedExactly)
+{
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 200, rng);
+    const field P = meshPoints(dim, 5000, rng);
+    const std::size_t n = P.size()/dim;
+
+    const graph g(dim, X.data(), X.size()/dim);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+
+    double R[3][3];
+    rotation(0.7, R);
+    const double I[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const double S[3][3] = {{1.5, 0, 0}, {0, 0.6, 0}, {0, 0, 1.2}};
+    const double H[3][3] = {{1, 0.4, 0.1}, {0, 1, 0.3}, {0, 0, 1}};
+    const double b[3] = {0.3, -0.2, 0.1};
+    const double zero[3] = {0, 0, 0};
+
+    const struct { const char* name; const double (*A)[3]; const double* b; }
+    motions[] =
+    {
+        {"translation", I, b},
+        {"rotation", R, zero},
+        {"scaling", S, zero},
+        {"shear", H, b},
+    };
+
+    for (const auto& m : motions)
+    {
+        const field Y = affine(dim, X, m.A, m.b);
+        const field expected = affine(dim, P, m.A, m.b);
+
+        field disp(P.size(), 0.0);
+        motionStats stats;
+        move(g, w, X.data(), Y.data(), P.data(), n, disp.data(), 6, stats);
+        EXPECT_EQ(stats.nSubSteps, 1) << m.name;
+
+        double maxErr = 0;
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            maxErr = std::max(maxErr, std::abs(P[i] + disp[i] - expected[i]));
+        }
+        // Domain size 2: 1e-12 relative
+        EXPECT_LT(maxErr, 2e-12) << m.name << " in " << dim << "D";
+    }
+}
+
+
+TEST_P(coreTest, zeroDisplacementReturnsEveryPointBitForBit)
+{
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 100, rng);
+    const field P = meshPoints(dim, 2000, rng);
+    const std::size_t n = P.size()/dim;
+
+    const graph g(dim, X.data(), X.size()/dim);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+
+    field disp(P.size(), 0.0);
+    motionStats stats;
+    move(g, w, X.data(), X.data(), P.data(), n, disp.data(), 6, stats);
+
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        ASSERT_EQ(disp[i], 0.0);
+        ASSERT_EQ(P[i] + disp[i], P[i]);
+    }
+}
+
+
+TEST_P(coreTest, invertingMotionIsSubSteppedAndValid)
+{
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 60, rng);
+    const field P = meshPoints(dim, 3000, rng);
+    const std::size_t nc = X.size()/dim, n = P.size()/dim;
+
+    const graph g(dim, X.data(), nc);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+
+    // Rotate the body by 150 degrees in one step, box fixed
+    double R[3][3];
+    rotation(150*M_PI/180, R);
+    const double zero[3] = {0, 0, 0};
+    field Y = affine(dim, X, R, zero);
+    std::copy(X.begin(), X.begin() + dim*(1 << dim), Y.begin());
+
+    ASSERT_GT(g.nInverted(Y.data()), 0u) << "the motion should invert";
+
+    // Without halving: a clear error, disp untouched
+    {
+        field disp(P.size(), 0.0);
+        motionStats stats;
+        EXPECT_THROW
+        (
+            move(g, w, X.data(), Y.data(), P.data(), n, disp.data(), 0, stats),
+            error
+        );
+        EXPECT_TRUE(std::all_of(disp.begin(), disp.end(),
+            [](double d){ return d == 0; }));
+    }
+
+    field disp(P.size(), 0.0);
+    motionStats stats;
+    move(g, w, X.data(), Y.data(), P.data(), n, disp.data(), 8, stats);
+    EXPECT_GT(stats.nSubSteps, 1);
+    EXPECT_GT(stats.nGraphBuilds, 0);
+
+
+    // Points are not crossed by the body: every moved point is outside the
+    // hull of the moved body (locating them in the body's own graph finds
+    // each outside) and inside the fixed box
+    field moved(P);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        moved[i] += disp[i];
+        ASSERT_LE(std::abs(moved[i]), 1.0 + 1e-12);
+    }
+    const std::size_t nBox = 1 << dim;
+    const graph body(dim, Y.data() + dim*nBox, nc - nBox);
+    pointWeights inBody;
+    body.locate(moved.data(), n, inBody);
+    EXPECT_EQ(inBody.nOutside, n);
+
+}
+
+
+TEST_P(coreTest, subStepsAreHalvesWithTheGraphRebuiltBetween)
+{
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 60, rng);
+    const field P = meshPoints(dim, 2000, rng);
+    const std::size_t nc = X.size()/dim, n = P.size()/dim;
+    const std::size_t nBox = 1 << dim;
+
+    const graph g(dim, X.data(), nc);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+
+    // The smallest body rotation that needs exactly one halving
+    const double zero[3] = {0, 0, 0};
+    field Y;
+    bool found = false;
+    for (int deg = 5; deg <= 90 && !found; deg += 5)
+    {
+        double R[3][3];
+        rotation(deg*M_PI/180, R);
+        Y = affine(dim, X, R, zero);
+        std::copy(X.begin(), X.begin() + dim*nBox, Y.begin());
+
+        field disp(P.size(), 0.0);
+        motionStats stats;
+        move(g, w, X.data(), Y.data(), P.data(), n, disp.data(), 8, stats);
+        if (stats.nSubSteps != 2) continue;
+        found = true;
+        EXPECT_EQ(stats.nGraphBuilds, 1);
+        EXPECT_EQ(stats.maxLevel, 1);
+
+        // By hand: half way with g, rebuild, locate, the rest
+        field M(X.size());
+        for (std::size_t i = 0; i < X.size(); ++i)
+        {
+            M[i] = 0.5*(X[i] + Y[i]);
+        }
+        ASSERT_EQ(g.nInverted(M.data()), 0u);
+        field inc(X.size());
+        for (std::size_t i = 0; i < X.size(); ++i) inc[i] = M[i] - X[i];
+        field byHand(P.size(), 0.0);
+        mapIncrement(w, dim, inc.data(), byHand.data());
+
+        field PM(P);
+        for (std::size_t i = 0; i < P.size(); ++i) PM[i] += byHand[i];
+        const graph gM(dim, M.data(), nc);
+        ASSERT_EQ(gM.nInverted(Y.data()), 0u);
+        pointWeights wM;
+        gM.locate(PM.data(), n, wM);
+        for (std::size_t i = 0; i < X.size(); ++i) inc[i] = Y[i] - M[i];
+        mapIncrement(wM, dim, inc.data(), byHand.data());
+
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            ASSERT_NEAR(disp[i], byHand[i], 1e-14);
+        }
+    }
+    EXPECT_TRUE(found) << "no rotation up to 90 degrees needs one halving";
+}
+
+
+TEST_P(coreTest, pointsOutsideTheHullAreExtrapolatedAndCounted)
+{
+    const int dim = GetParam();
+    field X;
+    for (int c = 0; c < (1 << dim); ++c)
+    {
+        for (int k = 0; k < dim; ++k)
+        {
+            X.push_back(((c >> k) & 1) ? 1.0 : 0.0);
+        }
+    }
+    // Inside, on the hull, outside
+    field P(dim, 0.5);
+    P.insert(P.end(), dim, 1.0);
+    field out(dim, 0.5);
+    out[0] = 1.5;
+    P.insert(P.end(), out.begin(), out.end());
+    out[0] = -0.25;
+    out[1] = 2;
+    P.insert(P.end(), out.begin(), out.end());
+    const std::size_t n = P.size()/dim;
+
+    const graph g(dim, X.data(), X.size()/dim);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+    EXPECT_EQ(w.nOutside, 2u);
+
+    // Affine motion: extrapolated points follow it too
+    const double H[3][3] = {{1.2, 0.3, 0}, {-0.1, 0.9, 0.2}, {0, 0.1, 1}};
+    const double b[3] = {0.1, 0.2, 0.3};
+    const field Y = affine(dim, X, H, b);
+    const field expected = affine(dim, P, H, b);
+    field disp(P.size(), 0.0);
+    motionStats stats;
+    move(g, w, X.data(), Y.data(), P.data(), n, disp.data(), 4, stats);
+    EXPECT_EQ(stats.nOutside, 2u);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        EXPECT_NEAR(P[i] + disp[i], expected[i], 1e-14);
+    }
+}
+
+
+TEST_P(coreTest, degenerateControlSetsAreClearErrors)
+{
+    const int dim = GetParam();
+
+    // Too few points
+    const field few(dim*dim, 0.0);
+    EXPECT_THROW(graph(dim, few.data(), dim), error);
+
+    // All on a line (2D) or a plane (3D)
+    field flat;
+    for (int i = 0; i < 20; ++i)
+    {
+        flat.push_back(0.1*i);
+        flat.push_back(dim == 2 ? 0.2*i : 0.3*(i % 5));
+        if (dim == 3) flat.push_back(0.5);
+    }
+    try
+    {
+        const graph g(dim, flat.data(), 20);
+        FAIL() << "a flat control set must throw";
+    }
+    catch (const error& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("control points"),
+            std::string::npos) << e.what();
+    }
+}
+
+
+TEST_P(coreTest, duplicateControlPointsAreMerged)
+{
+    const int dim = GetParam();
+    field X = controlPoints(dim, 50, rng);
+    const std::size_t n0 = X.size()/dim;
+    X.insert(X.end(), X.begin(), X.begin() + dim*10);
+
+    const graph g(dim, X.data(), X.size()/dim);
+    EXPECT_EQ(g.nControlPoints(), n0 + 10);
+    EXPECT_EQ(g.nVertices(), n0);
+}
+
+
+INSTANTIATE_TEST_SUITE_P
+(
+    dimensions,
+    coreTest,
+    ::testing::Values(2, 3),
+    [](const ::testing::TestParamInfo<int>& info)
+    {
+        return std::to_string(info.param) + "D";
+    }
+);
+
+
+// ************************************************************************* //
