@@ -68,7 +68,6 @@ void moveLevel
 (
     const graph& g,
     const pointWeights& w,
-    const double* X,
     const double* Y,
     const double* P,
     const std::size_t n,
@@ -80,6 +79,7 @@ void moveLevel
 {
     const int dim = g.dim();
     const std::size_t nc = g.nControlPoints();
+    const double* X = g.points().data();
 
     stats.maxLevel = std::max(stats.maxLevel, level);
     stats.nOutside = std::max(stats.nOutside, w.nOutside);
@@ -91,13 +91,8 @@ void moveLevel
 
     if (nBad == 0)
     {
-        std::vector<double> inc(dim*nc);
-        for (std::size_t i = 0; i < inc.size(); ++i)
-        {
-            inc[i] = Y[i] - X[i];
-        }
         t0 = clock::now();
-        mapIncrement(w, dim, inc.data(), disp);
+        mapIncrement(g, w, Y, disp);
         stats.mapTime += seconds(t0);
         ++stats.nSubSteps;
         return;
@@ -124,7 +119,7 @@ void moveLevel
 
     // First half with this graph (halving further as needed)
     std::vector<double> half(dim*n, 0.0);
-    moveLevel(g, w, X, M.data(), P, n, half.data(), level + 1, maxLevels, stats);
+    moveLevel(g, w, M.data(), P, n, half.data(), level + 1, maxLevels, stats);
 
     // Rebuild the graph at the midway configuration and locate the points
     // where the first half put them
@@ -147,8 +142,7 @@ void moveLevel
     // Second half from there
     moveLevel
     (
-        gM, wM, M.data(), Y, PM.data(), n, half.data(), level + 1, maxLevels,
-        stats
+        gM, wM, Y, PM.data(), n, half.data(), level + 1, maxLevels, stats
     );
 
     for (std::size_t i = 0; i < half.size(); ++i)
@@ -164,23 +158,32 @@ void moveLevel
 
 void mapIncrement
 (
+    const graph& g,
     const pointWeights& w,
-    int dim,
-    const double* increment,
+    const double* Y,
     double* disp
 )
 {
+    const int dim = g.dim();
     if (w.nVerts != dim + 1)
     {
         throw error("mapIncrement: weights and dimension do not match");
     }
+
+    std::vector<double> inc(g.allPoints(Y));
+    const std::vector<double>& x = g.points();
+    for (std::size_t i = 0; i < inc.size(); ++i)
+    {
+        inc[i] -= x[i];
+    }
+
     if (dim == 2)
     {
-        mapIncrementDim<2>(w, increment, disp);
+        mapIncrementDim<2>(w, inc.data(), disp);
     }
     else
     {
-        mapIncrementDim<3>(w, increment, disp);
+        mapIncrementDim<3>(w, inc.data(), disp);
     }
 }
 
@@ -189,7 +192,6 @@ void move
 (
     const graph& g,
     const pointWeights& w,
-    const double* X,
     const double* Y,
     const double* P,
     std::size_t n,
@@ -205,7 +207,7 @@ void move
 
     // Work on a copy so that disp is untouched when the motion fails
     std::vector<double> result(disp, disp + g.dim()*n);
-    moveLevel(g, w, X, Y, P, n, result.data(), 0, maxLevels, stats);
+    moveLevel(g, w, Y, P, n, result.data(), 0, maxLevels, stats);
     std::copy(result.begin(), result.end(), disp);
 }
 

@@ -31,10 +31,22 @@ Description
       another, halving the step and rebuilding the graph at the intermediate
       configuration wherever an element would invert.
 
-    Coordinates are flat arrays of doubles, dim per point. Points outside the
-    convex hull of the control points are extrapolated linearly from the
-    element on the hull where the walk leaves it: weights of that element,
-    some of them negative. They are counted in pointWeights::nOutside.
+    Coordinates are flat arrays of doubles, dim per point.
+
+    The graph has 2^dim virtual corners besides the control points: the
+    corners of their bounding box grown by half its size, moving with the
+    least-squares affine fit of the displacement of the control points on
+    the hull (exact for an affine motion, still for a fixed far field).
+    Points on a flat boundary thus get elements on both sides, with no
+    round-off slivers on the hull that would tie them to nothing, and mesh
+    points that round-off puts just outside the hull are inside. Points in
+    an element with a virtual corner (outside the hull of the control
+    points) are mapped by it, and counted in pointWeights::nOutside.
+
+    Elements flat to round-off (e.g. four nearly coplanar cocircular points
+    of a structured face) contain no point: a point located in one is moved
+    to the neighbour across its largest facet, and flat elements are left
+    out of the inversion check, whose sign they would decide by noise.
 
 SourceFiles
     delaunayGraph.C
@@ -147,15 +159,29 @@ public:
         //- Number of control points given
         std::size_t nControlPoints() const;
 
-        //- Number of graph vertices (distinct control points)
+        //- Number of graph vertices from control points (distinct ones)
         std::size_t nVertices() const;
+
+        //- Number of virtual corners: 2^dim
+        std::size_t nVirtualPoints() const;
 
         //- Number of graph elements (triangles or tetrahedra)
         std::size_t nElements() const;
 
-        //- Elements as control-point indices, dim + 1 per element, each
-        //  positively oriented at the build positions
+        //- Number of elements flat to round-off
+        std::size_t nFlatElements() const;
+
+        //- Elements as point indices (virtual corners numbered after the
+        //  control points), dim + 1 per element, each positively oriented
+        //  at the build positions
         const std::vector<int>& elements() const;
+
+        //- Positions at build: control points, then virtual corners
+        const std::vector<double>& points() const;
+
+        //- Positions of all graph points with the control points at y:
+        //  y, then the virtual corners moved with the hull's affine fit
+        std::vector<double> allPoints(const double* y) const;
 
         //- Locate n points (dim coordinates each) and store their elements
         //  and weights. Walks from the previous point's element over the
@@ -167,9 +193,9 @@ public:
             pointWeights& result
         ) const;
 
-        //- Number of elements that are not positively oriented (inverted
-        //  or flat) with the control points at the given positions
-        //  (exact predicate)
+        //- Number of elements, flat ones aside, that are not positively
+        //  oriented with the control points at the given positions (exact
+        //  predicate)
         std::size_t nInverted(const double* controlPoints) const;
 };
 
@@ -206,18 +232,19 @@ struct motionStats
 //  positively oriented (exact predicate)
 bool positivelyOriented(int dim, const double* simplex);
 
-//- disp[p] += sum_j w_pj increment[v_pj], dim components, for every point
-//  located in w: the per-step map, a gather and a weighted sum
+//- disp[p] += sum_j w_pj (y[v_pj] - x[v_pj]) for every point located in w,
+//  with x the graph's build positions and y its positions with the control
+//  points at Y: the per-step map, a gather and a weighted sum
 void mapIncrement
 (
+    const graph& g,
     const pointWeights& w,
-    int dim,
-    const double* increment,
+    const double* Y,
     double* disp
 );
 
-//- Move n points with graph g from control configuration X (g's build
-//  positions) to Y. P are the points' positions at X and w their location
+//- Move n points with graph g from its build configuration to control
+//  positions Y. P are the points' positions at build and w their location
 //  in g. Adds the points' displacement to disp. Where an element of a graph
 //  would invert, the step is halved: the graph moves to the midway
 //  configuration, is rebuilt there, the points are located anew and the
@@ -227,7 +254,6 @@ void move
 (
     const graph& g,
     const pointWeights& w,
-    const double* X,
     const double* Y,
     const double* P,
     std::size_t n,

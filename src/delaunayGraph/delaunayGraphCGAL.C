@@ -7,9 +7,9 @@
 -------------------------------------------------------------------------------
 Description
     CGAL side of delaunayGraph::graph: Delaunay_triangulation_2 and
-    Delaunay_triangulation_3 (Fast_location) with the control-point index
-    as vertex info; walk location with a
-    hint over spatially sorted queries; exact orientation checks.
+    Delaunay_triangulation_3 (Fast_location) with the control-point index as
+    vertex info and a flatness flag as cell info; walk location with a hint
+    over spatially sorted queries; exact orientation checks.
 
     The only translation unit that includes CGAL. No OpenFOAM headers here.
 
@@ -22,12 +22,17 @@ Description
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
 #include <CGAL/spatial_sort.h>
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -50,8 +55,18 @@ public:
     //- Number of control points given
     std::size_t nControl_ = 0;
 
-    //- Elements, (dim + 1) control-point indices each
+    //- Elements, (dim + 1) point indices each (virtual corners after the
+    //  control points)
     std::vector<int> elements_;
+
+    //- Flat elements: round-off slivers, left out of the inversion check
+    std::vector<char> flat_;
+
+    //- Positions at build: control points, then virtual corners
+    std::vector<double> points_;
+
+    //- Control points on the hull of the control points
+    std::vector<int> hull_;
 
     virtual ~impl() = default;
 
@@ -60,13 +75,20 @@ public:
     virtual std::size_t nVertices() const = 0;
 
     virtual void locate(const double*, std::size_t, pointWeights&) const = 0;
-
-    virtual std::size_t nInverted(const double*) const = 0;
 };
 
 
 namespace
 {
+
+//- Elements flatter than this (measure over longest edge^dim) are slivers
+//  of round-off, e.g. four nearly coplanar, cocircular points of a
+//  structured face
+constexpr double flatTolerance = 1e-10;
+
+//- Virtual corners: the bounding box grown by this fraction of its size
+constexpr double virtualMargin = 0.5;
+
 
 std::string degenerateMessage
 (
@@ -87,322 +109,473 @@ std::string degenerateMessage
 }
 
 
+//- Signed area (2D, times 2) or volume (3D, times 6) of a simplex relative
+//  to point p: the vertices a, b(, c) with p as the first vertex
+inline double measure(const double* p, const double* a, const double* b)
+{
+    return (a[0] - p[0])*(b[1] - p[1]) - (a[1] - p[1])*(b[0] - p[0]);
+}
+
+inline double measure
+(
+    const double* p,
+    const double* a,
+    const double* b,
+    const double* c
+)
+{
+    const double ax = a[0] - p[0], ay = a[1] - p[1], az = a[2] - p[2];
+    const double bx = b[0] - p[0], by = b[1] - p[1], bz = b[2] - p[2];
+    const double cx = c[0] - p[0], cy = c[1] - p[1], cz = c[2] - p[2];
+    return
+        ax*(by*cz - bz*cy)
+      + ay*(bz*cx - bx*cz)
+      + az*(bx*cy - by*cx);
+}
+
+
+//- Barycentric weights of p in the simplex v (positively oriented)
+inline void weights2(const double* p, const double* const v[3], double* e)
+{
+    const double s0 = measure(p, v[1], v[2]);
+    const double s1 = measure(p, v[2], v[0]);
+    const double s2 = measure(p, v[0], v[1]);
+    const double s = s0 + s1 + s2;
+    e[0] = s0/s;
+    e[1] = s1/s;
+    e[2] = s2/s;
+}
+
+inline void weights3(const double* p, const double* const v[4], double* e)
+{
+    // Volumes with p in place of each vertex in turn
+    const double s0 = measure(p, v[1], v[2], v[3]);
+    const double s1 = -measure(p, v[0], v[2], v[3]);
+    const double s2 = measure(p, v[0], v[1], v[3]);
+    const double s3 = -measure(p, v[0], v[1], v[2]);
+    const double s = s0 + s1 + s2 + s3;
+    e[0] = s0/s;
+    e[1] = s1/s;
+    e[2] = s2/s;
+    e[3] = s3/s;
+}
+
+
+//- Relative measure of a simplex: |measure|/(longest edge)^dim
+template<int Dim>
+double flatness(const double* const v[Dim + 1])
+{
+    double l2 = 0;
+    for (int i = 0; i <= Dim; ++i)
+    {
+        for (int j = i + 1; j <= Dim; ++j)
+        {
+            double d = 0;
+            for (int k = 0; k < Dim; ++k)
+            {
+                d += (v[i][k] - v[j][k])*(v[i][k] - v[j][k]);
+            }
+            l2 = std::max(l2, d);
+        }
+    }
+    const double m =
+        Dim == 2
+      ? measure(v[0], v[1], v[2])
+      : measure(v[0], v[1], v[2], v[Dim == 3 ? 3 : 2]);
+    return std::abs(m)/std::pow(l2, 0.5*Dim);
+}
+
+
 /*---------------------------------------------------------------------------*\
-                           Class graph2D Declaration
+                         Struct cgal2/cgal3 Declaration
 \*---------------------------------------------------------------------------*/
 
-class graph2D
-:
-    public graph::impl
+//- What differs between CGAL's 2D and 3D triangulations
+struct cgal2
 {
     typedef CGAL::Triangulation_vertex_base_with_info_2<int, Kernel> Vb;
-    typedef CGAL::Triangulation_face_base_2<Kernel> Fb;
+    typedef CGAL::Triangulation_face_base_with_info_2<char, Kernel> Fb;
     typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
     typedef CGAL::Delaunay_triangulation_2<Kernel, Tds> Triangulation;
     typedef Kernel::Point_2 Point;
+    typedef Triangulation::Face_handle Cell;
+    typedef CGAL::Spatial_sort_traits_adapter_2
+    <
+        Kernel,
+        CGAL::Pointer_property_map<Point>::type
+    > SortTraits;
+
+    static Point point(const double* x)
+    {
+        return Point(x[0], x[1]);
+    }
+
+    static auto cells(const Triangulation& dt)
+    {
+        return dt.finite_face_handles();
+    }
+
+    static Cell locate(const Triangulation& dt, const Point& p, Cell hint)
+    {
+        Triangulation::Locate_type lt;
+        int li;
+        return dt.locate(p, lt, li, hint);
+    }
+
+    static void hull(const Triangulation& dt, std::vector<int>& h)
+    {
+        auto vc = dt.incident_vertices(dt.infinite_vertex()), done(vc);
+        do
+        {
+            h.push_back(vc->info());
+        } while (++vc != done);
+    }
+
+    static bool positive(const double* const v[3])
+    {
+        return
+            CGAL::orientation(point(v[0]), point(v[1]), point(v[2]))
+         == CGAL::POSITIVE;
+    }
+
+    static void weights(const double* p, const double* const v[3], double* e)
+    {
+        weights2(p, v, e);
+    }
+
+    //- Index of the neighbour across the largest facet
+    static int largestFacet(const double* const v[3])
+    {
+        int best = 0;
+        double bestL = -1;
+        for (int j = 0; j < 3; ++j)
+        {
+            const double* a = v[(j + 1) % 3];
+            const double* b = v[(j + 2) % 3];
+            const double l =
+                (a[0] - b[0])*(a[0] - b[0]) + (a[1] - b[1])*(a[1] - b[1]);
+            if (l > bestL)
+            {
+                bestL = l;
+                best = j;
+            }
+        }
+        return best;
+    }
+};
+
+
+struct cgal3
+{
+    typedef CGAL::Triangulation_vertex_base_with_info_3<int, Kernel> Vb;
+    typedef CGAL::Delaunay_triangulation_cell_base_3<Kernel> Dcb;
+    typedef CGAL::Triangulation_cell_base_with_info_3<char, Kernel, Dcb> Cb;
+    typedef CGAL::Triangulation_data_structure_3<Vb, Cb> Tds;
+    typedef CGAL::Delaunay_triangulation_3<Kernel, Tds, CGAL::Fast_location>
+        Triangulation;
+    typedef Kernel::Point_3 Point;
+    typedef Triangulation::Cell_handle Cell;
+    typedef CGAL::Spatial_sort_traits_adapter_3
+    <
+        Kernel,
+        CGAL::Pointer_property_map<Point>::type
+    > SortTraits;
+
+    static Point point(const double* x)
+    {
+        return Point(x[0], x[1], x[2]);
+    }
+
+    static auto cells(const Triangulation& dt)
+    {
+        return dt.finite_cell_handles();
+    }
+
+    static Cell locate(const Triangulation& dt, const Point& p, Cell hint)
+    {
+        Triangulation::Locate_type lt;
+        int li, lj;
+        return dt.locate(p, lt, li, lj, hint);
+    }
+
+    static void hull(const Triangulation& dt, std::vector<int>& h)
+    {
+        std::vector<Triangulation::Vertex_handle> vs;
+        dt.adjacent_vertices(dt.infinite_vertex(), std::back_inserter(vs));
+        for (const auto& v : vs)
+        {
+            h.push_back(v->info());
+        }
+    }
+
+    static bool positive(const double* const v[4])
+    {
+        return
+            CGAL::orientation
+            (
+                point(v[0]), point(v[1]), point(v[2]), point(v[3])
+            )
+         == CGAL::POSITIVE;
+    }
+
+    static void weights(const double* p, const double* const v[4], double* e)
+    {
+        weights3(p, v, e);
+    }
+
+    static int largestFacet(const double* const v[4])
+    {
+        int best = 0;
+        double bestA = -1;
+        for (int j = 0; j < 4; ++j)
+        {
+            const double* a = v[(j + 1) % 4];
+            const double* b = v[(j + 2) % 4];
+            const double* c = v[(j + 3) % 4];
+            const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+            const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+            const double n[3] =
+            {
+                u[1]*w[2] - u[2]*w[1],
+                u[2]*w[0] - u[0]*w[2],
+                u[0]*w[1] - u[1]*w[0]
+            };
+            const double area = n[0]*n[0] + n[1]*n[1] + n[2]*n[2];
+            if (area > bestA)
+            {
+                bestA = area;
+                best = j;
+            }
+        }
+        return best;
+    }
+};
+
+
+/*---------------------------------------------------------------------------*\
+                          Class graphDim Declaration
+\*---------------------------------------------------------------------------*/
+
+template<int Dim, class Cgal>
+class graphDim
+:
+    public graph::impl
+{
+    typedef typename Cgal::Triangulation Triangulation;
+    typedef typename Cgal::Point Point;
+    typedef typename Cgal::Cell Cell;
+
+    static constexpr int nv = Dim + 1;
 
     Triangulation dt_;
 
-    //- Control point positions at build, for the weights
-    std::vector<Point> points_;
+    const double* x(int i) const
+    {
+        return &points_[Dim*i];
+    }
 
 public:
 
-    graph2D(const double* p, std::size_t n)
+    graphDim(const double* p, std::size_t n)
     {
         nControl_ = n;
-        points_.reserve(n);
+        points_.assign(p, p + Dim*n);
+
         std::vector<std::pair<Point, int>> input;
-        input.reserve(n);
+        input.reserve(n + (1 << Dim));
         for (std::size_t i = 0; i < n; ++i)
         {
-            points_.emplace_back(p[2*i], p[2*i + 1]);
-            input.emplace_back(points_.back(), int(i));
+            input.emplace_back(Cgal::point(x(i)), int(i));
         }
 
         // Range insertion: spatially sorts, then inserts with hints
         dt_.insert(input.begin(), input.end());
 
-        if (dt_.dimension() < 2)
+        if (dt_.dimension() < Dim)
         {
             throw error
             (
-                degenerateMessage(2, n, dt_.number_of_vertices(),
+                degenerateMessage(Dim, n, dt_.number_of_vertices(),
                 std::max(dt_.dimension(), 0))
             );
         }
 
-        elements_.reserve(3*dt_.number_of_faces());
-        for (auto f : dt_.finite_face_handles())
+        Cgal::hull(dt_, hull_);
+        std::sort(hull_.begin(), hull_.end());
+
+        // Virtual corners of the grown bounding box: every control point
+        // is then inside the graph, so points on flat boundaries get
+        // elements on both sides (no hull slivers), and the mesh points
+        // that round-off puts just outside are inside
+        double lo[Dim], hi[Dim], size = 0;
+        for (int k = 0; k < Dim; ++k)
         {
-            for (int j = 0; j < 3; ++j)
+            lo[k] = std::numeric_limits<double>::max();
+            hi[k] = -lo[k];
+            for (std::size_t i = 0; i < n; ++i)
             {
-                elements_.push_back(f->vertex(j)->info());
+                lo[k] = std::min(lo[k], x(i)[k]);
+                hi[k] = std::max(hi[k], x(i)[k]);
             }
+            size = std::max(size, hi[k] - lo[k]);
         }
-    }
-
-    int dim() const { return 2; }
-
-    std::size_t nVertices() const { return dt_.number_of_vertices(); }
-
-    void locate(const double* q, std::size_t n, pointWeights& w) const
-    {
-        w.nVerts = 3;
-        w.vertices.assign(3*n, 0);
-        w.weights.assign(3*n, 0.0);
-        w.nOutside = 0;
-
-        std::vector<Point> pts;
-        pts.reserve(n);
-        for (std::size_t i = 0; i < n; ++i)
+        input.clear();
+        for (int c = 0; c < (1 << Dim); ++c)
         {
-            pts.emplace_back(q[2*i], q[2*i + 1]);
-        }
-
-        // Walk over the queries in spatial-sort order
-        std::vector<std::size_t> order(n);
-        std::iota(order.begin(), order.end(), 0);
-        typedef CGAL::Spatial_sort_traits_adapter_2
-        <
-            Kernel,
-            CGAL::Pointer_property_map<Point>::type
-        > SortTraits;
-        CGAL::spatial_sort
-        (
-            order.begin(),
-            order.end(),
-            SortTraits(CGAL::make_property_map(pts))
-        );
-
-        Triangulation::Face_handle hint;
-        Triangulation::Locate_type lt;
-        int li;
-
-        for (const std::size_t i : order)
-        {
-            const Point& p = pts[i];
-            Triangulation::Face_handle f = dt_.locate(p, lt, li, hint);
-            hint = f;
-
-            if (dt_.is_infinite(f))
+            for (int k = 0; k < Dim; ++k)
             {
-                // Outside the hull: extrapolate from the hull element
-                // across the finite edge of the infinite face
-                ++w.nOutside;
-                f = f->neighbor(f->index(dt_.infinite_vertex()));
+                points_.push_back
+                (
+                    ((c >> k) & 1)
+                  ? hi[k] + virtualMargin*size
+                  : lo[k] - virtualMargin*size
+                );
             }
-
-            const Point& a = points_[f->vertex(0)->info()];
-            const Point& b = points_[f->vertex(1)->info()];
-            const Point& c = points_[f->vertex(2)->info()];
-
-            // Signed areas of the sub-triangles, relative to p
-            const double ax = a.x() - p.x(), ay = a.y() - p.y();
-            const double bx = b.x() - p.x(), by = b.y() - p.y();
-            const double cx = c.x() - p.x(), cy = c.y() - p.y();
-            const double s0 = bx*cy - by*cx;
-            const double s1 = cx*ay - cy*ax;
-            const double s2 = ax*by - ay*bx;
-            const double s = s0 + s1 + s2;
-
-            int* v = &w.vertices[3*i];
-            double* e = &w.weights[3*i];
-            for (int j = 0; j < 3; ++j)
-            {
-                v[j] = f->vertex(j)->info();
-            }
-            e[0] = s0/s;
-            e[1] = s1/s;
-            e[2] = s2/s;
+            input.emplace_back(Cgal::point(x(n + c)), int(n + c));
         }
-    }
-
-    std::size_t nInverted(const double* x) const
-    {
-        std::size_t nBad = 0;
-        const std::size_t nElem = elements_.size()/3;
-        for (std::size_t ei = 0; ei < nElem; ++ei)
-        {
-            const int* v = &elements_[3*ei];
-            const Point a(x[2*v[0]], x[2*v[0] + 1]);
-            const Point b(x[2*v[1]], x[2*v[1] + 1]);
-            const Point c(x[2*v[2]], x[2*v[2] + 1]);
-            if (CGAL::orientation(a, b, c) != CGAL::POSITIVE)
-            {
-                ++nBad;
-            }
-        }
-        return nBad;
-    }
-};
-
-
-/*---------------------------------------------------------------------------*\
-                           Class graph3D Declaration
-\*---------------------------------------------------------------------------*/
-
-class graph3D
-:
-    public graph::impl
-{
-    typedef CGAL::Triangulation_vertex_base_with_info_3<int, Kernel> Vb;
-    typedef CGAL::Delaunay_triangulation_cell_base_3<Kernel> Cb;
-    typedef CGAL::Triangulation_data_structure_3<Vb, Cb> Tds;
-    typedef CGAL::Delaunay_triangulation_3<Kernel, Tds, CGAL::Fast_location>
-        Triangulation;
-    typedef Kernel::Point_3 Point;
-
-    Triangulation dt_;
-
-    std::vector<Point> points_;
-
-public:
-
-    graph3D(const double* p, std::size_t n)
-    {
-        nControl_ = n;
-        points_.reserve(n);
-        std::vector<std::pair<Point, int>> input;
-        input.reserve(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            points_.emplace_back(p[3*i], p[3*i + 1], p[3*i + 2]);
-            input.emplace_back(points_.back(), int(i));
-        }
-
         dt_.insert(input.begin(), input.end());
 
-        if (dt_.dimension() < 3)
+        for (auto c : Cgal::cells(dt_))
         {
-            throw error
-            (
-                degenerateMessage(3, n, dt_.number_of_vertices(),
-                std::max(dt_.dimension(), 0))
-            );
-        }
-
-        elements_.reserve(4*dt_.number_of_finite_cells());
-        for (auto c : dt_.finite_cell_handles())
-        {
-            for (int j = 0; j < 4; ++j)
+            const double* v[nv];
+            for (int j = 0; j < nv; ++j)
             {
                 elements_.push_back(c->vertex(j)->info());
+                v[j] = x(c->vertex(j)->info());
             }
+            c->info() = (flatness<Dim>(v) < flatTolerance);
+            flat_.push_back(c->info());
         }
     }
 
-    int dim() const { return 3; }
-
-    std::size_t nVertices() const { return dt_.number_of_vertices(); }
-
-    //- Signed volume (times 6) of the tetrahedron (p, a, b, c)
-    static double vol
-    (
-        const double* p,
-        const Point& a,
-        const Point& b,
-        const Point& c
-    )
+    int dim() const
     {
-        const double ax = a.x() - p[0], ay = a.y() - p[1], az = a.z() - p[2];
-        const double bx = b.x() - p[0], by = b.y() - p[1], bz = b.z() - p[2];
-        const double cx = c.x() - p[0], cy = c.y() - p[1], cz = c.z() - p[2];
-        return
-            ax*(by*cz - bz*cy)
-          + ay*(bz*cx - bx*cz)
-          + az*(bx*cy - by*cx);
+        return Dim;
+    }
+
+    std::size_t nVertices() const
+    {
+        return dt_.number_of_vertices() - (1 << Dim);
     }
 
     void locate(const double* q, std::size_t n, pointWeights& w) const
     {
-        w.nVerts = 4;
-        w.vertices.assign(4*n, 0);
-        w.weights.assign(4*n, 0.0);
+        w.nVerts = nv;
+        w.vertices.assign(nv*n, 0);
+        w.weights.assign(nv*n, 0.0);
         w.nOutside = 0;
 
         std::vector<Point> pts;
         pts.reserve(n);
         for (std::size_t i = 0; i < n; ++i)
         {
-            pts.emplace_back(q[3*i], q[3*i + 1], q[3*i + 2]);
+            pts.push_back(Cgal::point(&q[Dim*i]));
         }
 
+        // Walk over the queries in spatial-sort order, each walk starting
+        // from the previous point's element
         std::vector<std::size_t> order(n);
         std::iota(order.begin(), order.end(), 0);
-        typedef CGAL::Spatial_sort_traits_adapter_3
-        <
-            Kernel,
-            CGAL::Pointer_property_map<Point>::type
-        > SortTraits;
         CGAL::spatial_sort
         (
             order.begin(),
             order.end(),
-            SortTraits(CGAL::make_property_map(pts))
+            typename Cgal::SortTraits(CGAL::make_property_map(pts))
         );
 
-        Triangulation::Cell_handle hint;
-        Triangulation::Locate_type lt;
-        int li, lj;
-
+        Cell hint;
         for (const std::size_t i : order)
         {
-            Triangulation::Cell_handle c =
-                dt_.locate(pts[i], lt, li, lj, hint);
+            Cell c = Cgal::locate(dt_, pts[i], hint);
             hint = c;
 
             if (dt_.is_infinite(c))
             {
-                ++w.nOutside;
+                // Beyond the virtual corners: extrapolate from the element
+                // across the hull facet
                 c = c->neighbor(c->index(dt_.infinite_vertex()));
             }
 
-            const double* p = &q[3*i];
-            const Point& a = points_[c->vertex(0)->info()];
-            const Point& b = points_[c->vertex(1)->info()];
-            const Point& cc = points_[c->vertex(2)->info()];
-            const Point& d = points_[c->vertex(3)->info()];
+            // A round-off sliver gives ill-conditioned weights: take the
+            // neighbour across its largest facet (the point is on it)
+            const double* v[nv];
+            for (int hop = 0; hop < 16; ++hop)
+            {
+                for (int j = 0; j < nv; ++j)
+                {
+                    v[j] = x(c->vertex(j)->info());
+                }
+                if (!c->info()) break;
+                const Cell next = c->neighbor(Cgal::largestFacet(v));
+                if (dt_.is_infinite(next)) break;
+                c = next;
+            }
 
-            // Volumes with p in place of each vertex in turn
-            const double v0 = vol(p, b, cc, d);
-            const double v1 = -vol(p, a, cc, d);
-            const double v2 = vol(p, a, b, d);
-            const double v3 = -vol(p, a, b, cc);
-            const double v = v0 + v1 + v2 + v3;
+            int* vi = &w.vertices[nv*i];
+            double* e = &w.weights[nv*i];
+            Cgal::weights(&q[Dim*i], v, e);
 
-            int* vi = &w.vertices[4*i];
-            double* e = &w.weights[4*i];
-            for (int j = 0; j < 4; ++j)
+            bool outside = false;
+            for (int j = 0; j < nv; ++j)
             {
                 vi[j] = c->vertex(j)->info();
+                if (vi[j] >= int(nControl_) && std::abs(e[j]) > 1e-12)
+                {
+                    outside = true;
+                }
             }
-            e[0] = v0/v;
-            e[1] = v1/v;
-            e[2] = v2/v;
-            e[3] = v3/v;
+            w.nOutside += outside;
         }
     }
 
-    std::size_t nInverted(const double* x) const
+    //- Elements not positively oriented with the points at y
+    std::size_t nInverted(const std::vector<double>& y) const
     {
         std::size_t nBad = 0;
-        const std::size_t nElem = elements_.size()/4;
+        const std::size_t nElem = flat_.size();
         for (std::size_t ei = 0; ei < nElem; ++ei)
         {
-            const int* v = &elements_[4*ei];
-            const Point a(x[3*v[0]], x[3*v[0] + 1], x[3*v[0] + 2]);
-            const Point b(x[3*v[1]], x[3*v[1] + 1], x[3*v[1] + 2]);
-            const Point c(x[3*v[2]], x[3*v[2] + 1], x[3*v[2] + 2]);
-            const Point d(x[3*v[3]], x[3*v[3] + 1], x[3*v[3] + 2]);
-            if (CGAL::orientation(a, b, c, d) != CGAL::POSITIVE)
+            if (flat_[ei]) continue;
+            const double* v[nv];
+            for (int j = 0; j < nv; ++j)
             {
-                ++nBad;
+                v[j] = &y[Dim*elements_[nv*ei + j]];
             }
+            nBad += !Cgal::positive(v);
         }
         return nBad;
     }
 };
+
+
+//- Solve the n x n system A x = b (n <= 4) by Gaussian elimination with
+//  partial pivoting; false if singular
+bool solve(int n, double A[4][4], double b[4])
+{
+    for (int c = 0; c < n; ++c)
+    {
+        int p = c;
+        for (int r = c + 1; r < n; ++r)
+        {
+            if (std::abs(A[r][c]) > std::abs(A[p][c])) p = r;
+        }
+        if (A[p][c] == 0) return false;
+        std::swap(A[p], A[c]);
+        std::swap(b[p], b[c]);
+        for (int r = c + 1; r < n; ++r)
+        {
+            const double f = A[r][c]/A[c][c];
+            for (int k = c; k < n; ++k) A[r][k] -= f*A[c][k];
+            b[r] -= f*b[c];
+        }
+    }
+    for (int c = n - 1; c >= 0; --c)
+    {
+        for (int k = c + 1; k < n; ++k) b[c] -= A[c][k]*b[k];
+        b[c] /= A[c][c];
+    }
+    return true;
+}
 
 } // End anonymous namespace
 
@@ -419,17 +592,17 @@ graph::graph(int dim, const double* points, std::size_t nPoints)
           + std::to_string(dim) + "D"
         );
     }
-    if (nPoints > std::size_t(std::numeric_limits<int>::max()))
+    if (nPoints + 8 > std::size_t(std::numeric_limits<int>::max()))
     {
         throw error("too many control points for 32-bit indices");
     }
     if (dim == 2)
     {
-        impl_.reset(new graph2D(points, nPoints));
+        impl_.reset(new graphDim<2, cgal2>(points, nPoints));
     }
     else
     {
-        impl_.reset(new graph3D(points, nPoints));
+        impl_.reset(new graphDim<3, cgal3>(points, nPoints));
     }
 }
 
@@ -457,15 +630,33 @@ std::size_t graph::nVertices() const
 }
 
 
+std::size_t graph::nVirtualPoints() const
+{
+    return std::size_t(1) << impl_->dim();
+}
+
+
 std::size_t graph::nElements() const
 {
-    return impl_->elements_.size()/(impl_->dim() + 1);
+    return impl_->flat_.size();
+}
+
+
+std::size_t graph::nFlatElements() const
+{
+    return std::count(impl_->flat_.begin(), impl_->flat_.end(), 1);
 }
 
 
 const std::vector<int>& graph::elements() const
 {
     return impl_->elements_;
+}
+
+
+const std::vector<double>& graph::points() const
+{
+    return impl_->points_;
 }
 
 
@@ -480,9 +671,78 @@ void graph::locate
 }
 
 
+std::vector<double> graph::allPoints(const double* y) const
+{
+    const int dim = impl_->dim();
+    const std::size_t n = impl_->nControl_;
+    const std::vector<double>& x = impl_->points_;
+
+    std::vector<double> all(y, y + dim*n);
+    all.resize(x.size());
+
+    // Least-squares affine fit of the hull's displacement, d = A (x - c) + b
+    // about the hull's centroid c: exact for an affine motion, zero for a
+    // fixed hull
+    const std::vector<int>& h = impl_->hull_;
+    double c[3] = {0, 0, 0};
+    for (const int i : h)
+    {
+        for (int k = 0; k < dim; ++k) c[k] += x[dim*i + k]/h.size();
+    }
+
+    double M[4][4] = {};
+    double rhs[3][4] = {};
+    for (const int i : h)
+    {
+        double r[4] = {0, 0, 0, 0};
+        for (int k = 0; k < dim; ++k) r[k] = x[dim*i + k] - c[k];
+        r[dim] = 1;
+        for (int a = 0; a <= dim; ++a)
+        {
+            for (int b = 0; b <= dim; ++b) M[a][b] += r[a]*r[b];
+            for (int k = 0; k < dim; ++k)
+            {
+                rhs[k][a] += r[a]*(y[dim*i + k] - x[dim*i + k]);
+            }
+        }
+    }
+
+    double coeffs[3][4] = {};
+    for (int k = 0; k < dim; ++k)
+    {
+        double A[4][4];
+        std::copy(&M[0][0], &M[0][0] + 16, &A[0][0]);
+        std::copy(rhs[k], rhs[k] + 4, coeffs[k]);
+        if (!solve(dim + 1, A, coeffs[k]))
+        {
+            throw error("the hull of the control points is degenerate");
+        }
+    }
+
+    for (std::size_t v = n; v < x.size()/dim; ++v)
+    {
+        for (int k = 0; k < dim; ++k)
+        {
+            double d = coeffs[k][dim];
+            for (int a = 0; a < dim; ++a)
+            {
+                d += coeffs[k][a]*(x[dim*v + a] - c[a]);
+            }
+            all[dim*v + k] = x[dim*v + k] + d;
+        }
+    }
+    return all;
+}
+
+
 std::size_t graph::nInverted(const double* controlPoints) const
 {
-    return impl_->nInverted(controlPoints);
+    const std::vector<double> y(allPoints(controlPoints));
+    if (impl_->dim() == 2)
+    {
+        return static_cast<const graphDim<2, cgal2>&>(*impl_).nInverted(y);
+    }
+    return static_cast<const graphDim<3, cgal3>&>(*impl_).nInverted(y);
 }
 
 
@@ -492,23 +752,11 @@ bool positivelyOriented(int dim, const double* x)
 {
     if (dim == 2)
     {
-        typedef Kernel::Point_2 Point;
-        return
-            CGAL::orientation
-            (
-                Point(x[0], x[1]), Point(x[2], x[3]), Point(x[4], x[5])
-            ) == CGAL::POSITIVE;
+        const double* v[3] = {x, x + 2, x + 4};
+        return cgal2::positive(v);
     }
-
-    typedef Kernel::Point_3 Point;
-    return
-        CGAL::orientation
-        (
-            Point(x[0], x[1], x[2]),
-            Point(x[3], x[4], x[5]),
-            Point(x[6], x[7], x[8]),
-            Point(x[9], x[10], x[11])
-        ) == CGAL::POSITIVE;
+    const double* v[4] = {x, x + 3, x + 6, x + 9};
+    return cgal3::positive(v);
 }
 
 

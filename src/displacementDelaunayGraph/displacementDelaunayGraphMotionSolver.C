@@ -639,7 +639,8 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
     if (g)
     {
         Info<< g->nVertices() << " vertices "
-            << g->nElements() << (nDim_ == 2 ? " triangles" : " tetrahedra");
+            << g->nElements() << (nDim_ == 2 ? " triangles" : " tetrahedra")
+            << " (" << g->nFlatElements() << " flat)";
     }
     else
     {
@@ -772,8 +773,8 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
             disp.assign(nd*nMapped, 0.0);
             delaunayGraph::move
             (
-                *graph0_, *weights0_, controlPoints0_.data(), Y.data(),
-                P0.data(), nMapped, disp.data(), maxSubSteps_, stats
+                *graph0_, *weights0_, Y.data(), P0.data(), nMapped,
+                disp.data(), maxSubSteps_, stats
             );
         }
         else
@@ -811,8 +812,8 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
 
                 delaunayGraph::move
                 (
-                    g, w, X.data(), Y.data(), P.data(), nMapped,
-                    disp.data(), maxSubSteps_, stats
+                    g, w, Y.data(), P.data(), nMapped, disp.data(),
+                    maxSubSteps_, stats
                 );
             }
         }

@@ -184,7 +184,7 @@ TEST_P(coreTest, affineMotionsAreReproducedExactly)
 
         field disp(P.size(), 0.0);
         motionStats stats;
-        move(g, w, X.data(), Y.data(), P.data(), n, disp.data(), 6, stats);
+        move(g, w, Y.data(), P.data(), n, disp.data(), 6, stats);
         EXPECT_EQ(stats.nSubSteps, 1) << m.name;
 
         double maxErr = 0;
@@ -211,7 +211,7 @@ TEST_P(coreTest, zeroDisplacementReturnsEveryPointBitForBit)
 
     field disp(P.size(), 0.0);
     motionStats stats;
-    move(g, w, X.data(), X.data(), P.data(), n, disp.data(), 6, stats);
+    move(g, w, X.data(), P.data(), n, disp.data(), 6, stats);
 
     for (std::size_t i = 0; i < P.size(); ++i)
     {
@@ -247,7 +247,7 @@ TEST_P(coreTest, invertingMotionIsSubSteppedAndValid)
         motionStats stats;
         EXPECT_THROW
         (
-            move(g, w, X.data(), Y.data(), P.data(), n, disp.data(), 0, stats),
+            move(g, w, Y.data(), P.data(), n, disp.data(), 0, stats),
             error
         );
         EXPECT_TRUE(std::all_of(disp.begin(), disp.end(),
@@ -256,7 +256,7 @@ TEST_P(coreTest, invertingMotionIsSubSteppedAndValid)
 
     field disp(P.size(), 0.0);
     motionStats stats;
-    move(g, w, X.data(), Y.data(), P.data(), n, disp.data(), 8, stats);
+    move(g, w, Y.data(), P.data(), n, disp.data(), 8, stats);
     EXPECT_GT(stats.nSubSteps, 1);
     EXPECT_GT(stats.nGraphBuilds, 0);
 
@@ -304,7 +304,7 @@ TEST_P(coreTest, subStepsAreHalvesWithTheGraphRebuiltBetween)
 
         field disp(P.size(), 0.0);
         motionStats stats;
-        move(g, w, X.data(), Y.data(), P.data(), n, disp.data(), 8, stats);
+        move(g, w, Y.data(), P.data(), n, disp.data(), 8, stats);
         if (stats.nSubSteps != 2) continue;
         found = true;
         EXPECT_EQ(stats.nGraphBuilds, 1);
@@ -317,10 +317,8 @@ TEST_P(coreTest, subStepsAreHalvesWithTheGraphRebuiltBetween)
             M[i] = 0.5*(X[i] + Y[i]);
         }
         ASSERT_EQ(g.nInverted(M.data()), 0u);
-        field inc(X.size());
-        for (std::size_t i = 0; i < X.size(); ++i) inc[i] = M[i] - X[i];
         field byHand(P.size(), 0.0);
-        mapIncrement(w, dim, inc.data(), byHand.data());
+        mapIncrement(g, w, M.data(), byHand.data());
 
         field PM(P);
         for (std::size_t i = 0; i < P.size(); ++i) PM[i] += byHand[i];
@@ -328,8 +326,7 @@ TEST_P(coreTest, subStepsAreHalvesWithTheGraphRebuiltBetween)
         ASSERT_EQ(gM.nInverted(Y.data()), 0u);
         pointWeights wM;
         gM.locate(PM.data(), n, wM);
-        for (std::size_t i = 0; i < X.size(); ++i) inc[i] = Y[i] - M[i];
-        mapIncrement(wM, dim, inc.data(), byHand.data());
+        mapIncrement(gM, wM, Y.data(), byHand.data());
 
         for (std::size_t i = 0; i < P.size(); ++i)
         {
@@ -374,7 +371,7 @@ TEST_P(coreTest, pointsOutsideTheHullAreExtrapolatedAndCounted)
     const field expected = affine(dim, P, H, b);
     field disp(P.size(), 0.0);
     motionStats stats;
-    move(g, w, X.data(), Y.data(), P.data(), n, disp.data(), 4, stats);
+    move(g, w, Y.data(), P.data(), n, disp.data(), 4, stats);
     EXPECT_EQ(stats.nOutside, 2u);
     for (std::size_t i = 0; i < P.size(); ++i)
     {
@@ -422,6 +419,68 @@ TEST_P(coreTest, duplicateControlPointsAreMerged)
     const graph g(dim, X.data(), X.size()/dim);
     EXPECT_EQ(g.nControlPoints(), n0 + 10);
     EXPECT_EQ(g.nVertices(), n0);
+}
+
+
+TEST_P(coreTest, flatBoundariesNeitherSliverNorDisconnect)
+{
+    const int dim = GetParam();
+
+    // A box whose faces carry a structured grid of points computed the way
+    // mesh generators do, so nearly (not exactly) collinear or coplanar
+    const int m = 12;
+    field X;
+    std::vector<int> bottom;
+    for (int i = 0; i <= m; ++i)
+    {
+        for (int j = 0; j <= m; ++j)
+        {
+            for (int k = 0; k <= (dim == 3 ? m : 0); ++k)
+            {
+                const int ijk[3] = {i, j, k};
+                bool onFace = false;
+                for (int d = 0; d < dim; ++d)
+                {
+                    onFace = onFace || ijk[d] == 0 || ijk[d] == m;
+                }
+                if (!onFace) continue;
+                if (ijk[dim - 1] == 0) bottom.push_back(int(X.size())/dim);
+                for (int d = 0; d < dim; ++d)
+                {
+                    // Graded, with round-off
+                    const double t = double(ijk[d])/m;
+                    X.push_back(-0.7 + 1.4*(0.1*t + 0.9*t*t)/1.0);
+                }
+            }
+        }
+    }
+    const std::size_t nc = X.size()/dim;
+    const graph g(dim, X.data(), nc);
+
+    // A rigid rotation inverts nothing, whatever round-off does to slivers
+    double R[3][3];
+    rotation(0.6, R);
+    const double zero[3] = {0, 0, 0};
+    const field Y = affine(dim, X, R, zero);
+    EXPECT_EQ(g.nInverted(Y.data()), 0u);
+
+    // A bump pushed into the flat bottom: points above it follow
+    field B(X);
+    for (const int i : bottom)
+    {
+        double r2 = 0;
+        for (int d = 0; d < dim - 1; ++d) r2 += X[dim*i + d]*X[dim*i + d];
+        B[dim*i + dim - 1] += 0.2*std::exp(-r2/0.05);
+    }
+    field P(dim, 0.0);
+    P[dim - 1] = -0.6;          // above the bump's centre
+    pointWeights w;
+    g.locate(P.data(), 1, w);
+    field disp(dim, 0.0);
+    motionStats stats;
+    move(g, w, B.data(), P.data(), 1, disp.data(), 6, stats);
+    EXPECT_LE(stats.nSubSteps, 4);
+    EXPECT_GT(disp[dim - 1], 0.05) << "the point does not follow the wall";
 }
 
 

@@ -1,0 +1,492 @@
+#!/usr/bin/python3
+"""
+Case tests of displacementDelaunayGraph: OpenFOAM's own applications
+(moveDynamicMesh, pimpleFoam, checkMesh, decomposePar, reconstructPar) on a
+small 2D case (box2D: square body in a square far field, blockMesh, one cell
+thick) and a small 3D case (sphere3D: sphere in a cube, gmsh tetrahedra),
+with the solver selected in constant/dynamicMeshDict.
+
+Every test asserts numbers: checkMesh figures, exact return of the points,
+the affine invariant, serial == parallel, the error messages.
+
+    tests/cases/runCaseTests.py [-k pattern] [--run DIR]
+
+Needs the environment of etc/bashrc and the built library. Prints a line per
+test and closes with 'N passed, N failed'; exits non-zero on a failure.
+"""
+
+import argparse
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import traceback
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+TESTS = []
+
+
+def test(fn):
+    TESTS.append(fn)
+    return fn
+
+
+class Failure(Exception):
+    pass
+
+
+def check(cond, msg):
+    if not cond:
+        raise Failure(msg)
+
+
+# ----------------------------------------------------------------- running
+
+class Case:
+    """A case directory and the applications run in it."""
+
+    def __init__(self, path):
+        self.path = path
+
+    def run(self, app, *args, np_=1, fail=False, log=None):
+        cmd = [app] + list(args)
+        if np_ > 1:
+            cmd = ['mpirun', '--allow-run-as-root', '--oversubscribe',
+                   '-np', str(np_)] + cmd + ['-parallel']
+        name = log or 'log.' + app + ('.par' if np_ > 1 else '')
+        with open(os.path.join(self.path, name), 'w') as out:
+            rc = subprocess.call(cmd, cwd=self.path, stdout=out,
+                                 stderr=subprocess.STDOUT,
+                                 stdin=subprocess.DEVNULL)
+        text = open(os.path.join(self.path, name)).read()
+        if fail:
+            check(rc != 0, '%s should have failed' % ' '.join(cmd))
+        else:
+            check(rc == 0, '%s failed (exit %d), see %s:\n%s'
+                  % (' '.join(cmd), rc, os.path.join(self.path, name),
+                     text[-3000:]))
+        return text
+
+    def file(self, *parts):
+        return os.path.join(self.path, *parts)
+
+    def set(self, dictFile, entry, value):
+        subprocess.check_call(
+            ['foamDictionary', '-entry', entry, '-set', value, dictFile],
+            cwd=self.path, stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL)
+
+    def write(self, relPath, text):
+        with open(self.file(relPath), 'w') as f:
+            f.write(text)
+
+    def points(self, time_='constant'):
+        return readPoints(self.file(time_, 'polyMesh', 'points'))
+
+    def times(self):
+        out = []
+        for d in os.listdir(self.path):
+            try:
+                out.append((float(d), d))
+            except ValueError:
+                pass
+        return [d for _, d in sorted(out)]
+
+
+def readPoints(path):
+    """Points of an ascii pointField file, as written (17 digits: exact)."""
+    text = open(path).read()
+    m = re.search(r'\n(\d+)\s*\n\(', text)
+    check(m is not None, 'no point list in ' + path)
+    n = int(m.group(1))
+    body = text[m.end():]
+    nums = re.findall(r'\(([^()]*)\)', body)[:n]
+    return np.array([[float(v) for v in t.split()] for t in nums])
+
+
+def readPatchPointLabels(case, patch):
+    """Mesh point labels of a patch (from the boundary and faces files)."""
+    boundary = open(case.file('constant', 'polyMesh', 'boundary')).read()
+    m = re.search(patch + r'\s*\{[^}]*?nFaces\s+(\d+);[^}]*?startFace\s+(\d+);',
+                  boundary)
+    check(m is not None, 'patch %s not found' % patch)
+    nFaces, start = int(m.group(1)), int(m.group(2))
+    faces = open(case.file('constant', 'polyMesh', 'faces')).read()
+    faces = faces[re.search(r'\n(\d+)\s*\n\(', faces).end():]
+    allFaces = re.findall(r'\d+\(([^()]*)\)', faces)
+    labels = set()
+    for f in allFaces[start:start + nFaces]:
+        labels.update(int(v) for v in f.split())
+    return np.array(sorted(labels))
+
+
+def checkMesh(case, time_):
+    """checkMesh figures of one time; asserts a valid mesh."""
+    text = case.run('checkMesh', '-time', time_, log='log.checkMesh.' + time_)
+
+    def fig(pattern, default=None):
+        m = re.search(pattern.replace('NUM', r'([-+]?\d[\d.]*(?:[eE][-+]?\d+)?)'),
+                      text)
+        return float(m.group(1).rstrip('.')) if m else default
+
+    q = {
+        'maxNonOrth': fig(r'Mesh non-orthogonality Max: NUM'),
+        'maxSkewness': fig(r'Max skewness = NUM'),
+        'minVolume': fig(r'Min volume = NUM'),
+        'maxAspectRatio': fig(r'Max aspect ratio = NUM'),
+        'minDeterminant': fig(r'Minimum determinant = NUM',
+                              fig(r'Cell determinant \(wellposedness\) : '
+                                  r'minimum: NUM')),
+    }
+    check('negative cell volume' not in text
+          and 'negative face area' not in text,
+          'negative volumes at time %s:\n%s' % (time_, text[-2000:]))
+    check('incorrectly oriented' not in text,
+          'wrongly oriented faces at time %s:\n%s' % (time_, text[-2000:]))
+    check(q['minVolume'] is not None and q['minVolume'] > 0,
+          'min volume %s at time %s' % (q['minVolume'], time_))
+    return q
+
+
+# ------------------------------------------------------------------ meshes
+
+BASE = {}
+
+
+def baseCase(name, runDir):
+    """The mesh of a test case, made once (blockMesh or gmsh + gmshToFoam)."""
+    if name not in BASE:
+        dst = os.path.join(runDir, 'base-' + name)
+        shutil.copytree(os.path.join(HERE, name), dst)
+        case = Case(dst)
+        if os.path.exists(case.file('system', 'blockMeshDict')):
+            case.run('blockMesh')
+        else:
+            geo = name + '.geo'
+            subprocess.check_call(['gmsh', '-3', geo, '-o', name + '.msh'],
+                                  cwd=dst, stdout=subprocess.DEVNULL)
+            case.run('gmshToFoam', name + '.msh')
+        BASE[name] = dst
+    return BASE[name]
+
+
+def newCase(name, runDir, label):
+    base = baseCase(name, runDir)
+    dst = os.path.join(runDir, name + '-' + label)
+    shutil.copytree(base, dst)
+    return Case(dst)
+
+
+def stepLines(text):
+    return re.findall(r'^displacementDelaunayGraph: graph .*$', text, re.M)
+
+
+ANGULAR = """
+    {{
+        type            angularOscillatingDisplacement;
+        axis            {axis};
+        origin          {origin};
+        angle0          0;
+        amplitude       {amp};
+        omega           6.283185307179586;
+        value           uniform (0 0 0);
+    }}
+"""
+
+
+def rotationMatrix(axis, angle):
+    a = np.asarray(axis, float)
+    a /= np.linalg.norm(a)
+    K = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+    return np.eye(3) + math.sin(angle)*K + (1 - math.cos(angle))*K @ K
+
+
+# ------------------------------------------------------------------- tests
+
+def outAndBack(runDir, name, body):
+    """Body out and back (table to exactly zero at t = 1), graph fixed."""
+    case = newCase(name, runDir, 'outAndBack')
+    log = case.run('moveDynamicMesh')
+    lines = stepLines(log)
+    check(len(lines) == 4, 'expected 4 step log lines, got %d' % len(lines))
+    check('1 sub-step(s) (1 build(s))' in lines[0], lines[0])
+    check(all('(0 build(s))' in l for l in lines[1:]),
+          'fixed graph rebuilt: ' + '\n'.join(lines))
+
+    p0 = case.points()
+    for t in ['0.25', '0.5', '0.75']:
+        checkMesh(case, t)
+    pHalf = case.points('0.5')
+    check(np.abs(pHalf - p0).max() > 0.1, 'the mesh did not move')
+
+    # Body points moved exactly as prescribed
+    bodyPts = readPatchPointLabels(case, body)
+    expected = np.array([0.3, 0.2, 0.1 if name == 'sphere3D' else 0.0])
+    err = np.abs(pHalf[bodyPts] - p0[bodyPts] - expected).max()
+    check(err < 1e-14, 'body points off their prescribed motion by %g' % err)
+
+    p1 = case.points('1')
+    nDiff = int(np.sum(np.any(p1 != p0, axis=1)))
+    check(nDiff == 0, '%d points differ from the original after the full '
+          'oscillation (graphUpdate fixed must return bit for bit)' % nDiff)
+    return 'checkMesh OK at 3 times; returned bit for bit'
+
+
+@test
+def box2D_fixedGraphReturnsBitForBit(runDir):
+    return outAndBack(runDir, 'box2D', 'body')
+
+
+@test
+def sphere3D_fixedGraphReturnsBitForBit(runDir):
+    return outAndBack(runDir, 'sphere3D', 'sphere')
+
+
+def affineRotation(runDir, name, patches, axis, origin, graphUpdate='fixed'):
+    """Every boundary rotates rigidly: the inside must rotate exactly."""
+    case = newCase(name, runDir, 'affine-' + graphUpdate)
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/graphUpdate', graphUpdate)
+    pd = open(case.file('0', 'pointDisplacement')).read()
+    for patch in patches:
+        pd = re.sub(r'(\n    %s\n)    \{.*?\n    \}\n' % patch,
+                    r'\1' + ANGULAR.format(axis=axis, origin=origin,
+                                           amp=0.6).replace('\\', r'\\')[1:],
+                    pd, flags=re.S)
+    case.write('0/pointDisplacement', pd)
+    case.set('system/controlDict', 'endTime', '0.5')
+    log = case.run('moveDynamicMesh')
+    check(len(stepLines(log)) == 2, 'expected 2 step log lines')
+
+    p0 = case.points()
+    o = np.array([float(v) for v in origin.strip('()').split()])
+    ax = [float(v) for v in axis.strip('()').split()]
+    L = np.abs(p0).max()
+    err = 0
+    for t in [0.25, 0.5]:
+        p = case.points('%g' % t)
+        R = rotationMatrix(ax, 0.6*math.sin(2*math.pi*t))
+        expected = (p0 - o) @ R.T + o
+        err = max(err, np.abs(p - expected).max()/L)
+        checkMesh(case, '%g' % t)
+    check(err < 1e-12, 'affine invariant: max error %.3g of the domain size'
+          % err)
+    return 'rotation (%s) reproduced to %.2g of the domain size' \
+        % (graphUpdate, err)
+
+
+@test
+def box2D_affineMotionIsExactInside(runDir):
+    return affineRotation(runDir, 'box2D', ['body', 'farField'],
+                          '(0 0 1)', '(0.1 -0.2 0)')
+
+
+@test
+def sphere3D_affineMotionIsExactInside(runDir):
+    return affineRotation(runDir, 'sphere3D', ['sphere', 'farField'],
+                          '(1 2 3)', '(0.1 -0.2 0.3)')
+
+
+def parallelMatchesSerial(runDir, name, method, coeffs):
+    serial = newCase(name, runDir, 'serial-' + method)
+    serial.set('system/controlDict', 'endTime', '0.5')
+    serial.run('moveDynamicMesh')
+
+    par = newCase(name, runDir, 'parallel-' + method)
+    par.set('system/controlDict', 'endTime', '0.5')
+    par.write('system/decomposeParDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object decomposeParDict;
+}
+numberOfSubdomains 2;
+method %s;
+coeffs { %s }
+""" % (method, coeffs))
+    par.run('decomposePar')
+    log = par.run('moveDynamicMesh', np_=2)
+    check(len(stepLines(log)) == 2, 'expected 2 step lines in parallel')
+    par.run('reconstructPar')
+
+    worst = 0
+    for t in ['0.25', '0.5']:
+        ps, pp = serial.points(t), par.points(t)
+        check(ps.shape == pp.shape, 'point counts differ')
+        worst = max(worst, np.abs(ps - pp).max()/np.abs(ps).max())
+    check(worst < 1e-12, 'parallel differs from serial by %.3g' % worst)
+    checkMesh(par, '0.5')
+    return '2 processors (%s) match serial to %.2g' % (method, worst)
+
+
+@test
+def box2D_parallelMatchesSerial(runDir):
+    return parallelMatchesSerial(runDir, 'box2D', 'simple', 'n (2 1 1);')
+
+
+@test
+def sphere3D_parallelMatchesSerial(runDir):
+    return parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
+                                 'n (1 2 1); order xyz;')
+
+
+@test
+def box2D_everyStepAffineMotionIsExactInside(runDir):
+    return affineRotation(runDir, 'box2D', ['body', 'farField'],
+                          '(0 0 1)', '(0.1 -0.2 0)', 'everyStep')
+
+
+@test
+def sphere3D_everyStepAffineMotionIsExactInside(runDir):
+    return affineRotation(runDir, 'sphere3D', ['sphere', 'farField'],
+                          '(1 2 3)', '(0.1 -0.2 0.3)', 'everyStep')
+
+
+@test
+def box2D_everyStepGraph(runDir):
+    case = newCase('box2D', runDir, 'everyStep')
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/graphUpdate', 'everyStep')
+    log = case.run('moveDynamicMesh')
+    lines = stepLines(log)
+    check(len(lines) == 4 and all('(1 build(s))' in l for l in lines),
+          'everyStep must rebuild each step:\n' + '\n'.join(lines))
+    for t in case.times()[1:]:
+        checkMesh(case, t)
+    # Path-dependent by design: the mesh need not return, but the body does
+    p0, p1 = case.points(), case.points('1')
+    bodyPts = readPatchPointLabels(case, 'body')
+    check(np.all(p1[bodyPts] == p0[bodyPts]), 'body did not return')
+    return 'rebuilt every step, checkMesh OK, interior drift %.2g' \
+        % np.abs(p1 - p0).max()
+
+
+@test
+def box2D_pimpleFoam(runDir):
+    case = newCase('box2D', runDir, 'pimpleFoam')
+    for sub in ['0', 'constant', 'system']:
+        for f in os.listdir(os.path.join(HERE, 'pimple2D', sub)):
+            shutil.copy(os.path.join(HERE, 'pimple2D', sub, f),
+                        case.file(sub, f))
+    log = case.run('pimpleFoam')
+    check('End' in log.split('\n')[-3:] or log.rstrip().endswith('End'),
+          'pimpleFoam did not end')
+    lines = stepLines(log)
+    check(len(lines) == 5, 'expected 5 motion steps, got %d' % len(lines))
+    cont = [float(v) for v in
+            re.findall(r'continuity errors : sum local = ([-+\d.eE]+),', log)]
+    check(len(cont) >= 5 and max(cont) < 1e-3,
+          'continuity errors %s' % cont[-3:])
+    check(os.path.exists(case.file('0.05', 'meshPhi')),
+          'no moving-mesh flux (meshPhi) written')
+    p0, p = case.points(), case.points('0.05')
+    check(np.abs(p - p0).max() > 1e-3, 'mesh did not move')
+    checkMesh(case, '0.05')
+    return '5 PIMPLE steps, max continuity error %.2g' % max(cont)
+
+
+@test
+def box2D_invalidMotionStopsBeforeWriting(runDir):
+    case = newCase('box2D', runDir, 'invalid')
+    pd = open(case.file('0', 'pointDisplacement')).read()
+    pd = pd.replace('(0.5  (0.3 0.2 0))',
+                    '(0.25 (0.3 0 0)) (0.5  (6 0 0))')
+    case.write('0/pointDisplacement', pd)
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/maxSubSteps', '2')
+    log = case.run('moveDynamicMesh', fail=True)
+    check('invert even after 2 halvings' in log,
+          'no clear error:\n' + log[-2000:])
+    written = case.times()
+    check('0.25' in written and '0.5' not in written,
+          'times written: %s (0.5 must not be written)' % written)
+    # The last written time stays intact
+    checkMesh(case, '0.25')
+    return 'FatalError at t = 0.5, nothing written for it'
+
+
+@test
+def box2D_dictionaryErrorsNameTheEntry(runDir):
+    case = newCase('box2D', runDir, 'badDict')
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/graphUpdat', 'fixed')
+    log = case.run('moveDynamicMesh', fail=True)
+    check("Unknown entry 'graphUpdat'" in log, log[-1500:])
+
+    case = newCase('box2D', runDir, 'badPatch')
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/patches', '(body farFeld)')
+    log = case.run('moveDynamicMesh', fail=True)
+    check("Unknown patch 'farFeld' in 'patches'" in log, log[-1500:])
+
+    case = newCase('box2D', runDir, 'badValue')
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/graphUpdate', 'sometimes')
+    log = case.run('moveDynamicMesh', fail=True)
+    check('sometimes' in log and 'everyStep' in log, log[-1500:])
+    return 'misspelt keyword, unknown patch and bad value named'
+
+
+@test
+def box2D_cornerPointPatches(runDir):
+    case = newCase('box2D', runDir, 'corners')
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/cornerPointPatches',
+             '(farField)')
+    log = case.run('moveDynamicMesh')
+    m = re.search(r'2D graph of (\d+) control points', log)
+    check(m is not None, 'no graph line')
+    # body: 4 x 6 points per side in the front layer, 4 corners
+    nBody = len(readPatchPointLabels(case, 'body'))//2
+    check(int(m.group(1)) == nBody + 4,
+          'graph has %s control points, expected %d + 4 corners'
+          % (m.group(1), nBody))
+    for t in ['0.5', '1']:
+        checkMesh(case, t)
+    p0, p1 = case.points(), case.points('1')
+    check(np.all(p1 == p0), 'did not return bit for bit')
+    return '%d control points (body + 4 corners), returned bit for bit' \
+        % int(m.group(1))
+
+
+# -------------------------------------------------------------------- main
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split('\n')[1])
+    parser.add_argument('-k', default='', help='run tests matching this')
+    parser.add_argument('--run', default=None, help='run directory')
+    args = parser.parse_args()
+
+    runDir = args.run or tempfile.mkdtemp(prefix='dgmCaseTests-')
+    os.makedirs(runDir, exist_ok=True)
+    print('case tests in', runDir)
+
+    passed = failed = 0
+    for fn in TESTS:
+        if args.k not in fn.__name__:
+            continue
+        t0 = time.time()
+        try:
+            what = fn(runDir)
+            passed += 1
+            print('PASS %-45s %5.1f s  %s' % (fn.__name__, time.time() - t0,
+                                             what or ''))
+        except Exception as e:
+            failed += 1
+            print('FAIL %-45s %5.1f s' % (fn.__name__, time.time() - t0))
+            msg = str(e) if isinstance(e, (Failure, subprocess.CalledProcessError)) \
+                else traceback.format_exc()
+            print('    ' + msg.replace('\n', '\n    '))
+        sys.stdout.flush()
+
+    print('case tests: %d passed, %d failed' % (passed, failed))
+    return 1 if failed else 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
