@@ -23,6 +23,7 @@ License
 #include "twoDPointCorrector.H"
 #include "emptyPolyPatch.H"
 #include "mapPolyMesh.H"
+#include "OFstream.H"
 
 #include <algorithm>
 #include <chrono>
@@ -198,7 +199,8 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     {
         const wordList valid
         ({
-            "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps"
+            "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps",
+            "writeGraph"
         });
 
         for (const entry& e : dict)
@@ -226,6 +228,8 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
             << " is out of range: it counts halvings of a step (2^n "
             << "sub-steps), from 0 to 20." << exit(FatalIOError);
     }
+
+    writeGraph_ = dict.getOrDefault<bool>("writeGraph", false);
 
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
 
@@ -655,6 +659,86 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
 }
 
 
+void Foam::displacementDelaunayGraphMotionSolver::writeGraphVTK
+(
+    const delaunayGraph::graph& g,
+    const std::vector<double>& y,
+    const word& timeName
+) const
+{
+    // 2D graphs live in the front layer's plane (a reduction: all call it)
+    const scalar h0 =
+        nDim_ == 2 ? gMin(scalarField(points0() & normal_)) : scalar(0);
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    const fileName dir
+    (
+        time().globalPath()/"postProcessing"/"delaunayGraph"/timeName
+    );
+    mkDir(dir);
+    OFstream os(dir/"graph.vtk");
+    os.precision(12);
+
+    const std::vector<double> x(g.allPoints(y.data()));
+    const label nd = nDim_;
+    const label nPts = label(x.size())/nd;
+    const label nv = nd + 1;
+    const std::vector<int>& el = g.elements();
+    const label nEl = label(g.nElements());
+    const label nControl = label(g.nControlPoints());
+
+    os  << "# vtk DataFile Version 2.0" << nl
+        << "Delaunay graph of " << mesh().name() << " at time " << timeName
+        << nl << "ASCII" << nl
+        << "DATASET UNSTRUCTURED_GRID" << nl
+        << "POINTS " << nPts << " double" << nl;
+    for (label i = 0; i < nPts; ++i)
+    {
+        const vector p =
+        (
+            nd == 2
+          ? x[2*i]*e1_ + x[2*i + 1]*e2_ + h0*normal_
+          : vector(x[3*i], x[3*i + 1], x[3*i + 2])
+        );
+        os  << p.x() << ' ' << p.y() << ' ' << p.z() << nl;
+    }
+
+    os  << "CELLS " << nEl << ' ' << nEl*(nv + 1) << nl;
+    for (label e = 0; e < nEl; ++e)
+    {
+        os  << nv;
+        for (label j = 0; j < nv; ++j)
+        {
+            os  << ' ' << el[nv*e + j];
+        }
+        os  << nl;
+    }
+    os  << "CELL_TYPES " << nEl << nl;
+    for (label e = 0; e < nEl; ++e)
+    {
+        os  << (nd == 2 ? 5 : 10) << nl;
+    }
+
+    // 1: an element with a virtual corner (outside the control points)
+    os  << "CELL_DATA " << nEl << nl
+        << "SCALARS virtualCorner int 1" << nl
+        << "LOOKUP_TABLE default" << nl;
+    for (label e = 0; e < nEl; ++e)
+    {
+        bool virt = false;
+        for (label j = 0; j < nv; ++j)
+        {
+            virt = virt || el[nv*e + j] >= nControl;
+        }
+        os  << label(virt) << nl;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::displacementDelaunayGraphMotionSolver::
@@ -667,6 +751,7 @@ displacementDelaunayGraphMotionSolver
     displacementMotionSolver(mesh, dict, typeName),
     graphUpdate_(FIXED),
     maxSubSteps_(6),
+    writeGraph_(false),
     nDim_(3),
     e1_(1, 0, 0),
     e2_(0, 1, 0),
@@ -689,6 +774,7 @@ displacementDelaunayGraphMotionSolver
     displacementMotionSolver(mesh, dict, pointDisplacement, points0, typeName),
     graphUpdate_(FIXED),
     maxSubSteps_(6),
+    writeGraph_(false),
     nDim_(3),
     e1_(1, 0, 0),
     e2_(0, 1, 0),
@@ -768,6 +854,21 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
                 weights0_.reset(new delaunayGraph::pointWeights);
                 graph0_->locate(P0.data(), nMapped, *weights0_);
                 stats.locateTime = secondsSince(t0);
+
+                if (writeGraph_)
+                {
+                    writeGraphVTK
+                    (
+                        *graph0_,
+                        controlPoints0_,
+                        time().timeName(time().startTime().value())
+                    );
+                }
+            }
+
+            if (writeGraph_ && time().writeTime())
+            {
+                writeGraphVTK(*graph0_, Y, time().timeName());
             }
 
             disp.assign(nd*nMapped, 0.0);
@@ -809,6 +910,12 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
                 delaunayGraph::pointWeights w;
                 g.locate(P.data(), nMapped, w);
                 stats.locateTime = secondsSince(t0);
+
+                if (writeGraph_ && time().writeTime())
+                {
+                    writeGraphVTK(g, X, time().timeName() + "-before");
+                    writeGraphVTK(g, Y, time().timeName());
+                }
 
                 delaunayGraph::move
                 (

@@ -69,6 +69,10 @@ Usage
 
         // Halvings of a step before giving up
         maxSubSteps         6;
+
+        // Write the graph as VTK at write times (and at the start):
+        // postProcessing/delaunayGraph/<time>/graph.vtk
+        writeGraph          false;
     }
     \endverbatim
 
@@ -81,6 +85,7 @@ Usage
         cornerPointPatches | Patches reduced to their 2^d bounding-box corners, each moving with the patch point nearest to it | no | ()
         graphUpdate        | fixed or everyStep             | no  | fixed
         maxSubSteps        | Maximum halving levels of a step | no  | 6
+        writeGraph         | Write the graph (VTK) at write times | no | false
     \endtable
 
     With graphUpdate fixed the graph is built once on points0 and each step
@@ -162,6 +167,9 @@ private:
             //- Maximum halving levels of a step
             label maxSubSteps_;
 
+            //- Write the graph (VTK) at write times
+            bool writeGraph_;
+
 
         // Geometry
 
@@ -236,6 +244,15 @@ private:
 
         //- Write the log line of a step
         void writeLog(const delaunayGraph::motionStats& stats) const;
+
+        //- Write graph g with its control points at y as legacy VTK under
+        //  postProcessing/delaunayGraph/<time>/graph.vtk (master only)
+        void writeGraphVTK
+        (
+            const delaunayGraph::graph& g,
+            const std::vector<double>& y,
+            const word& timeName
+        ) const;
 
         //- No copy construct
         displacementDelaunayGraphMotionSolver
