@@ -24,6 +24,7 @@ License
 #include "emptyPolyPatch.H"
 #include "mapPolyMesh.H"
 #include "OFstream.H"
+#include "SubField.H"
 
 #include <algorithm>
 #include <chrono>
@@ -300,7 +301,18 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
 
 void Foam::displacementDelaunayGraphMotionSolver::calcGeometry()
 {
-    nDim_ = mesh().nGeometricD();
+    // 2D: empty patches, all faces parallel (any direction: OpenFOAM's own
+    // nGeometricD() counts only axis-aligned ones)
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+
+    bool hasEmpty = false;
+    for (const polyPatch& pp : pbm)
+    {
+        hasEmpty = hasEmpty || (isA<emptyPolyPatch>(pp) && pp.size());
+    }
+    reduce(hasEmpty, orOp<bool>());
+
+    nDim_ = hasEmpty ? 2 : 3;
 
     if (nDim_ == 2)
     {
@@ -308,6 +320,27 @@ void Foam::displacementDelaunayGraphMotionSolver::calcGeometry()
 
         // Same plane on every processor, to the bit
         Pstream::scatter(normal_);
+
+        scalar worst = 1;
+        for (const polyPatch& pp : pbm)
+        {
+            if (!isA<emptyPolyPatch>(pp)) continue;
+            for (const vector& sf : pp.faceAreas())
+            {
+                worst = min(worst, mag(sf & normal_)/(mag(sf) + VSMALL));
+            }
+        }
+        reduce(worst, minOp<scalar>());
+
+        if (worst < 1 - 1e-6)
+        {
+            FatalErrorInFunction
+                << "Mesh " << mesh().name() << " has empty patches whose "
+                << "faces are not all parallel (normal " << normal_
+                << "): Delaunay graph motion works for 2D cases one cell "
+                << "thick between two parallel empty patches, and for 3D."
+                << exit(FatalError);
+        }
 
         // e1 from the axis least aligned with the normal: exact for
         // axis-aligned cases
@@ -317,14 +350,6 @@ void Foam::displacementDelaunayGraphMotionSolver::calcGeometry()
         e1_ = axis - (axis & normal_)*normal_;
         e1_ /= mag(e1_);
         e2_ = normal_ ^ e1_;
-    }
-    else if (nDim_ != 3)
-    {
-        FatalErrorInFunction
-            << "Mesh " << mesh().name() << " has " << nDim_
-            << " geometric dimension(s): Delaunay graph motion works for "
-            << "2D (one cell thick, empty front and back) and 3D meshes."
-            << exit(FatalError);
     }
 }
 

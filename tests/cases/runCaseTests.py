@@ -454,6 +454,43 @@ def box2D_cornerPointPatches(runDir):
         % int(m.group(1))
 
 
+@test
+def box2D_tiltedPlane(runDir):
+    """A 2D case whose empty direction is not an axis."""
+    n = np.array([1.0, 2.0, 3.0])
+    n /= np.linalg.norm(n)
+    z = np.array([0.0, 0.0, 1.0])
+    # OpenFOAM's rotationTensor(z, n), as transformPoints -rotate uses it
+    c = z @ n
+    w = np.cross(z, n)
+    R = c*np.eye(3) + (1 - c)*np.outer(w, w)/(w @ w) \
+        + (np.outer(n, z) - np.outer(z, n))
+
+    case = newCase('box2D', runDir, 'tilted')
+    case.run('transformPoints', '-rotate', '((0 0 1) (1 2 3))')
+    p0 = case.points()
+    d = R @ np.array([0.3, 0.2, 0.0])
+    pd = open(case.file('0', 'pointDisplacement')).read()
+    pd = pd.replace('(0.3 0.2 0)', '(%.17g %.17g %.17g)' % tuple(d))
+    case.write('0/pointDisplacement', pd)
+    log = case.run('moveDynamicMesh')
+    check(len(stepLines(log)) == 4, 'expected 4 step lines')
+    checkMesh(case, '0.5')
+
+    pHalf = case.points('0.5')
+    body = readPatchPointLabels(case, 'body')
+    err = np.abs(pHalf[body] - p0[body] - d).max()
+    check(err < 1e-14, 'body off its prescribed motion by %g' % err)
+    normalDrift = np.abs((pHalf - p0) @ n).max()
+    check(normalDrift < 1e-14, 'points left their planes by %g' % normalDrift)
+    moved = np.abs(pHalf - p0).max()
+    check(moved > 0.1, 'mesh did not move')
+    p1 = case.points('1')
+    check(np.all(p1 == p0), 'did not return bit for bit')
+    return 'normal %s: in-plane to %.1g, returned bit for bit' \
+        % (np.round(n, 3), normalDrift)
+
+
 # -------------------------------------------------------------------- main
 
 def main():
