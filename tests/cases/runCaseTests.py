@@ -335,6 +335,47 @@ def sphere3D_parallelMatchesSerial(runDir):
                                  'n (1 2 1); order xyz;')
 
 
+AFFINE = """
+    {
+        type            affineMotionDisplacement;
+        origin          (0.1 -0.2 0.3);
+        axis            (1 2 3);
+        angle           table ((0 0) (1 40));
+        scale           table ((0 (1 1 1)) (1 (1.3 0.8 1.1)));
+        translation     table ((0 (0 0 0)) (1 (0.2 -0.1 0.3)));
+        value           uniform (0 0 0);
+    }
+"""
+
+
+@test
+def sphere3D_generalAffineMotionIsExactInside(runDir):
+    """Stretch, rotation and translation of the whole boundary
+    (affineMotionDisplacement): the inside follows exactly."""
+    case = newCase('sphere3D', runDir, 'generalAffine')
+    pd = open(case.file('0', 'pointDisplacement')).read()
+    for patch in ['sphere', 'farField']:
+        pd = re.sub(r'(\n    %s\n)    \{.*?\n    \}\n' % patch,
+                    r'\1' + AFFINE[1:], pd, flags=re.S)
+    case.write('0/pointDisplacement', pd)
+    case.set('system/controlDict', 'endTime', '0.5')
+    case.run('moveDynamicMesh')
+
+    p0 = case.points()
+    o = np.array([0.1, -0.2, 0.3])
+    L = np.abs(p0).max()
+    err = 0
+    for t in [0.25, 0.5]:
+        R = rotationMatrix([1, 2, 3], math.radians(40*t))
+        S = np.diag(1 + t*(np.array([1.3, 0.8, 1.1]) - 1))
+        T = t*np.array([0.2, -0.1, 0.3])
+        expected = (p0 - o) @ (R @ S).T + o + T
+        err = max(err, np.abs(case.points('%g' % t) - expected).max()/L)
+        checkMesh(case, '%g' % t)
+    check(err < 1e-12, 'affine invariant: max error %.3g' % err)
+    return 'stretch + rotation + translation reproduced to %.2g' % err
+
+
 @test
 def box2D_everyStepAffineMotionIsExactInside(runDir):
     return affineRotation(runDir, 'box2D', ['body', 'farField'],

@@ -1,0 +1,192 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "affineMotionDisplacementPointPatchVectorField.H"
+#include "pointPatchFields.H"
+#include "addToRunTimeSelectionTable.H"
+#include "unitConversion.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::affineMotionDisplacementPointPatchVectorField::
+affineMotionDisplacementPointPatchVectorField
+(
+    const pointPatch& p,
+    const DimensionedField<vector, pointMesh>& iF
+)
+:
+    prescribedDisplacementPointPatchVectorField(p, iF),
+    origin_(Zero),
+    axis_(0, 0, 1),
+    angle_(),
+    scale_(),
+    translation_()
+{}
+
+
+Foam::affineMotionDisplacementPointPatchVectorField::
+affineMotionDisplacementPointPatchVectorField
+(
+    const pointPatch& p,
+    const DimensionedField<vector, pointMesh>& iF,
+    const dictionary& dict
+)
+:
+    prescribedDisplacementPointPatchVectorField(p, iF, dict),
+    origin_(dict.get<vector>("origin")),
+    axis_(dict.found("angle") ? dict.get<vector>("axis") : vector(0, 0, 1)),
+    angle_
+    (
+        dict.found("angle") ? Function1<scalar>::New("angle", dict) : nullptr
+    ),
+    scale_
+    (
+        dict.found("scale") ? Function1<vector>::New("scale", dict) : nullptr
+    ),
+    translation_
+    (
+        dict.found("translation")
+      ? Function1<vector>::New("translation", dict)
+      : nullptr
+    )
+{
+    if (mag(axis_) < VSMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "axis " << axis_ << " of patch " << p.name()
+            << " has zero length" << exit(FatalIOError);
+    }
+    axis_ /= mag(axis_);
+
+    initialise(dict);
+}
+
+
+Foam::affineMotionDisplacementPointPatchVectorField::
+affineMotionDisplacementPointPatchVectorField
+(
+    const affineMotionDisplacementPointPatchVectorField& ptf,
+    const pointPatch& p,
+    const DimensionedField<vector, pointMesh>& iF,
+    const pointPatchFieldMapper& mapper
+)
+:
+    prescribedDisplacementPointPatchVectorField(ptf, p, iF, mapper),
+    origin_(ptf.origin_),
+    axis_(ptf.axis_),
+    angle_(ptf.angle_.valid() ? ptf.angle_->clone().ptr() : nullptr),
+    scale_(ptf.scale_.valid() ? ptf.scale_->clone().ptr() : nullptr),
+    translation_
+    (
+        ptf.translation_.valid() ? ptf.translation_->clone().ptr() : nullptr
+    )
+{}
+
+
+Foam::affineMotionDisplacementPointPatchVectorField::
+affineMotionDisplacementPointPatchVectorField
+(
+    const affineMotionDisplacementPointPatchVectorField& ptf,
+    const DimensionedField<vector, pointMesh>& iF
+)
+:
+    prescribedDisplacementPointPatchVectorField(ptf, iF),
+    origin_(ptf.origin_),
+    axis_(ptf.axis_),
+    angle_(ptf.angle_.valid() ? ptf.angle_->clone().ptr() : nullptr),
+    scale_(ptf.scale_.valid() ? ptf.scale_->clone().ptr() : nullptr),
+    translation_
+    (
+        ptf.translation_.valid() ? ptf.translation_->clone().ptr() : nullptr
+    )
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::vectorField>
+Foam::affineMotionDisplacementPointPatchVectorField::displacement
+(
+    const pointField& x0,
+    const scalar t
+) const
+{
+    tmp<vectorField> tx(x0 - origin_);
+    vectorField& x = tx.ref();
+
+    if (scale_.valid())
+    {
+        const vector s(scale_->value(t));
+        x = cmptMultiply(x, s);
+    }
+
+    if (angle_.valid())
+    {
+        // Rodrigues
+        const scalar a = degToRad(angle_->value(t));
+        const scalar c = cos(a), s = sin(a);
+        x = x*c + (axis_ ^ x)*s + (axis_ & x)*(1 - c)*axis_;
+    }
+
+    x += origin_;
+
+    if (translation_.valid())
+    {
+        x += translation_->value(t);
+    }
+
+    x -= x0;
+    return tx;
+}
+
+
+void Foam::affineMotionDisplacementPointPatchVectorField::write
+(
+    Ostream& os
+) const
+{
+    pointPatchField<vector>::write(os);
+    os.writeEntry("origin", origin_);
+    if (angle_.valid())
+    {
+        os.writeEntry("axis", axis_);
+        angle_->writeData(os);
+    }
+    if (scale_.valid())
+    {
+        scale_->writeData(os);
+    }
+    if (translation_.valid())
+    {
+        translation_->writeData(os);
+    }
+    prescribedDisplacementPointPatchVectorField::write(os);
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    makePointPatchTypeField
+    (
+        pointPatchVectorField,
+        affineMotionDisplacementPointPatchVectorField
+    );
+}
+
+// ************************************************************************* //
