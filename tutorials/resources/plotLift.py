@@ -56,6 +56,11 @@ def main():
     a2.set_ylabel('Cl')
     a2.grid(alpha=0.3)
     a2.set_title('Lift against time')
+    # The impulsive start's spike aside
+    settled = cl[t > 0.1*period] if (t > 0.1*period).any() else cl
+    pad = 0.1*(settled.max() - settled.min() + 1e-9)
+    for a in (a1, a2):
+        a.set_ylim(settled.min() - pad, settled.max() + pad)
     fig.tight_layout()
     fig.savefig(args.o)
     print('plotLift: wrote', args.o, '; Cl from %.3f to %.3f'
