@@ -74,6 +74,7 @@ void moveLevel
     double* disp,
     const int level,
     const int maxLevels,
+    const int forcedLevels,
     motionStats& stats
 )
 {
@@ -86,15 +87,37 @@ void moveLevel
 
     // Moved graph valid: map and done
     auto t0 = clock::now();
-    const std::size_t nBad = g.nInverted(Y);
+    const std::size_t nBad = g.nInverted(Y, &w);
     stats.mapTime += seconds(t0);
 
-    if (nBad == 0)
+    if (nBad == 0 && level >= forcedLevels)
     {
         t0 = clock::now();
         mapIncrement(g, w, Y, disp);
         stats.mapTime += seconds(t0);
         ++stats.nSubSteps;
+        return;
+    }
+
+    // First the same configuration, triangulated nudged towards Y: the
+    // inversions may be the graph's arbitrary choices among cocircular
+    // points, which the motion then decides
+    if (nBad && !g.nudged())
+    {
+        t0 = clock::now();
+        const graph gN(dim, X, nc, Y);
+        stats.buildTime += seconds(t0);
+        ++stats.nGraphBuilds;
+
+        t0 = clock::now();
+        pointWeights wN;
+        gN.locate(P, n, wN);
+        stats.locateTime += seconds(t0);
+
+        moveLevel
+        (
+            gN, wN, Y, P, n, disp, level, maxLevels, forcedLevels, stats
+        );
         return;
     }
 
@@ -119,7 +142,11 @@ void moveLevel
 
     // First half with this graph (halving further as needed)
     std::vector<double> half(dim*n, 0.0);
-    moveLevel(g, w, M.data(), P, n, half.data(), level + 1, maxLevels, stats);
+    moveLevel
+    (
+        g, w, M.data(), P, n, half.data(), level + 1, maxLevels, forcedLevels,
+        stats
+    );
 
     // Rebuild the graph at the midway configuration and locate the points
     // where the first half put them
@@ -130,7 +157,7 @@ void moveLevel
     }
 
     t0 = clock::now();
-    const graph gM(dim, M.data(), nc);
+    const graph gM(dim, M.data(), nc, Y);
     stats.buildTime += seconds(t0);
     ++stats.nGraphBuilds;
 
@@ -142,7 +169,8 @@ void moveLevel
     // Second half from there
     moveLevel
     (
-        gM, wM, Y, PM.data(), n, half.data(), level + 1, maxLevels, stats
+        gM, wM, Y, PM.data(), n, half.data(), level + 1, maxLevels,
+        forcedLevels, stats
     );
 
     for (std::size_t i = 0; i < half.size(); ++i)
@@ -197,7 +225,8 @@ void move
     std::size_t n,
     double* disp,
     int maxLevels,
-    motionStats& stats
+    motionStats& stats,
+    const acceptFunction& accept
 )
 {
     if (w.size() != n)
@@ -206,9 +235,26 @@ void move
     }
 
     // Work on a copy so that disp is untouched when the motion fails
-    std::vector<double> result(disp, disp + g.dim()*n);
-    moveLevel(g, w, Y, P, n, result.data(), 0, maxLevels, stats);
-    std::copy(result.begin(), result.end(), disp);
+    const std::size_t nd = g.dim()*n;
+    for (int forced = 0; forced <= maxLevels; ++forced)
+    {
+        std::vector<double> result(disp, disp + nd);
+        moveLevel(g, w, Y, P, n, result.data(), 0, maxLevels, forced, stats);
+
+        if (!accept || accept(result.data()))
+        {
+            std::copy(result.begin(), result.end(), disp);
+            return;
+        }
+        ++stats.nRejected;
+    }
+
+    std::ostringstream os;
+    os  << "the graph stays valid, but the motion inverts cells of the mesh "
+        << "even in " << (1 << maxLevels) << " sub-steps with the graph "
+        << "rebuilt at each. The boundary motion of this step is too large "
+        << "for the mesh: take smaller time steps or raise maxSubSteps.";
+    throw error(os.str());
 }
 
 

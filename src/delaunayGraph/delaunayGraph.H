@@ -43,10 +43,17 @@ Description
     an element with a virtual corner (outside the hull of the control
     points) are mapped by it, and counted in pointWeights::nOutside.
 
-    Elements flat to round-off (e.g. four nearly coplanar cocircular points
-    of a structured face) contain no point: a point located in one is moved
-    to the neighbour across its largest facet, and flat elements are left
-    out of the inversion check, whose sign they would decide by noise.
+    Structured and ruled surfaces (a wing's, a blockMesh face) give the
+    graph hundreds of slivers: four coplanar, cocircular points, whose
+    orientation under a non-rigid motion (a twist) depends only on which
+    diagonal the triangulation happened to pick, so that halving the step
+    would never help. Where an element would invert, the graph is first
+    rebuilt at the same configuration nudged a hair (1e-6) towards the
+    target: the ambiguous choices then follow the motion. Elements flat to
+    round-off at build (measure below 1e-10 of the longest edge^dim) count
+    as inverted only when significantly so, and no point is located in an
+    element thinner than 1e-6 (it moves to the neighbour across the
+    largest facet).
 
 SourceFiles
     delaunayGraph.C
@@ -58,6 +65,7 @@ SourceFiles
 #define delaunayGraph_H
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -100,6 +108,9 @@ struct pointWeights
     //- Barycentric weights, nVerts per point, summing to one
     std::vector<double> weights;
 
+    //- Per graph element: whether a point is located in it
+    std::vector<char> occupied;
+
     //- Number of points outside the hull of the control points
     std::size_t nOutside = 0;
 
@@ -136,9 +147,17 @@ public:
     // Constructors
 
         //- Build the Delaunay graph of nPoints control points in dim = 2
-        //  or 3 dimensions. Throws error for fewer than dim + 1 distinct
-        //  points or points that do not span dim dimensions.
-        graph(int dim, const double* points, std::size_t nPoints);
+        //  or 3 dimensions; with a target, triangulated at the points
+        //  nudged a hair towards it (weights and positions stay those of
+        //  the points). Throws error for fewer than dim + 1 distinct points
+        //  or points that do not span dim dimensions.
+        graph
+        (
+            int dim,
+            const double* points,
+            std::size_t nPoints,
+            const double* target = nullptr
+        );
 
         //- No copy construct
         graph(const graph&) = delete;
@@ -158,6 +177,9 @@ public:
 
         //- Number of control points given
         std::size_t nControlPoints() const;
+
+        //- Whether triangulated nudged towards a target
+        bool nudged() const;
 
         //- Number of graph vertices from control points (distinct ones)
         std::size_t nVertices() const;
@@ -193,10 +215,15 @@ public:
             pointWeights& result
         ) const;
 
-        //- Number of elements, flat ones aside, that are not positively
-        //  oriented with the control points at the given positions (exact
-        //  predicate)
-        std::size_t nInverted(const double* controlPoints) const;
+        //- Number of elements that are not positively oriented with the
+        //  control points at the given positions (exact predicate); those
+        //  flat to round-off at build only when significantly inverted.
+        //  With located points: only the elements that hold some.
+        std::size_t nInverted
+        (
+            const double* controlPoints,
+            const pointWeights* located = nullptr
+        ) const;
 };
 
 
@@ -209,6 +236,9 @@ struct motionStats
 {
     //- Number of sub-steps (1: the motion was valid as it was)
     int nSubSteps = 0;
+
+    //- Halvings forced because the result was rejected
+    int nRejected = 0;
 
     //- Deepest halving level reached
     int maxLevel = 0;
@@ -243,13 +273,20 @@ void mapIncrement
     double* disp
 );
 
+//- A check of a motion's result (the points' displacements, dim per
+//  point): false rejects it, e.g. a mesh whose cells it would invert
+typedef std::function<bool(const double* disp)> acceptFunction;
+
 //- Move n points with graph g from its build configuration to control
 //  positions Y. P are the points' positions at build and w their location
 //  in g. Adds the points' displacement to disp. Where an element of a graph
-//  would invert, the step is halved: the graph moves to the midway
+//  that holds points would invert, the graph is first rebuilt nudged
+//  towards Y, then the step is halved: the graph moves to the midway
 //  configuration, is rebuilt there, the points are located anew and the
-//  rest is done from there, up to maxLevels halvings. Throws error if the
-//  motion cannot be made valid; disp is then left as it was.
+//  rest is done from there, up to maxLevels halvings. If accept rejects the
+//  result, the motion is done again with one more forced halving, up to
+//  maxLevels. Throws error if the motion cannot be made valid; disp is then
+//  left as it was.
 void move
 (
     const graph& g,
@@ -259,7 +296,8 @@ void move
     std::size_t n,
     double* disp,
     int maxLevels,
-    motionStats& stats
+    motionStats& stats,
+    const acceptFunction& accept = acceptFunction()
 );
 
 

@@ -8,7 +8,7 @@
 Description
     CGAL side of delaunayGraph::graph: Delaunay_triangulation_2 and
     Delaunay_triangulation_3 (Fast_location) with the control-point index as
-    vertex info and a flatness flag as cell info; walk location with a hint
+    vertex info and the element index as cell info; walk location with a hint
     over spatially sorted queries; exact orientation checks.
 
     The only translation unit that includes CGAL. No OpenFOAM headers here.
@@ -59,8 +59,15 @@ public:
     //  control points)
     std::vector<int> elements_;
 
-    //- Flat elements: round-off slivers, left out of the inversion check
+    //- Elements flat to round-off at build: their sign at a target counts
+    //  only when they are significantly inverted
     std::vector<char> flat_;
+
+    //- Elements thinner than thinTolerance: no point is located in them
+    std::vector<char> thin_;
+
+    //- Whether the triangulation was built nudged towards a target
+    bool nudged_ = false;
 
     //- Positions at build: control points, then virtual corners
     std::vector<double> points_;
@@ -81,10 +88,17 @@ public:
 namespace
 {
 
-//- Elements flatter than this (measure over longest edge^dim) are slivers
-//  of round-off, e.g. four nearly coplanar, cocircular points of a
-//  structured face
+//- Elements flatter than this (measure over longest edge^dim) are flat to
+//  round-off: four coplanar, cocircular points of a structured face whose
+//  sign is noise. At a target they count as inverted only below minus this.
 constexpr double flatTolerance = 1e-10;
+
+//- Elements thinner than this give ill-conditioned weights: a point
+//  located in one is moved to the neighbour across its largest facet
+constexpr double thinTolerance = 1e-5;
+
+//- A graph nudged towards a target is triangulated at X + nudge (Y - X)
+constexpr double nudge = 1e-6;
 
 //- Virtual corners: the bounding box grown by this fraction of its size
 constexpr double virtualMargin = 0.5;
@@ -161,9 +175,9 @@ inline void weights3(const double* p, const double* const v[4], double* e)
 }
 
 
-//- Relative measure of a simplex: |measure|/(longest edge)^dim
+//- Relative signed measure of a simplex: measure/(longest edge)^dim
 template<int Dim>
-double flatness(const double* const v[Dim + 1])
+double signedFlatness(const double* const v[Dim + 1])
 {
     double l2 = 0;
     for (int i = 0; i <= Dim; ++i)
@@ -182,7 +196,7 @@ double flatness(const double* const v[Dim + 1])
         Dim == 2
       ? measure(v[0], v[1], v[2])
       : measure(v[0], v[1], v[2], v[Dim == 3 ? 3 : 2]);
-    return std::abs(m)/std::pow(l2, 0.5*Dim);
+    return m/std::pow(l2, 0.5*Dim);
 }
 
 
@@ -194,7 +208,7 @@ double flatness(const double* const v[Dim + 1])
 struct cgal2
 {
     typedef CGAL::Triangulation_vertex_base_with_info_2<int, Kernel> Vb;
-    typedef CGAL::Triangulation_face_base_with_info_2<char, Kernel> Fb;
+    typedef CGAL::Triangulation_face_base_with_info_2<int, Kernel> Fb;
     typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
     typedef CGAL::Delaunay_triangulation_2<Kernel, Tds> Triangulation;
     typedef Kernel::Point_2 Point;
@@ -269,7 +283,7 @@ struct cgal3
 {
     typedef CGAL::Triangulation_vertex_base_with_info_3<int, Kernel> Vb;
     typedef CGAL::Delaunay_triangulation_cell_base_3<Kernel> Dcb;
-    typedef CGAL::Triangulation_cell_base_with_info_3<char, Kernel, Dcb> Cb;
+    typedef CGAL::Triangulation_cell_base_with_info_3<int, Kernel, Dcb> Cb;
     typedef CGAL::Triangulation_data_structure_3<Vb, Cb> Tds;
     typedef CGAL::Delaunay_triangulation_3<Kernel, Tds, CGAL::Fast_location>
         Triangulation;
@@ -376,16 +390,33 @@ class graphDim
 
 public:
 
-    graphDim(const double* p, std::size_t n)
+    graphDim(const double* p, std::size_t n, const double* target)
     {
         nControl_ = n;
         points_.assign(p, p + Dim*n);
+        nudged_ = (target != nullptr);
 
+        // The triangulation's own coordinates: the control points, or
+        // nudged a hair towards the target, so that where the Delaunay
+        // graph is ambiguous (cocircular points of structured or ruled
+        // surfaces) it is the one that the motion keeps valid
         std::vector<std::pair<Point, int>> input;
         input.reserve(n + (1 << Dim));
         for (std::size_t i = 0; i < n; ++i)
         {
-            input.emplace_back(Cgal::point(x(i)), int(i));
+            if (target)
+            {
+                double xn[Dim];
+                for (int k = 0; k < Dim; ++k)
+                {
+                    xn[k] = x(i)[k] + nudge*(target[Dim*i + k] - x(i)[k]);
+                }
+                input.emplace_back(Cgal::point(xn), int(i));
+            }
+            else
+            {
+                input.emplace_back(Cgal::point(x(i)), int(i));
+            }
         }
 
         // Range insertion: spatially sorts, then inserts with hints
@@ -443,8 +474,10 @@ public:
                 elements_.push_back(c->vertex(j)->info());
                 v[j] = x(c->vertex(j)->info());
             }
-            c->info() = (flatness<Dim>(v) < flatTolerance);
-            flat_.push_back(c->info());
+            const double f = std::abs(signedFlatness<Dim>(v));
+            c->info() = int(flat_.size());
+            thin_.push_back(f < thinTolerance);
+            flat_.push_back(f < flatTolerance);
         }
     }
 
@@ -463,6 +496,7 @@ public:
         w.nVerts = nv;
         w.vertices.assign(nv*n, 0);
         w.weights.assign(nv*n, 0.0);
+        w.occupied.assign(flat_.size(), 0);
         w.nOutside = 0;
 
         std::vector<Point> pts;
@@ -496,8 +530,9 @@ public:
                 c = c->neighbor(c->index(dt_.infinite_vertex()));
             }
 
-            // A round-off sliver gives ill-conditioned weights: take the
-            // neighbour across its largest facet (the point is on it)
+            // A sliver gives ill-conditioned weights: take the neighbour
+            // across its largest facet (the point is on it, to within the
+            // sliver's thickness)
             const double* v[nv];
             for (int hop = 0; hop < 16; ++hop)
             {
@@ -505,7 +540,7 @@ public:
                 {
                     v[j] = x(c->vertex(j)->info());
                 }
-                if (!c->info()) break;
+                if (!thin_[c->info()]) break;
                 const Cell next = c->neighbor(Cgal::largestFacet(v));
                 if (dt_.is_infinite(next)) break;
                 c = next;
@@ -514,6 +549,7 @@ public:
             int* vi = &w.vertices[nv*i];
             double* e = &w.weights[nv*i];
             Cgal::weights(&q[Dim*i], v, e);
+            w.occupied[c->info()] = 1;
 
             bool outside = false;
             for (int j = 0; j < nv; ++j)
@@ -528,20 +564,29 @@ public:
         }
     }
 
-    //- Elements not positively oriented with the points at y
-    std::size_t nInverted(const std::vector<double>& y) const
+    //- Elements not positively oriented with the points at y; elements
+    //  flat to round-off only if significantly inverted; with occupied,
+    //  only the elements that hold points
+    std::size_t nInverted
+    (
+        const std::vector<double>& y,
+        const std::vector<char>* occupied
+    ) const
     {
         std::size_t nBad = 0;
         const std::size_t nElem = flat_.size();
         for (std::size_t ei = 0; ei < nElem; ++ei)
         {
-            if (flat_[ei]) continue;
+            if (occupied && !(*occupied)[ei]) continue;
             const double* v[nv];
             for (int j = 0; j < nv; ++j)
             {
                 v[j] = &y[Dim*elements_[nv*ei + j]];
             }
-            nBad += !Cgal::positive(v);
+            if (!Cgal::positive(v))
+            {
+                nBad += !flat_[ei] || signedFlatness<Dim>(v) < -flatTolerance;
+            }
         }
         return nBad;
     }
@@ -582,7 +627,13 @@ bool solve(int n, double A[4][4], double b[4])
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-graph::graph(int dim, const double* points, std::size_t nPoints)
+graph::graph
+(
+    int dim,
+    const double* points,
+    std::size_t nPoints,
+    const double* target
+)
 {
     if (dim != 2 && dim != 3)
     {
@@ -598,11 +649,11 @@ graph::graph(int dim, const double* points, std::size_t nPoints)
     }
     if (dim == 2)
     {
-        impl_.reset(new graphDim<2, cgal2>(points, nPoints));
+        impl_.reset(new graphDim<2, cgal2>(points, nPoints, target));
     }
     else
     {
-        impl_.reset(new graphDim<3, cgal3>(points, nPoints));
+        impl_.reset(new graphDim<3, cgal3>(points, nPoints, target));
     }
 }
 
@@ -615,6 +666,12 @@ graph::~graph() = default;
 int graph::dim() const
 {
     return impl_->dim();
+}
+
+
+bool graph::nudged() const
+{
+    return impl_->nudged_;
 }
 
 
@@ -735,14 +792,25 @@ std::vector<double> graph::allPoints(const double* y) const
 }
 
 
-std::size_t graph::nInverted(const double* controlPoints) const
+std::size_t graph::nInverted
+(
+    const double* controlPoints,
+    const pointWeights* located
+) const
 {
     const std::vector<double> y(allPoints(controlPoints));
+    const std::vector<char>* occupied = located ? &located->occupied : nullptr;
+    if (occupied && occupied->size() != impl_->flat_.size())
+    {
+        throw error("nInverted: the points were not located in this graph");
+    }
     if (impl_->dim() == 2)
     {
-        return static_cast<const graphDim<2, cgal2>&>(*impl_).nInverted(y);
+        return static_cast<const graphDim<2, cgal2>&>(*impl_)
+            .nInverted(y, occupied);
     }
-    return static_cast<const graphDim<3, cgal3>&>(*impl_).nInverted(y);
+    return static_cast<const graphDim<3, cgal3>&>(*impl_)
+        .nInverted(y, occupied);
 }
 
 

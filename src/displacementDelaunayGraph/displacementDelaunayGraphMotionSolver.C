@@ -201,7 +201,7 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
         const wordList valid
         ({
             "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps",
-            "writeGraph"
+            "writeGraph", "checkMeshMotion"
         });
 
         for (const entry& e : dict)
@@ -231,6 +231,7 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     }
 
     writeGraph_ = dict.getOrDefault<bool>("writeGraph", false);
+    checkMeshMotion_ = dict.getOrDefault<bool>("checkMeshMotion", true);
 
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
 
@@ -386,6 +387,27 @@ Foam::displacementDelaunayGraphMotionSolver::projectMapped
         project(pf[mappedPoints_[i]], &x[nDim_*i]);
     }
     return x;
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::unproject
+(
+    const std::vector<double>& disp,
+    vectorField& D
+) const
+{
+    const label nd = nDim_;
+    D.setSize(mesh().nPoints());
+    forAll(D, pointi)
+    {
+        const double* d = &disp[nd*pointToMapped_[pointi]];
+        D[pointi] =
+        (
+            nd == 2
+          ? d[0]*e1_ + d[1]*e2_
+          : vector(d[0], d[1], d[2])
+        );
+    }
 }
 
 
@@ -676,7 +698,8 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
         Info<< controlGathered_.size() << " control points";
     }
     Info<< ", " << stats.nSubSteps << " sub-step(s)"
-        << " (" << stats.nGraphBuilds << " build(s))"
+        << " (" << stats.nGraphBuilds << " build(s), "
+        << stats.nRejected << " rejected)"
         << ", " << nOutside << " point(s) outside the hull"
         << "; build " << formatSeconds(tBuild).c_str()
         << ", locate " << formatSeconds(tLocate).c_str()
@@ -777,6 +800,7 @@ displacementDelaunayGraphMotionSolver
     graphUpdate_(FIXED),
     maxSubSteps_(6),
     writeGraph_(false),
+    checkMeshMotion_(true),
     nDim_(3),
     e1_(1, 0, 0),
     e2_(0, 1, 0),
@@ -800,6 +824,7 @@ displacementDelaunayGraphMotionSolver
     graphUpdate_(FIXED),
     maxSubSteps_(6),
     writeGraph_(false),
+    checkMeshMotion_(true),
     nDim_(3),
     e1_(1, 0, 0),
     e2_(0, 1, 0),
@@ -853,6 +878,22 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     delaunayGraph::motionStats stats;
     std::vector<double> disp;
 
+    // The moved mesh must have no inverted cell: a motion that would invert
+    // some is done again in more sub-steps
+    delaunayGraph::acceptFunction accept;
+    if (checkMeshMotion_)
+    {
+        accept = [this](const double* d)
+        {
+            vectorField D;
+            unproject
+            (
+                std::vector<double>(d, d + nDim_*mappedPoints_.size()), D
+            );
+            return !mesh().checkMeshMotion(points0() + D, false);
+        };
+    }
+
     try
     {
         if (graphUpdate_ == FIXED)
@@ -900,7 +941,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
             delaunayGraph::move
             (
                 *graph0_, *weights0_, Y.data(), P0.data(), nMapped,
-                disp.data(), maxSubSteps_, stats
+                disp.data(), maxSubSteps_, stats, accept
             );
         }
         else
@@ -945,7 +986,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
                 delaunayGraph::move
                 (
                     g, w, Y.data(), P.data(), nMapped, disp.data(),
-                    maxSubSteps_, stats
+                    maxSubSteps_, stats, accept
                 );
             }
         }
@@ -960,18 +1001,8 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
             << exit(FatalError);
     }
 
-    // Back to 3D; a 2D graph has no normal displacement
-    vectorField& D = pointDisplacement_.primitiveFieldRef();
-    forAll(D, pointi)
-    {
-        const double* d = &disp[nd*pointToMapped_[pointi]];
-        D[pointi] =
-        (
-            nd == 2
-          ? d[0]*e1_ + d[1]*e2_
-          : vector(d[0], d[1], d[2])
-        );
-    }
+    // Back to 3D
+    unproject(disp, pointDisplacement_.primitiveFieldRef());
 
     // Prescribed values exactly, constraint patches as OpenFOAM does. Not
     // OpenFOAM's 2D correction: it averages the layers, which changes a

@@ -73,6 +73,9 @@ Usage
         // Write the graph as VTK at write times (and at the start):
         // postProcessing/delaunayGraph/<time>/graph.vtk
         writeGraph          false;
+
+        // Check the moved mesh's cells; sub-step a motion that inverts any
+        checkMeshMotion     true;
     }
     \endverbatim
 
@@ -86,6 +89,7 @@ Usage
         graphUpdate        | fixed or everyStep             | no  | fixed
         maxSubSteps        | Maximum halving levels of a step | no  | 6
         writeGraph         | Write the graph (VTK) at write times | no | false
+        checkMeshMotion    | Check the moved cells, sub-step if any inverts | no | true
     \endtable
 
     With graphUpdate fixed the graph is built once on points0 and each step
@@ -170,6 +174,10 @@ private:
             //- Write the graph (VTK) at write times
             bool writeGraph_;
 
+            //- Check the moved mesh (polyMesh::checkMeshMotion) and sub-step
+            //  a motion that would invert cells
+            bool checkMeshMotion_;
+
 
         // Geometry
 
@@ -234,6 +242,10 @@ private:
         //- Projection of the mapped points' entries of a point field,
         //  nDim_ per entry
         std::vector<double> projectMapped(const UList<vector>& pf) const;
+
+        //- Displacement of every mesh point from that of the mapped points
+        //  (nDim_ per point); a 2D graph has no normal displacement
+        void unproject(const std::vector<double>& disp, vectorField& D) const;
 
         //- Pair the two layers of a 2D mesh (false: they do not pair)
         bool pairLayers(const boolList& inFront);

@@ -307,22 +307,29 @@ TEST_P(coreTest, subStepsAreHalvesWithTheGraphRebuiltBetween)
         move(g, w, Y.data(), P.data(), n, disp.data(), 8, stats);
         if (stats.nSubSteps != 2) continue;
         found = true;
-        EXPECT_EQ(stats.nGraphBuilds, 1);
+        EXPECT_EQ(stats.nGraphBuilds, 2);
         EXPECT_EQ(stats.maxLevel, 1);
 
-        // By hand: half way with g, rebuild, locate, the rest
+        // By hand: the graph at X nudged towards Y (the first answer to an
+        // inversion), half way with it, rebuild there (nudged), the rest
+        const graph gN(dim, X.data(), nc, Y.data());
+        ASSERT_TRUE(gN.nudged());
+        ASSERT_GT(gN.nInverted(Y.data()), 0u);
+        pointWeights wN;
+        gN.locate(P.data(), n, wN);
+
         field M(X.size());
         for (std::size_t i = 0; i < X.size(); ++i)
         {
             M[i] = 0.5*(X[i] + Y[i]);
         }
-        ASSERT_EQ(g.nInverted(M.data()), 0u);
+        ASSERT_EQ(gN.nInverted(M.data()), 0u);
         field byHand(P.size(), 0.0);
-        mapIncrement(g, w, M.data(), byHand.data());
+        mapIncrement(gN, wN, M.data(), byHand.data());
 
         field PM(P);
         for (std::size_t i = 0; i < P.size(); ++i) PM[i] += byHand[i];
-        const graph gM(dim, M.data(), nc);
+        const graph gM(dim, M.data(), nc, Y.data());
         ASSERT_EQ(gM.nInverted(Y.data()), 0u);
         pointWeights wM;
         gM.locate(PM.data(), n, wM);
