@@ -216,8 +216,8 @@ def outAndBack(runDir, name, body):
     log = case.run('moveDynamicMesh')
     lines = stepLines(log)
     check(len(lines) == 4, 'expected 4 step log lines, got %d' % len(lines))
-    check('1 sub-step(s) (1 build(s))' in lines[0], lines[0])
-    check(all('(0 build(s))' in l for l in lines[1:]),
+    check('1 sub-step(s) (1 build(s),' in lines[0], lines[0])
+    check(all('(0 build(s),' in l for l in lines[1:]),
           'fixed graph rebuilt: ' + '\n'.join(lines))
 
     p0 = case.points()
@@ -395,7 +395,7 @@ def box2D_everyStepGraph(runDir):
              'displacementDelaunayGraphCoeffs/graphUpdate', 'everyStep')
     log = case.run('moveDynamicMesh')
     lines = stepLines(log)
-    check(len(lines) == 4 and all('(1 build(s))' in l for l in lines),
+    check(len(lines) == 4 and all('(1 build(s),' in l for l in lines),
           'everyStep must rebuild each step:\n' + '\n'.join(lines))
     for t in case.times()[1:]:
         checkMesh(case, t)
