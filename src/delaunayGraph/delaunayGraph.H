@@ -52,7 +52,7 @@ Description
     target: the ambiguous choices then follow the motion. Elements flat to
     round-off at build (measure below 1e-10 of the longest edge^dim) count
     as inverted only when significantly so, and no point is located in an
-    element thinner than 1e-6 (it moves to the neighbour across the
+    element thinner than 1e-5 (it moves to the neighbour across the
     largest facet).
 
 SourceFiles

@@ -28,10 +28,13 @@ Description
     - Every mesh point is located in a graph element by a walk and keeps its
       barycentric weights.
     - Each time step the graph vertices move with the pointDisplacement
-      boundary conditions; if any graph element would invert, the step is
-      halved (the graph is rebuilt at the midway configuration), up to
-      maxSubSteps levels, else a FatalError stops the run before anything is
-      written.
+      boundary conditions; if a graph element that holds mesh points would
+      invert, the graph is rebuilt nudged towards the target (cocircular
+      ambiguities then follow the motion), then the step is halved (the
+      graph rebuilt at the midway configuration), up to maxSubSteps levels;
+      the moved mesh is checked (checkMeshMotion) and a motion that would
+      invert a cell is sub-stepped further; if nothing works a FatalError
+      stops the run before anything is written.
     - Every mesh point moves with the weighted sum of its element's vertex
       displacements; then the boundary conditions and the constraint patches
       (empty, symmetryPlane, slip, wedge, cyclic, processor) are applied as
