@@ -104,19 +104,14 @@ void moveLevel
     // points, which the motion then decides
     if (nBad && !g.nudged())
     {
-        t0 = clock::now();
-        const graph gN(dim, X, nc, Y);
-        stats.buildTime += seconds(t0);
-        ++stats.nGraphBuilds;
-
-        t0 = clock::now();
         pointWeights wN;
-        gN.locate(P, n, wN);
-        stats.locateTime += seconds(t0);
-
+        const std::unique_ptr<graph> gN
+        (
+            buildAndLocate(dim, X, nc, P, n, wN, stats, Y)
+        );
         moveLevel
         (
-            gN, wN, Y, P, n, disp, level, maxLevels, forcedLevels, stats
+            *gN, wN, Y, P, n, disp, level, maxLevels, forcedLevels, stats
         );
         return;
     }
@@ -156,20 +151,16 @@ void moveLevel
         PM[i] += half[i];
     }
 
-    t0 = clock::now();
-    const graph gM(dim, M.data(), nc, Y);
-    stats.buildTime += seconds(t0);
-    ++stats.nGraphBuilds;
-
-    t0 = clock::now();
     pointWeights wM;
-    gM.locate(PM.data(), n, wM);
-    stats.locateTime += seconds(t0);
+    const std::unique_ptr<graph> gM
+    (
+        buildAndLocate(dim, M.data(), nc, PM.data(), n, wM, stats, Y)
+    );
 
     // Second half from there
     moveLevel
     (
-        gM, wM, Y, PM.data(), n, half.data(), level + 1, maxLevels,
+        *gM, wM, Y, PM.data(), n, half.data(), level + 1, maxLevels,
         forcedLevels, stats
     );
 
@@ -183,6 +174,31 @@ void moveLevel
 
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+std::unique_ptr<graph> buildAndLocate
+(
+    int dim,
+    const double* X,
+    std::size_t nc,
+    const double* P,
+    std::size_t n,
+    pointWeights& w,
+    motionStats& stats,
+    const double* target
+)
+{
+    auto t0 = clock::now();
+    std::unique_ptr<graph> g(new graph(dim, X, nc, target));
+    stats.buildTime += seconds(t0);
+    ++stats.nGraphBuilds;
+
+    t0 = clock::now();
+    g->locate(P, n, w);
+    stats.locateTime += seconds(t0);
+
+    return g;
+}
+
 
 void mapIncrement
 (

@@ -273,6 +273,21 @@ void mapIncrement
     double* disp
 );
 
+//- Build the graph of nc control points X (triangulated nudged towards
+//  target, if given) and locate the n points P in it; the times go to
+//  stats
+std::unique_ptr<graph> buildAndLocate
+(
+    int dim,
+    const double* X,
+    std::size_t nc,
+    const double* P,
+    std::size_t n,
+    pointWeights& w,
+    motionStats& stats,
+    const double* target = nullptr
+);
+
 //- A check of a motion's result (the points' displacements, dim per
 //  point): false rejects it, e.g. a mesh whose cells it would invert
 typedef std::function<bool(const double* disp)> acceptFunction;

@@ -27,7 +27,6 @@ License
 #include "SubField.H"
 
 #include <algorithm>
-#include <chrono>
 #include <sstream>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -67,14 +66,6 @@ Foam::displacementDelaunayGraphMotionSolver::graphUpdateTypeNames
 
 namespace
 {
-
-typedef std::chrono::steady_clock wallClock;
-
-double secondsSince(wallClock::time_point t0)
-{
-    return std::chrono::duration<double>(wallClock::now() - t0).count();
-}
-
 
 //- Seconds with three significant digits, whatever the stream precision
 std::string formatSeconds(double t)
@@ -903,23 +894,12 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
 
             if (!graph0_)
             {
-                auto t0 = wallClock::now();
-                graph0_.reset
-                (
-                    new delaunayGraph::graph
-                    (
-                        nd,
-                        controlPoints0_.data(),
-                        controlGathered_.size()
-                    )
-                );
-                stats.buildTime = secondsSince(t0);
-                stats.nGraphBuilds = 1;
-
-                t0 = wallClock::now();
                 weights0_.reset(new delaunayGraph::pointWeights);
-                graph0_->locate(P0.data(), nMapped, *weights0_);
-                stats.locateTime = secondsSince(t0);
+                graph0_ = delaunayGraph::buildAndLocate
+                (
+                    nd, controlPoints0_.data(), controlGathered_.size(),
+                    P0.data(), nMapped, *weights0_, stats
+                );
 
                 if (writeGraph_)
                 {
@@ -962,30 +942,25 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
                     projectMapped(points0() + oldDisp)
                 );
 
-                auto t0 = wallClock::now();
-                const delaunayGraph::graph g
-                (
-                    nd,
-                    X.data(),
-                    controlGathered_.size()
-                );
-                stats.buildTime = secondsSince(t0);
-                stats.nGraphBuilds = 1;
-
-                t0 = wallClock::now();
                 delaunayGraph::pointWeights w;
-                g.locate(P.data(), nMapped, w);
-                stats.locateTime = secondsSince(t0);
+                const std::unique_ptr<delaunayGraph::graph> g
+                (
+                    delaunayGraph::buildAndLocate
+                    (
+                        nd, X.data(), controlGathered_.size(), P.data(),
+                        nMapped, w, stats
+                    )
+                );
 
                 if (writeGraph_ && time().writeTime())
                 {
-                    writeGraphVTK(g, X, time().timeName() + "-before");
-                    writeGraphVTK(g, Y, time().timeName());
+                    writeGraphVTK(*g, X, time().timeName() + "-before");
+                    writeGraphVTK(*g, Y, time().timeName());
                 }
 
                 delaunayGraph::move
                 (
-                    g, w, Y.data(), P.data(), nMapped, disp.data(),
+                    *g, w, Y.data(), P.data(), nMapped, disp.data(),
                     maxSubSteps_, stats, accept
                 );
             }
