@@ -164,6 +164,7 @@ def baseCase(name, runDir):
     """The mesh of a test case, made once (blockMesh or gmsh + gmshToFoam)."""
     if name not in BASE:
         dst = os.path.join(runDir, 'base-' + name)
+        shutil.rmtree(dst, ignore_errors=True)
         shutil.copytree(os.path.join(HERE, name), dst)
         case = Case(dst)
         if os.path.exists(case.file('system', 'blockMeshDict')):
@@ -180,6 +181,7 @@ def baseCase(name, runDir):
 def newCase(name, runDir, label):
     base = baseCase(name, runDir)
     dst = os.path.join(runDir, name + '-' + label)
+    shutil.rmtree(dst, ignore_errors=True)
     shutil.copytree(base, dst)
     return Case(dst)
 
@@ -294,23 +296,32 @@ def sphere3D_affineMotionIsExactInside(runDir):
                           '(1 2 3)', '(0.1 -0.2 0.3)')
 
 
-def parallelMatchesSerial(runDir, name, method, coeffs):
-    serial = newCase(name, runDir, 'serial-' + method)
-    serial.set('system/controlDict', 'endTime', '0.5')
+def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
+                          corners=False):
+    """Decomposed runs give the serial points (reconstructPar)."""
+    label = '%s%d%s' % (method, nProcs, '-corners' if corners else '')
+    serial = newCase(name, runDir, 'serial-' + label)
+    par = newCase(name, runDir, 'parallel-' + label)
+    for case in (serial, par):
+        case.set('system/controlDict', 'endTime', '0.5')
+        if corners:
+            # Only the body and the far field's corners: most processors
+            # hold no control point
+            case.set('constant/dynamicMeshDict',
+                     'displacementDelaunayGraphCoeffs/cornerPointPatches',
+                     '(farField)')
     serial.run('moveDynamicMesh')
 
-    par = newCase(name, runDir, 'parallel-' + method)
-    par.set('system/controlDict', 'endTime', '0.5')
     par.write('system/decomposeParDict', """FoamFile
 {
     version 2.0; format ascii; class dictionary; object decomposeParDict;
 }
-numberOfSubdomains 2;
+numberOfSubdomains %d;
 method %s;
 coeffs { %s }
-""" % (method, coeffs))
+""" % (nProcs, method, coeffs))
     par.run('decomposePar')
-    log = par.run('moveDynamicMesh', np_=2)
+    log = par.run('moveDynamicMesh', np_=nProcs)
     check(len(stepLines(log)) == 2, 'expected 2 step lines in parallel')
     par.run('reconstructPar')
 
@@ -321,7 +332,8 @@ coeffs { %s }
         worst = max(worst, np.abs(ps - pp).max()/np.abs(ps).max())
     check(worst < 1e-12, 'parallel differs from serial by %.3g' % worst)
     checkMesh(par, '0.5')
-    return '2 processors (%s) match serial to %.2g' % (method, worst)
+    return '%d processors (%s%s) match serial to %.2g' \
+        % (nProcs, method, ', corners only' if corners else '', worst)
 
 
 @test
@@ -374,6 +386,66 @@ def sphere3D_generalAffineMotionIsExactInside(runDir):
         checkMesh(case, '%g' % t)
     check(err < 1e-12, 'affine invariant: max error %.3g' % err)
     return 'stretch + rotation + translation reproduced to %.2g' % err
+
+
+@test
+def sphere3D_threeProcessorsMatchSerial(runDir):
+    return parallelMatchesSerial(runDir, 'sphere3D', 'simple',
+                                 'n (3 1 1);', nProcs=3)
+
+
+@test
+def sphere3D_fourProcessorsMatchSerial(runDir):
+    return parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
+                                 'n (2 2 1); order xyz;', nProcs=4)
+
+
+@test
+def box2D_fourProcessorsWithoutControlPointsMatchSerial(runDir):
+    return parallelMatchesSerial(runDir, 'box2D', 'simple', 'n (4 1 1);',
+                                 nProcs=4, corners=True)
+
+
+def restartContinues(runDir, name, nProcs):
+    """Stopping at 0.5 and restarting gives the uninterrupted run's points."""
+    whole = newCase(name, runDir, 'whole-%d' % nProcs)
+    whole.run('moveDynamicMesh')
+    parts = newCase(name, runDir, 'restart-%d' % nProcs)
+    parts.set('system/controlDict', 'endTime', '0.5')
+    if nProcs > 1:
+        parts.write('system/decomposeParDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object decomposeParDict;
+}
+numberOfSubdomains %d;
+method simple;
+coeffs { n (%d 1 1); }
+""" % (nProcs, nProcs))
+        parts.run('decomposePar')
+    parts.run('moveDynamicMesh', np_=nProcs, log='log.first')
+    parts.set('system/controlDict', 'startFrom', 'latestTime')
+    parts.set('system/controlDict', 'endTime', '1')
+    log = parts.run('moveDynamicMesh', np_=nProcs, log='log.second')
+    check('Create mesh for time = 0.5' in log, 'did not restart from 0.5')
+    if nProcs > 1:
+        parts.run('reconstructPar')
+    worst = 0
+    for t in ['0.75', '1']:
+        worst = max(worst, np.abs(whole.points(t) - parts.points(t)).max())
+    check(worst < 1e-12*np.abs(whole.points()).max(),
+          'restart differs by %.3g' % worst)
+    return 'restart at 0.5 continues the trajectory (%d processor(s)): ' \
+        'max difference %.2g' % (nProcs, worst)
+
+
+@test
+def box2D_restartContinuesTheTrajectory(runDir):
+    return restartContinues(runDir, 'box2D', 1)
+
+
+@test
+def sphere3D_decomposedRestartContinuesTheTrajectory(runDir):
+    return restartContinues(runDir, 'sphere3D', 2)
 
 
 @test

@@ -12,6 +12,7 @@ Description
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -488,6 +489,142 @@ TEST_P(coreTest, flatBoundariesNeitherSliverNorDisconnect)
     move(g, w, B.data(), P.data(), 1, disp.data(), 6, stats);
     EXPECT_LE(stats.nSubSteps, 4);
     EXPECT_GT(disp[dim - 1], 0.05) << "the point does not follow the wall";
+}
+
+
+TEST_P(coreTest, randomLargeMotionsNeverTangleSilently)
+{
+    // A body (points on a circle or sphere of radius 0.3) in a box, and a
+    // mesh around it: the cells of a structured grid (split into
+    // triangles or tetrahedra) whose corners all lie outside radius 0.45.
+    // Random large rigid motions of the body with a little jitter: every
+    // accepted motion leaves every cell positive, every other one throws
+    // and leaves the displacement as it was.
+    const int dim = GetParam();
+    const int nTrials = dim == 2 ? 2000 : 300;
+    const int m = dim == 2 ? 24 : 10;
+    std::uniform_real_distribution<double> u(-1, 1);
+
+    // Grid points and cells (Kuhn split: 2 triangles or 6 tetrahedra)
+    field P;
+    std::vector<int> id((m + 1)*(m + 1)*(dim == 3 ? m + 1 : 1), -1);
+    auto index = [&](int i, int j, int k)
+    {
+        return (k*(m + 1) + j)*(m + 1) + i;
+    };
+    auto coord = [&](int i) { return -0.95 + 1.9*i/m; };
+    for (int k = 0; k <= (dim == 3 ? m : 0); ++k)
+    for (int j = 0; j <= m; ++j)
+    for (int i = 0; i <= m; ++i)
+    {
+        const double x[3] = {coord(i), coord(j), dim == 3 ? coord(k) : 0};
+        if (x[0]*x[0] + x[1]*x[1] + x[2]*x[2] > 0.45*0.45)
+        {
+            id[index(i, j, k)] = int(P.size())/dim;
+            P.insert(P.end(), x, x + dim);
+        }
+    }
+    std::vector<int> cells;
+    const int kuhn2[2][3] = {{0, 1, 3}, {0, 3, 2}};
+    const int kuhn3[6][4] =
+    {
+        {0, 1, 3, 7}, {0, 1, 7, 5}, {0, 5, 7, 4},
+        {0, 3, 2, 7}, {0, 2, 6, 7}, {0, 6, 4, 7}
+    };
+    for (int k = 0; k < (dim == 3 ? m : 1); ++k)
+    for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i)
+    {
+        int c[8];
+        bool all = true;
+        for (int q = 0; q < (1 << dim); ++q)
+        {
+            c[q] = id[index(i + (q & 1), j + ((q >> 1) & 1),
+                k + (dim == 3 ? (q >> 2) & 1 : 0))];
+            all = all && c[q] >= 0;
+        }
+        if (!all) continue;
+        if (dim == 2)
+        {
+            for (const auto& t : kuhn2)
+                for (int q : t) cells.push_back(c[q]);
+        }
+        else
+        {
+            for (const auto& t : kuhn3)
+                for (int q : t) cells.push_back(c[q]);
+        }
+    }
+    const std::size_t n = P.size()/dim;
+
+    // The cells are positive to start with
+    auto valid = [&](const double* d)
+    {
+        for (std::size_t c = 0; c < cells.size(); c += dim + 1)
+        {
+            field simplex;
+            for (int j = 0; j <= dim; ++j)
+            {
+                for (int k = 0; k < dim; ++k)
+                {
+                    simplex.push_back(P[dim*cells[c + j] + k] + d[dim*cells[c + j] + k]);
+                }
+            }
+            if (!positivelyOriented(dim, simplex.data())) return false;
+        }
+        return true;
+    };
+    const field zero(P.size(), 0.0);
+    ASSERT_TRUE(valid(zero.data()));
+
+    int nAccepted = 0, nRejected = 0, nSubStepped = 0;
+    for (int trial = 0; trial < nTrials; ++trial)
+    {
+        const field X = controlPoints(dim, dim == 2 ? 24 : 60, rng);
+        const std::size_t nc = X.size()/dim;
+        const std::size_t nBox = 1 << dim;
+
+        double R[3][3];
+        rotation(u(rng)*M_PI, R);
+        const double b[3] = {0.4*u(rng), 0.4*u(rng), dim == 3 ? 0.4*u(rng) : 0};
+        field Y = affine(dim, X, R, b);
+        std::copy(X.begin(), X.begin() + dim*nBox, Y.begin());
+        for (std::size_t i = dim*nBox; i < Y.size(); ++i)
+        {
+            Y[i] += 0.01*u(rng);
+        }
+
+        const graph g(dim, X.data(), nc);
+        pointWeights w;
+        g.locate(P.data(), n, w);
+        field disp(P.size(), 0.0);
+        motionStats stats;
+        try
+        {
+            move(g, w, Y.data(), P.data(), n, disp.data(), 5, stats, valid);
+            ASSERT_TRUE(valid(disp.data())) << "trial " << trial;
+            ++nAccepted;
+            nSubStepped += stats.nSubSteps > 1;
+        }
+        catch (const error&)
+        {
+            ASSERT_TRUE(std::all_of(disp.begin(), disp.end(),
+                [](double d){ return d == 0; })) << "trial " << trial;
+            ++nRejected;
+        }
+    }
+    std::printf
+    (
+        "%dD: %zu cells, %d trials: %d accepted (%d sub-stepped), "
+        "%d rejected\n", dim, cells.size()/(dim + 1), nTrials, nAccepted,
+        nSubStepped, nRejected
+    );
+    // Translations up to 0.4 push the body through a gap of 0.15: many of
+    // these motions have no valid mesh, and must be refused
+    EXPECT_EQ(nAccepted + nRejected, nTrials);
+    EXPECT_GT(nAccepted, nTrials/4);
+    EXPECT_GT(nRejected, 0);
+    EXPECT_GT(nSubStepped, 0);
 }
 
 
