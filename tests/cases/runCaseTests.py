@@ -504,6 +504,56 @@ def box2D_pimpleFoam(runDir):
 
 
 @test
+def box2D_rhoPimpleFoam(runDir):
+    case = newCase('box2D', runDir, 'rhoPimpleFoam')
+    for sub in ['0', 'constant', 'system']:
+        for f in os.listdir(os.path.join(HERE, 'rhoPimple2D', sub)):
+            shutil.copy(os.path.join(HERE, 'rhoPimple2D', sub, f),
+                        case.file(sub, f))
+    log = case.run('rhoPimpleFoam')
+    check(log.rstrip().endswith('End'), 'rhoPimpleFoam did not end')
+    lines = stepLines(log)
+    check(len(lines) == 5, 'expected 5 motion steps, got %d' % len(lines))
+    p0, p = case.points(), case.points('0.005')
+    check(np.abs(p - p0).max() > 1e-4, 'mesh did not move')
+    checkMesh(case, '0.005')
+    return '5 compressible PIMPLE steps on the moving mesh'
+
+
+@test
+def sphere3D_multiMotionSolverCellZone(runDir):
+    """Inside dynamicMultiMotionSolverFvMesh for one cellZone: the same
+    points as under dynamicMotionSolverFvMesh."""
+    plain = newCase('sphere3D', runDir, 'plainMotion')
+    plain.set('system/controlDict', 'endTime', '0.5')
+    plain.run('moveDynamicMesh')
+    multi = newCase('sphere3D', runDir, 'multiMotion')
+    multi.set('system/controlDict', 'endTime', '0.5')
+    multi.write('constant/dynamicMeshDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object dynamicMeshDict;
+}
+dynamicFvMesh dynamicMultiMotionSolverFvMesh;
+dynamicMultiMotionSolverFvMeshCoeffs
+{
+    fluid
+    {
+        cellZone            fluid;
+        motionSolverLibs    (delaunayGraphMotion);
+        motionSolver        displacementDelaunayGraph;
+    }
+}
+""")
+    log = multi.run('moveDynamicMesh')
+    check('Applying motionSolver displacementDelaunayGraph' in log,
+          'not selected for the zone')
+    for t in ['0.25', '0.5']:
+        check(np.all(plain.points(t) == multi.points(t)),
+              'points differ at %s' % t)
+    return 'cellZone fluid: the same points, bit for bit'
+
+
+@test
 def box2D_invalidMotionStopsBeforeWriting(runDir):
     case = newCase('box2D', runDir, 'invalid')
     pd = open(case.file('0', 'pointDisplacement')).read()
