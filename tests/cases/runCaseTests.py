@@ -573,26 +573,51 @@ def box2D_invalidMotionStopsBeforeWriting(runDir):
     return 'FatalError at t = 0.5, nothing written for it'
 
 
+BAD_DICTIONARIES = [
+    # (entry, value, what the error must say)
+    ('graphUpdat', 'fixed', ["Unknown entry 'graphUpdat'", 'Valid entries']),
+    ('graphUpdate', 'sometimes', ['sometimes', 'everyStep']),
+    ('patches', '(body farFeld)', ["Unknown patch 'farFeld' in 'patches'",
+                                   'farField']),
+    ('patches', '(".*nothing.*")', ['selects no patch']),
+    ('patches', '(body frontAndBack)', ["constraint type 'empty'",
+                                        'frontAndBack']),
+    ('cornerPointPatches', '(farFeld)', ["Unknown patch 'farFeld' in "
+                                         "'cornerPointPatches'"]),
+    ('maxSubSteps', 'many', ['maxSubSteps']),
+    ('maxSubSteps', '-1', ['maxSubSteps', 'out of range']),
+    ('writeGraph', 'sometimes', ['writeGraph']),
+]
+
+
 @test
 def box2D_dictionaryErrorsNameTheEntry(runDir):
-    case = newCase('box2D', runDir, 'badDict')
-    case.set('constant/dynamicMeshDict',
-             'displacementDelaunayGraphCoeffs/graphUpdat', 'fixed')
-    log = case.run('moveDynamicMesh', fail=True)
-    check("Unknown entry 'graphUpdat'" in log, log[-1500:])
+    """Each bad entry is a FatalIOError naming it and what is allowed."""
+    for k, (entry, value, says) in enumerate(BAD_DICTIONARIES):
+        case = newCase('box2D', runDir, 'badDict%d' % k)
+        case.set('constant/dynamicMeshDict',
+                 'displacementDelaunayGraphCoeffs/' + entry, value)
+        log = case.run('moveDynamicMesh', fail=True)
+        check('FOAM FATAL' in log, '%s %s: no FatalError' % (entry, value))
+        check('Segmentation' not in log and 'sigsegv' not in log.lower(),
+              '%s %s: crashed' % (entry, value))
+        for text in says:
+            check(text in log, '%s %s: the error does not say "%s":\n%s'
+                  % (entry, value, text, log[-1500:]))
 
-    case = newCase('box2D', runDir, 'badPatch')
+    # A control patch whose condition does not prescribe the displacement
+    case = newCase('box2D', runDir, 'badCondition')
+    pd = open(case.file('0', 'pointDisplacement')).read()
+    pd = re.sub(r'(\n    farField\n)    \{.*?\n    \}\n',
+                r'\1    {\n        type slip;\n    }\n', pd, flags=re.S)
+    case.write('0/pointDisplacement', pd)
     case.set('constant/dynamicMeshDict',
-             'displacementDelaunayGraphCoeffs/patches', '(body farFeld)')
+             'displacementDelaunayGraphCoeffs/patches', '(body farField)')
     log = case.run('moveDynamicMesh', fail=True)
-    check("Unknown patch 'farFeld' in 'patches'" in log, log[-1500:])
-
-    case = newCase('box2D', runDir, 'badValue')
-    case.set('constant/dynamicMeshDict',
-             'displacementDelaunayGraphCoeffs/graphUpdate', 'sometimes')
-    log = case.run('moveDynamicMesh', fail=True)
-    check('sometimes' in log and 'everyStep' in log, log[-1500:])
-    return 'misspelt keyword, unknown patch and bad value named'
+    check("Control patch 'farField' has pointDisplacement condition 'slip'"
+          in log, log[-1500:])
+    return '%d bad entries and a non-prescribing condition named' \
+        % len(BAD_DICTIONARIES)
 
 
 @test
