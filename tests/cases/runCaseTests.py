@@ -9,7 +9,7 @@ with the solver selected in constant/dynamicMeshDict.
 Every test asserts numbers: checkMesh figures, exact return of the points,
 the affine invariant, serial == parallel, the error messages.
 
-    tests/cases/runCaseTests.py [-k pattern] [--run DIR]
+    tests/cases/runCaseTests.py [-k regex] [--run DIR] [--sanitize LIBDIR]
 
 Needs the environment of etc/bashrc and the built library. Prints a line per
 test and closes with 'N passed, N failed'; exits non-zero on a failure.
@@ -31,6 +31,10 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 TESTS = []
+
+# Set by --sanitize LIBDIR: OpenFOAM's serial applications run with the
+# library built with AddressSanitizer and UndefinedBehaviorSanitizer
+SANITIZE = {}
 
 
 def test(fn):
@@ -61,10 +65,18 @@ class Case:
             cmd = ['mpirun', '--allow-run-as-root', '--oversubscribe',
                    '-np', str(np_)] + cmd + ['-parallel']
         name = log or 'log.' + app + ('.par' if np_ > 1 else '')
+        env = dict(os.environ)
+        if SANITIZE and np_ == 1:
+            # Alltest -sanitize: the sanitized library, preloaded runtimes
+            env['LD_PRELOAD'] = SANITIZE['preload']
+            env['LD_LIBRARY_PATH'] = SANITIZE['libdir'] + ':' \
+                + env.get('LD_LIBRARY_PATH', '')
+            env['ASAN_OPTIONS'] = 'detect_leaks=0:abort_on_error=1'
+            env['UBSAN_OPTIONS'] = 'halt_on_error=1:print_stacktrace=1'
         with open(os.path.join(self.path, name), 'w') as out:
             rc = subprocess.call(cmd, cwd=self.path, stdout=out,
                                  stderr=subprocess.STDOUT,
-                                 stdin=subprocess.DEVNULL)
+                                 stdin=subprocess.DEVNULL, env=env)
         text = open(os.path.join(self.path, name)).read()
         if fail:
             check(rc != 0, '%s should have failed' % ' '.join(cmd))
@@ -643,6 +655,23 @@ def box2D_cornerPointPatches(runDir):
 
 
 @test
+def wedge_axisymmetricPiston(runDir):
+    """A wedge (axisymmetric) case: the piston's motion decays linearly to
+    the fixed end, an affine field the graph must reproduce exactly, with
+    the points kept on the wedge planes."""
+    case = newCase('wedge', runDir, 'piston')
+    log = case.run('moveDynamicMesh')
+    check(len(stepLines(log)) == 2, 'expected 2 step lines')
+    p0, p = case.points(), case.points('0.5')
+    expected = p0.copy()
+    expected[:, 0] += 0.6*(1 - p0[:, 0]/4)
+    err = np.abs(p - expected).max()
+    check(err < 1e-12*4, 'piston field off by %g' % err)
+    checkMesh(case, '0.5')
+    return 'linear piston field reproduced to %.2g' % err
+
+
+@test
 def box2D_tiltedPlane(runDir):
     """A 2D case whose empty direction is not an axis."""
     n = np.array([1.0, 2.0, 3.0])
@@ -685,7 +714,14 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[1])
     parser.add_argument('-k', default='', help='run tests matching this')
     parser.add_argument('--run', default=None, help='run directory')
+    parser.add_argument('--sanitize', default=None,
+                        help='folder of the sanitized library')
     args = parser.parse_args()
+    if args.sanitize:
+        gcc = lambda lib: subprocess.check_output(
+            ['gcc', '-print-file-name=' + lib]).decode().strip()
+        SANITIZE.update(libdir=args.sanitize,
+                        preload=gcc('libasan.so') + ' ' + gcc('libubsan.so'))
 
     runDir = args.run or tempfile.mkdtemp(prefix='dgmCaseTests-')
     os.makedirs(runDir, exist_ok=True)
@@ -693,7 +729,7 @@ def main():
 
     passed = failed = 0
     for fn in TESTS:
-        if args.k not in fn.__name__:
+        if not re.search(args.k, fn.__name__):
             continue
         t0 = time.time()
         try:
