@@ -654,6 +654,32 @@ def box2D_cornerPointPatches(runDir):
         % int(m.group(1))
 
 
+def topologyChange(runDir, name):
+    """updateMesh with a renumbering map (tests/apps): the graph and the
+    control set are rebuilt on the new numbering, no stale index."""
+    app = os.path.join(HERE, '..', 'apps', 'Test-delaunayGraphUpdateMesh')
+    subprocess.check_call(['wmake', '-s', app], stdout=subprocess.DEVNULL,
+                          stderr=subprocess.DEVNULL)
+    case = newCase(name, runDir, 'updateMesh')
+    log = case.run('Test-delaunayGraphUpdateMesh')
+    check(log.count('graph of') == 2, 'the graph was not rebuilt')
+    check('\nOK\n' in log, log[-1500:])
+    m = re.search(r'Largest difference.*?: (\S+)', log)
+    r = re.search(r'Renumbered (\d+) of (\d+)', log)
+    return 'renumbered %s of %s points, rebuilt, points agree to %s' \
+        % (r.group(1), r.group(2), m.group(1))
+
+
+@test
+def box2D_topologyChangeRebuildsTheGraph(runDir):
+    return topologyChange(runDir, 'box2D')
+
+
+@test
+def sphere3D_topologyChangeRebuildsTheGraph(runDir):
+    return topologyChange(runDir, 'sphere3D')
+
+
 @test
 def wedge_axisymmetricPiston(runDir):
     """A wedge (axisymmetric) case: the piston's motion decays linearly to
