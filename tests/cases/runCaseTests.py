@@ -198,6 +198,17 @@ def newCase(name, runDir, label):
     return Case(dst)
 
 
+def overlayCase(name, runDir, label, overlay):
+    """A new case of mesh name with the files of tests/cases/overlay on it
+    (the fields and dictionaries of a flow solver)."""
+    case = newCase(name, runDir, label)
+    for sub in ['0', 'constant', 'system']:
+        for f in os.listdir(os.path.join(HERE, overlay, sub)):
+            shutil.copy(os.path.join(HERE, overlay, sub, f),
+                        case.file(sub, f))
+    return case
+
+
 def stepLines(text):
     return re.findall(r'^displacementDelaunayGraph: graph .*$', text, re.M)
 
@@ -493,14 +504,9 @@ def box2D_everyStepGraph(runDir):
 
 @test
 def box2D_pimpleFoam(runDir):
-    case = newCase('box2D', runDir, 'pimpleFoam')
-    for sub in ['0', 'constant', 'system']:
-        for f in os.listdir(os.path.join(HERE, 'pimple2D', sub)):
-            shutil.copy(os.path.join(HERE, 'pimple2D', sub, f),
-                        case.file(sub, f))
+    case = overlayCase('box2D', runDir, 'pimpleFoam', 'pimple2D')
     log = case.run('pimpleFoam')
-    check('End' in log.split('\n')[-3:] or log.rstrip().endswith('End'),
-          'pimpleFoam did not end')
+    check(log.rstrip().endswith('End'), 'pimpleFoam did not end')
     lines = stepLines(log)
     check(len(lines) == 5, 'expected 5 motion steps, got %d' % len(lines))
     cont = [float(v) for v in
@@ -517,11 +523,7 @@ def box2D_pimpleFoam(runDir):
 
 @test
 def box2D_rhoPimpleFoam(runDir):
-    case = newCase('box2D', runDir, 'rhoPimpleFoam')
-    for sub in ['0', 'constant', 'system']:
-        for f in os.listdir(os.path.join(HERE, 'rhoPimple2D', sub)):
-            shutil.copy(os.path.join(HERE, 'rhoPimple2D', sub, f),
-                        case.file(sub, f))
+    case = overlayCase('box2D', runDir, 'rhoPimpleFoam', 'rhoPimple2D')
     log = case.run('rhoPimpleFoam')
     check(log.rstrip().endswith('End'), 'rhoPimpleFoam did not end')
     lines = stepLines(log)
