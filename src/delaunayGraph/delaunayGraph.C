@@ -75,7 +75,8 @@ void moveLevel
     const int level,
     const int maxLevels,
     const int forcedLevels,
-    motionStats& stats
+    motionStats& stats,
+    const combineFunction& combine
 )
 {
     const int dim = g.dim();
@@ -107,11 +108,12 @@ void moveLevel
         pointWeights wN;
         const std::unique_ptr<graph> gN
         (
-            buildAndLocate(dim, X, nc, P, n, wN, stats, Y)
+            buildAndLocate(dim, X, nc, P, n, wN, stats, Y, combine)
         );
         moveLevel
         (
-            *gN, wN, Y, P, n, disp, level, maxLevels, forcedLevels, stats
+            *gN, wN, Y, P, n, disp, level, maxLevels, forcedLevels, stats,
+            combine
         );
         return;
     }
@@ -140,7 +142,7 @@ void moveLevel
     moveLevel
     (
         g, w, M.data(), P, n, half.data(), level + 1, maxLevels, forcedLevels,
-        stats
+        stats, combine
     );
 
     // Rebuild the graph at the midway configuration and locate the points
@@ -154,14 +156,14 @@ void moveLevel
     pointWeights wM;
     const std::unique_ptr<graph> gM
     (
-        buildAndLocate(dim, M.data(), nc, PM.data(), n, wM, stats, Y)
+        buildAndLocate(dim, M.data(), nc, PM.data(), n, wM, stats, Y, combine)
     );
 
     // Second half from there
     moveLevel
     (
         *gM, wM, Y, PM.data(), n, half.data(), level + 1, maxLevels,
-        forcedLevels, stats
+        forcedLevels, stats, combine
     );
 
     for (std::size_t i = 0; i < half.size(); ++i)
@@ -184,7 +186,8 @@ std::unique_ptr<graph> buildAndLocate
     std::size_t n,
     pointWeights& w,
     motionStats& stats,
-    const double* target
+    const double* target,
+    const combineFunction& combine
 )
 {
     auto t0 = clock::now();
@@ -194,6 +197,11 @@ std::unique_ptr<graph> buildAndLocate
 
     t0 = clock::now();
     g->locate(P, n, w);
+    if (combine)
+    {
+        combine(w.occupied);
+    }
+
     stats.locateTime += seconds(t0);
 
     return g;
@@ -242,7 +250,7 @@ void move
     double* disp,
     int maxLevels,
     motionStats& stats,
-    const acceptFunction& accept
+    const motionHooks& hooks
 )
 {
     if (w.size() != n)
@@ -255,9 +263,13 @@ void move
     for (int forced = 0; forced <= maxLevels; ++forced)
     {
         std::vector<double> result(disp, disp + nd);
-        moveLevel(g, w, Y, P, n, result.data(), 0, maxLevels, forced, stats);
+        moveLevel
+        (
+            g, w, Y, P, n, result.data(), 0, maxLevels, forced, stats,
+            hooks.combineOccupied
+        );
 
-        if (!accept || accept(result.data()))
+        if (!hooks.accept || hooks.accept(result.data()))
         {
             std::copy(result.begin(), result.end(), disp);
             return;

@@ -108,7 +108,8 @@ struct pointWeights
     //- Barycentric weights, nVerts per point, summing to one
     std::vector<double> weights;
 
-    //- Per graph element: whether a point is located in it
+    //- Per graph element: whether a point is strictly inside it (not on
+    //  a face, an edge or a vertex)
     std::vector<char> occupied;
 
     //- Number of points outside the hull of the control points
@@ -273,9 +274,24 @@ void mapIncrement
     double* disp
 );
 
+//- A check of a motion's result (the points' displacements, dim per
+//  point): false rejects it, e.g. a mesh whose cells it would invert
+typedef std::function<bool(const double* disp)> acceptFunction;
+
+//- Combines the elements that hold points (pointWeights::occupied) over
+//  the processors of a decomposed run (an OR), so that all decide alike
+typedef std::function<void(std::vector<char>& occupied)> combineFunction;
+
+//- The optional callbacks of a motion
+struct motionHooks
+{
+    acceptFunction accept;
+    combineFunction combineOccupied;
+};
+
 //- Build the graph of nc control points X (triangulated nudged towards
 //  target, if given) and locate the n points P in it; the times go to
-//  stats
+//  stats; the occupancy is combined with combine, if given
 std::unique_ptr<graph> buildAndLocate
 (
     int dim,
@@ -285,12 +301,9 @@ std::unique_ptr<graph> buildAndLocate
     std::size_t n,
     pointWeights& w,
     motionStats& stats,
-    const double* target = nullptr
+    const double* target = nullptr,
+    const combineFunction& combine = combineFunction()
 );
-
-//- A check of a motion's result (the points' displacements, dim per
-//  point): false rejects it, e.g. a mesh whose cells it would invert
-typedef std::function<bool(const double* disp)> acceptFunction;
 
 //- Move n points with graph g from its build configuration to control
 //  positions Y. P are the points' positions at build and w their location
@@ -298,10 +311,12 @@ typedef std::function<bool(const double* disp)> acceptFunction;
 //  that holds points would invert, the graph is first rebuilt nudged
 //  towards Y, then the step is halved: the graph moves to the midway
 //  configuration, is rebuilt there, the points are located anew and the
-//  rest is done from there, up to maxLevels halvings. If accept rejects the
-//  result, the motion is done again with one more forced halving, up to
-//  maxLevels. Throws error if the motion cannot be made valid; disp is then
-//  left as it was.
+//  rest is done from there, up to maxLevels halvings. If hooks.accept
+//  rejects the result, the motion is done again with one more forced
+//  halving, up to maxLevels. Throws error if the motion cannot be made
+//  valid; disp is then left as it was. In a decomposed run w must hold the
+//  occupancy combined over the processors, and hooks.combineOccupied
+//  combines that of the graphs built here.
 void move
 (
     const graph& g,
@@ -312,7 +327,7 @@ void move
     double* disp,
     int maxLevels,
     motionStats& stats,
-    const acceptFunction& accept = acceptFunction()
+    const motionHooks& hooks = motionHooks()
 );
 
 

@@ -549,7 +549,15 @@ public:
             int* vi = &w.vertices[nv*i];
             double* e = &w.weights[nv*i];
             Cgal::weights(&q[Dim*i], v, e);
-            w.occupied[c->info()] = 1;
+
+            // A point strictly inside holds its element: one on a face, an
+            // edge or a vertex (every control point) moves with those
+            // alone, whichever element the walk returned, so that the
+            // occupancy depends on the points, not on the walk
+            if (*std::min_element(e, e + nv) > 1e-12)
+            {
+                w.occupied[c->info()] = 1;
+            }
 
             bool outside = false;
             for (int j = 0; j < nv; ++j)

@@ -869,12 +869,27 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     delaunayGraph::motionStats stats;
     std::vector<double> disp;
 
+    delaunayGraph::motionHooks hooks;
+
+    // Decomposed: the elements that hold points on any processor, so that
+    // every processor sub-steps alike (and as the serial run)
+    if (Pstream::parRun())
+    {
+        hooks.combineOccupied = [](std::vector<char>& occupied)
+        {
+            boolList any(label(occupied.size()));
+            std::copy(occupied.begin(), occupied.end(), any.begin());
+            Pstream::listCombineGather(any, orEqOp<bool>());
+            Pstream::listCombineScatter(any);
+            std::copy(any.begin(), any.end(), occupied.begin());
+        };
+    }
+
     // The moved mesh must have no inverted cell: a motion that would invert
     // some is done again in more sub-steps
-    delaunayGraph::acceptFunction accept;
     if (checkMeshMotion_)
     {
-        accept = [this](const double* d)
+        hooks.accept = [this](const double* d)
         {
             vectorField D;
             unproject
@@ -898,7 +913,8 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
                 graph0_ = delaunayGraph::buildAndLocate
                 (
                     nd, controlPoints0_.data(), controlGathered_.size(),
-                    P0.data(), nMapped, *weights0_, stats
+                    P0.data(), nMapped, *weights0_, stats, nullptr,
+                    hooks.combineOccupied
                 );
 
                 if (writeGraph_)
@@ -921,7 +937,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
             delaunayGraph::move
             (
                 *graph0_, *weights0_, Y.data(), P0.data(), nMapped,
-                disp.data(), maxSubSteps_, stats, accept
+                disp.data(), maxSubSteps_, stats, hooks
             );
         }
         else
@@ -948,7 +964,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
                     delaunayGraph::buildAndLocate
                     (
                         nd, X.data(), controlGathered_.size(), P.data(),
-                        nMapped, w, stats
+                        nMapped, w, stats, nullptr, hooks.combineOccupied
                     )
                 );
 
@@ -961,7 +977,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
                 delaunayGraph::move
                 (
                     *g, w, Y.data(), P.data(), nMapped, disp.data(),
-                    maxSubSteps_, stats, accept
+                    maxSubSteps_, stats, hooks
                 );
             }
         }

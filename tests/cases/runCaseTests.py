@@ -320,20 +320,27 @@ def sphere3D_affineMotionIsExactInside(runDir):
 
 
 def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
-                          corners=False):
+                          corners=False, bodyCondition=None):
     """Decomposed runs give the serial points (reconstructPar)."""
-    label = '%s%d%s' % (method, nProcs, '-corners' if corners else '')
+    label = '%s%d%s%s' % (method, nProcs, '-corners' if corners else '',
+                          '-body' if bodyCondition else '')
     serial = newCase(name, runDir, 'serial-' + label)
     par = newCase(name, runDir, 'parallel-' + label)
     for case in (serial, par):
         case.set('system/controlDict', 'endTime', '0.5')
+        if bodyCondition:
+            pd = open(case.file('0', 'pointDisplacement')).read()
+            pd = re.sub(r'(\n    (body|sphere)\n)    \{.*?\n    \}\n',
+                        r'\1' + bodyCondition, pd, flags=re.S)
+            case.write('0/pointDisplacement', pd)
         if corners:
             # Only the body and the far field's corners: most processors
             # hold no control point
             case.set('constant/dynamicMeshDict',
                      'displacementDelaunayGraphCoeffs/cornerPointPatches',
                      '(farField)')
-    serial.run('moveDynamicMesh')
+    slog = serial.run('moveDynamicMesh')
+    nSub = max(int(v) for v in re.findall(r'(\d+) sub-step\(s\)', slog))
 
     par.write('system/decomposeParDict', """FoamFile
 {
@@ -346,6 +353,9 @@ coeffs { %s }
     par.run('decomposePar')
     log = par.run('moveDynamicMesh', np_=nProcs)
     check(len(stepLines(log)) == 2, 'expected 2 step lines in parallel')
+    check(re.findall(r'(\d+) sub-step', log) == re.findall(r'(\d+) sub-step',
+                                                            slog),
+          'parallel sub-stepped unlike serial')
     par.run('reconstructPar')
 
     worst = 0
@@ -355,8 +365,8 @@ coeffs { %s }
         worst = max(worst, np.abs(ps - pp).max()/np.abs(ps).max())
     check(worst < 1e-12, 'parallel differs from serial by %.3g' % worst)
     checkMesh(par, '0.5')
-    return '%d processors (%s%s) match serial to %.2g' \
-        % (nProcs, method, ', corners only' if corners else '', worst)
+    return '%d processors (%s%s) match serial to %.2g (%d sub-steps)' \
+        % (nProcs, method, ', corners only' if corners else '', worst, nSub)
 
 
 @test
@@ -409,6 +419,21 @@ def sphere3D_generalAffineMotionIsExactInside(runDir):
         checkMesh(case, '%g' % t)
     check(err < 1e-12, 'affine invariant: max error %.3g' % err)
     return 'stretch + rotation + translation reproduced to %.2g' % err
+
+
+@test
+def sphere3D_subSteppedParallelMatchesSerial(runDir):
+    """A large turn of the body in one step: sub-steps and rebuilt graphs,
+    decided alike on every processor."""
+    return parallelMatchesSerial(runDir, 'sphere3D', 'simple', 'n (2 2 1);',
+                                 nProcs=4, bodyCondition="""    {
+        type            affineMotionDisplacement;
+        origin          (0 0 0);
+        axis            (0 0 1);
+        angle           table ((0 0) (0.25 45));
+        value           uniform (0 0 0);
+    }
+""")
 
 
 @test

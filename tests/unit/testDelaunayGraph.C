@@ -601,7 +601,7 @@ TEST_P(coreTest, randomLargeMotionsNeverTangleSilently)
         motionStats stats;
         try
         {
-            move(g, w, Y.data(), P.data(), n, disp.data(), 5, stats, valid);
+            move(g, w, Y.data(), P.data(), n, disp.data(), 5, stats, {valid, {}});
             ASSERT_TRUE(valid(disp.data())) << "trial " << trial;
             ++nAccepted;
             nSubStepped += stats.nSubSteps > 1;
