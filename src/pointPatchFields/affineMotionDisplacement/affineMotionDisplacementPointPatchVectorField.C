@@ -49,20 +49,9 @@ affineMotionDisplacementPointPatchVectorField
     prescribedDisplacementPointPatchVectorField(p, iF, dict),
     origin_(dict.get<vector>("origin")),
     axis_(dict.found("angle") ? dict.get<vector>("axis") : vector(0, 0, 1)),
-    angle_
-    (
-        dict.found("angle") ? Function1<scalar>::New("angle", dict) : nullptr
-    ),
-    scale_
-    (
-        dict.found("scale") ? Function1<vector>::New("scale", dict) : nullptr
-    ),
-    translation_
-    (
-        dict.found("translation")
-      ? Function1<vector>::New("translation", dict)
-      : nullptr
-    )
+    angle_(optionalFunction1<scalar>("angle", dict)),
+    scale_(optionalFunction1<vector>("scale", dict)),
+    translation_(optionalFunction1<vector>("translation", dict))
 {
     if (mag(axis_) < VSMALL)
     {
@@ -88,12 +77,9 @@ affineMotionDisplacementPointPatchVectorField
     prescribedDisplacementPointPatchVectorField(ptf, p, iF, mapper),
     origin_(ptf.origin_),
     axis_(ptf.axis_),
-    angle_(ptf.angle_.valid() ? ptf.angle_->clone().ptr() : nullptr),
-    scale_(ptf.scale_.valid() ? ptf.scale_->clone().ptr() : nullptr),
-    translation_
-    (
-        ptf.translation_.valid() ? ptf.translation_->clone().ptr() : nullptr
-    )
+    angle_(cloneFunction1(ptf.angle_)),
+    scale_(cloneFunction1(ptf.scale_)),
+    translation_(cloneFunction1(ptf.translation_))
 {}
 
 
@@ -107,12 +93,9 @@ affineMotionDisplacementPointPatchVectorField
     prescribedDisplacementPointPatchVectorField(ptf, iF),
     origin_(ptf.origin_),
     axis_(ptf.axis_),
-    angle_(ptf.angle_.valid() ? ptf.angle_->clone().ptr() : nullptr),
-    scale_(ptf.scale_.valid() ? ptf.scale_->clone().ptr() : nullptr),
-    translation_
-    (
-        ptf.translation_.valid() ? ptf.translation_->clone().ptr() : nullptr
-    )
+    angle_(cloneFunction1(ptf.angle_)),
+    scale_(cloneFunction1(ptf.scale_)),
+    translation_(cloneFunction1(ptf.translation_))
 {}
 
 

@@ -20,26 +20,6 @@ License
 #include "addToRunTimeSelectionTable.H"
 #include "unitConversion.H"
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-Foam::autoPtr<Foam::Function1<Foam::scalar>> optionalFunction1
-(
-    const Foam::word& key,
-    const Foam::dictionary& dict
-)
-{
-    return
-        dict.found(key)
-      ? Foam::Function1<Foam::scalar>::New(key, dict)
-      : Foam::autoPtr<Foam::Function1<Foam::scalar>>();
-}
-
-} // End anonymous namespace
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::bendingTwistDisplacementPointPatchVectorField::
@@ -74,8 +54,8 @@ bendingTwistDisplacementPointPatchVectorField
     spanDir_(dict.get<vector>("spanDirection")),
     bendDir_(dict.get<vector>("bendingDirection")),
     span_(dict.get<scalar>("span")),
-    twist_(optionalFunction1("twist", dict)),
-    tipDisplacement_(optionalFunction1("tipDisplacement", dict)),
+    twist_(optionalFunction1<scalar>("twist", dict)),
+    tipDisplacement_(optionalFunction1<scalar>("tipDisplacement", dict)),
     twistExponent_(dict.getOrDefault<scalar>("twistExponent", 1)),
     bendingExponent_(dict.getOrDefault<scalar>("bendingExponent", 2))
 {
@@ -109,13 +89,8 @@ bendingTwistDisplacementPointPatchVectorField
     spanDir_(ptf.spanDir_),
     bendDir_(ptf.bendDir_),
     span_(ptf.span_),
-    twist_(ptf.twist_.valid() ? ptf.twist_->clone().ptr() : nullptr),
-    tipDisplacement_
-    (
-        ptf.tipDisplacement_.valid()
-      ? ptf.tipDisplacement_->clone().ptr()
-      : nullptr
-    ),
+    twist_(cloneFunction1(ptf.twist_)),
+    tipDisplacement_(cloneFunction1(ptf.tipDisplacement_)),
     twistExponent_(ptf.twistExponent_),
     bendingExponent_(ptf.bendingExponent_)
 {}
@@ -133,13 +108,8 @@ bendingTwistDisplacementPointPatchVectorField
     spanDir_(ptf.spanDir_),
     bendDir_(ptf.bendDir_),
     span_(ptf.span_),
-    twist_(ptf.twist_.valid() ? ptf.twist_->clone().ptr() : nullptr),
-    tipDisplacement_
-    (
-        ptf.tipDisplacement_.valid()
-      ? ptf.tipDisplacement_->clone().ptr()
-      : nullptr
-    ),
+    twist_(cloneFunction1(ptf.twist_)),
+    tipDisplacement_(cloneFunction1(ptf.tipDisplacement_)),
     twistExponent_(ptf.twistExponent_),
     bendingExponent_(ptf.bendingExponent_)
 {}

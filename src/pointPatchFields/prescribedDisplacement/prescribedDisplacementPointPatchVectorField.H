@@ -43,6 +43,7 @@ SourceFiles
 #define prescribedDisplacementPointPatchVectorField_H
 
 #include "fixedValuePointPatchField.H"
+#include "Function1.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -66,6 +67,33 @@ class prescribedDisplacementPointPatchVectorField
 protected:
 
     // Protected Member Functions
+
+        //- The Function1 entry key of dict, if there is one
+        template<class Type>
+        static autoPtr<Function1<Type>> optionalFunction1
+        (
+            const word& key,
+            const dictionary& dict
+        )
+        {
+            return
+                dict.found(key)
+              ? Function1<Type>::New(key, dict)
+              : autoPtr<Function1<Type>>();
+        }
+
+        //- A copy of an optional Function1
+        template<class Type>
+        static autoPtr<Function1<Type>> cloneFunction1
+        (
+            const autoPtr<Function1<Type>>& f
+        )
+        {
+            return autoPtr<Function1<Type>>
+            (
+                f.valid() ? f->clone().ptr() : nullptr
+            );
+        }
 
         //- Set the value from p0, or read it, once the derived class is
         //  constructed from a dictionary
