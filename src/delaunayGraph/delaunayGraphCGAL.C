@@ -532,15 +532,22 @@ public:
 
             // A sliver gives ill-conditioned weights: take the neighbour
             // across its largest facet (the point is on it, to within the
-            // sliver's thickness)
+            // sliver's thickness). Not for a point on a vertex (every
+            // control point): that vertex alone moves it, where the
+            // neighbour across the facet opposite would extrapolate
             const double* v[nv];
+            int atVertex = -1;
             for (int hop = 0; hop < 16; ++hop)
             {
                 for (int j = 0; j < nv; ++j)
                 {
                     v[j] = x(c->vertex(j)->info());
+                    if (std::equal(v[j], v[j] + Dim, &q[Dim*i]))
+                    {
+                        atVertex = j;
+                    }
                 }
-                if (!thin_[c->info()]) break;
+                if (atVertex >= 0 || !thin_[c->info()]) break;
                 const Cell next = c->neighbor(Cgal::largestFacet(v));
                 if (dt_.is_infinite(next)) break;
                 c = next;
@@ -548,7 +555,15 @@ public:
 
             int* vi = &w.vertices[nv*i];
             double* e = &w.weights[nv*i];
-            Cgal::weights(&q[Dim*i], v, e);
+            if (atVertex >= 0)
+            {
+                std::fill(e, e + nv, 0.0);
+                e[atVertex] = 1;
+            }
+            else
+            {
+                Cgal::weights(&q[Dim*i], v, e);
+            }
 
             // A point strictly inside holds its element: one on a face, an
             // edge or a vertex (every control point) moves with those

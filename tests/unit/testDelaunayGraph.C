@@ -492,6 +492,67 @@ TEST_P(coreTest, flatBoundariesNeitherSliverNorDisconnect)
 }
 
 
+TEST_P(coreTest, meshPointsOnControlPointsFollowThemExactly)
+{
+    const int dim = GetParam();
+
+    // Two cospherical (cocircular) sets, a body and a far field, as a
+    // body's O-grid has: the graph between and inside them is full of
+    // slivers, and every body point is a vertex of some
+    const int ns = dim == 2 ? 200 : 1500;
+    field X;
+    for (const double r : {0.5, 20.0})
+    {
+        for (int k = 0; k < ns; ++k)
+        {
+            double d[3];
+            if (dim == 2)
+            {
+                const double t = 2*M_PI*(k + 0.5)/ns;
+                d[0] = std::cos(t);
+                d[1] = std::sin(t);
+            }
+            else
+            {
+                const double z = 1 - 2*(k + 0.5)/ns;
+                const double a = M_PI*(3 - std::sqrt(5.0))*k;
+                d[0] = std::sqrt(1 - z*z)*std::cos(a);
+                d[1] = std::sqrt(1 - z*z)*std::sin(a);
+                d[2] = z;
+            }
+            for (int c = 0; c < dim; ++c) X.push_back(r*d[c]);
+        }
+    }
+    const std::size_t nc = X.size()/dim;
+    const graph g(dim, X.data(), nc);
+
+    // The body turns and moves, the far field stays: not affine
+    field Y(X);
+    double R[3][3];
+    rotation(0.03, R);
+    for (int k = 0; k < ns; ++k)
+    {
+        double* y = &Y[dim*k];
+        const double x0 = y[0], x1 = y[1];
+        y[0] = R[0][0]*x0 + R[0][1]*x1 + 0.01;
+        y[1] = R[1][0]*x0 + R[1][1]*x1;
+    }
+
+    // The mesh points on the control points (every boundary point of a
+    // mesh) move with their own control point alone
+    pointWeights w;
+    g.locate(X.data(), nc, w);
+    field disp(X.size(), 0.0);
+    mapIncrement(g, w, Y.data(), disp.data());
+    double maxErr = 0;
+    for (std::size_t i = 0; i < X.size(); ++i)
+    {
+        maxErr = std::max(maxErr, std::abs(X[i] + disp[i] - Y[i]));
+    }
+    EXPECT_LT(maxErr, 1e-14) << "a control point's own mesh point does not follow it";
+}
+
+
 TEST_P(coreTest, randomLargeMotionsNeverTangleSilently)
 {
     // A body (points on a circle or sphere of radius 0.3) in a box, and a
