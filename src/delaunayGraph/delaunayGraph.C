@@ -269,7 +269,11 @@ void move
             hooks.combineOccupied
         );
 
-        if (!hooks.accept || hooks.accept(result.data()))
+        const auto t0 = clock::now();
+        const bool accepted = !hooks.accept || hooks.accept(result.data());
+        stats.checkTime += seconds(t0);
+
+        if (accepted)
         {
             std::copy(result.begin(), result.end(), disp);
             return;

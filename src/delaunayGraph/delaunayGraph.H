@@ -51,9 +51,11 @@ Description
     rebuilt at the same configuration nudged a hair (1e-6) towards the
     target: the ambiguous choices then follow the motion. Elements flat to
     round-off at build (measure below 1e-10 of the longest edge^dim) count
-    as inverted only when significantly so, and no point is located in an
-    element thinner than 1e-5 (it moves to the neighbour across the
-    largest facet).
+    as inverted only when significantly so. A point inside a sliver
+    (thinner than 1e-5) goes to the neighbour that holds it to within 1e-3
+    (barycentric), if that one is no sliver: the point is on their common
+    facet to within the sliver's thickness. A point on a control point
+    moves with it alone.
 
 SourceFiles
     delaunayGraph.C
@@ -250,10 +252,12 @@ struct motionStats
     //- Points outside the hull, largest over the graphs used
     std::size_t nOutside = 0;
 
-    //- Seconds spent building graphs, locating points and mapping
+    //- Seconds spent building graphs, locating points, mapping (with the
+    //  graph's orientation checks) and in the accept hook (the mesh check)
     double buildTime = 0;
     double locateTime = 0;
     double mapTime = 0;
+    double checkTime = 0;
 };
 
 

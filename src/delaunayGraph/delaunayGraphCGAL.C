@@ -63,7 +63,7 @@ public:
     //  only when they are significantly inverted
     std::vector<char> flat_;
 
-    //- Elements thinner than thinTolerance: no point is located in them
+    //- Elements thinner than thinTolerance: slivers, which points leave
     std::vector<char> thin_;
 
     //- Whether the triangulation was built nudged towards a target
@@ -93,9 +93,13 @@ namespace
 //  sign is noise. At a target they count as inverted only below minus this.
 constexpr double flatTolerance = 1e-10;
 
-//- Elements thinner than this give ill-conditioned weights: a point
-//  located in one is moved to the neighbour across its largest facet
+//- Elements thinner than this (slivers) invert under the slightest
+//  motion: a point located in one goes to a neighbour (leaveSliver)
 constexpr double thinTolerance = 1e-5;
+
+//- How far (barycentric) outside a sliver's neighbour a point of the
+//  sliver may be to go to that neighbour
+constexpr double sliverReach = 1e-3;
 
 //- A graph nudged towards a target is triangulated at X + nudge (Y - X)
 constexpr double nudge = 1e-6;
@@ -256,26 +260,6 @@ struct cgal2
     {
         weights2(p, v, e);
     }
-
-    //- Index of the neighbour across the largest facet
-    static int largestFacet(const double* const v[3])
-    {
-        int best = 0;
-        double bestL = -1;
-        for (int j = 0; j < 3; ++j)
-        {
-            const double* a = v[(j + 1) % 3];
-            const double* b = v[(j + 2) % 3];
-            const double l =
-                (a[0] - b[0])*(a[0] - b[0]) + (a[1] - b[1])*(a[1] - b[1]);
-            if (l > bestL)
-            {
-                bestL = l;
-                best = j;
-            }
-        }
-        return best;
-    }
 };
 
 
@@ -335,33 +319,6 @@ struct cgal3
     static void weights(const double* p, const double* const v[4], double* e)
     {
         weights3(p, v, e);
-    }
-
-    static int largestFacet(const double* const v[4])
-    {
-        int best = 0;
-        double bestA = -1;
-        for (int j = 0; j < 4; ++j)
-        {
-            const double* a = v[(j + 1) % 4];
-            const double* b = v[(j + 2) % 4];
-            const double* c = v[(j + 3) % 4];
-            const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-            const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-            const double n[3] =
-            {
-                u[1]*w[2] - u[2]*w[1],
-                u[2]*w[0] - u[0]*w[2],
-                u[0]*w[1] - u[1]*w[0]
-            };
-            const double area = n[0]*n[0] + n[1]*n[1] + n[2]*n[2];
-            if (area > bestA)
-            {
-                bestA = area;
-                best = j;
-            }
-        }
-        return best;
     }
 };
 
@@ -491,6 +448,55 @@ public:
         return dt_.number_of_vertices() - (1 << Dim);
     }
 
+    //- Move a point strictly inside sliver c (vertices v, weights e) to
+    //  the neighbour that holds it best, if that one is no sliver and
+    //  holds it to within sliverReach (barycentric; any, if c is flat to
+    //  round-off): the point is then on their common facet to within the
+    //  sliver's thickness. Returns whether it moved (c, v and e are then
+    //  the neighbour's)
+    bool leaveSliver
+    (
+        Cell& c,
+        const double* p,
+        const double* v[nv],
+        double* e,
+        const bool anyReach
+    ) const
+    {
+        Cell best;
+        double bestMin =
+            anyReach ? -std::numeric_limits<double>::max() : -sliverReach;
+        double eb[nv], en[nv];
+        const double* vb[nv];
+        for (int f = 0; f < nv; ++f)
+        {
+            const Cell nb = c->neighbor(f);
+            if (dt_.is_infinite(nb) || thin_[nb->info()]) continue;
+            const double* vn[nv];
+            for (int j = 0; j < nv; ++j)
+            {
+                vn[j] = x(nb->vertex(j)->info());
+            }
+            Cgal::weights(p, vn, en);
+            const double m = *std::min_element(en, en + nv);
+            if (m > bestMin)
+            {
+                bestMin = m;
+                best = nb;
+                std::copy(en, en + nv, eb);
+                std::copy(vn, vn + nv, vb);
+            }
+        }
+        if (best == Cell())
+        {
+            return false;
+        }
+        c = best;
+        std::copy(vb, vb + nv, v);
+        std::copy(eb, eb + nv, e);
+        return true;
+    }
+
     void locate(const double* q, std::size_t n, pointWeights& w) const
     {
         w.nVerts = nv;
@@ -530,46 +536,50 @@ public:
                 c = c->neighbor(c->index(dt_.infinite_vertex()));
             }
 
-            // A sliver gives ill-conditioned weights: take the neighbour
-            // across its largest facet (the point is on it, to within the
-            // sliver's thickness). Not for a point on a vertex (every
-            // control point): that vertex alone moves it, where the
-            // neighbour across the facet opposite would extrapolate
             const double* v[nv];
             int atVertex = -1;
-            for (int hop = 0; hop < 16; ++hop)
+            for (int j = 0; j < nv; ++j)
             {
-                for (int j = 0; j < nv; ++j)
+                v[j] = x(c->vertex(j)->info());
+                if (std::equal(v[j], v[j] + Dim, &q[Dim*i]))
                 {
-                    v[j] = x(c->vertex(j)->info());
-                    if (std::equal(v[j], v[j] + Dim, &q[Dim*i]))
-                    {
-                        atVertex = j;
-                    }
+                    atVertex = j;
                 }
-                if (atVertex >= 0 || !thin_[c->info()]) break;
-                const Cell next = c->neighbor(Cgal::largestFacet(v));
-                if (dt_.is_infinite(next)) break;
-                c = next;
             }
 
             int* vi = &w.vertices[nv*i];
             double* e = &w.weights[nv*i];
+            bool holds = false;
             if (atVertex >= 0)
             {
+                // On a vertex (every control point): that vertex alone
+                // moves it, whichever element the walk returned
                 std::fill(e, e + nv, 0.0);
                 e[atVertex] = 1;
             }
             else
             {
                 Cgal::weights(&q[Dim*i], v, e);
+
+                // A point strictly inside holds its element: one on a
+                // face or an edge moves with those alone, whichever
+                // element the walk returned, so that the occupancy depends
+                // on the points, not on the walk
+                holds = *std::min_element(e, e + nv) > 1e-12;
+
+                // A sliver, whose inversion the slightest motion may
+                // decide: a point in it goes to the neighbour it is on the
+                // facet of, to within the sliver's thickness, if that one
+                // is no sliver. Else it stays (its weights are exact but
+                // in an element flat to round-off, where it always goes)
+                const int ci = c->info();
+                if (thin_[ci] && (holds || flat_[ci]))
+                {
+                    holds = leaveSliver(c, &q[Dim*i], v, e, flat_[ci]) || holds;
+                }
             }
 
-            // A point strictly inside holds its element: one on a face, an
-            // edge or a vertex (every control point) moves with those
-            // alone, whichever element the walk returned, so that the
-            // occupancy depends on the points, not on the walk
-            if (*std::min_element(e, e + nv) > 1e-12)
+            if (holds)
             {
                 w.occupied[c->info()] = 1;
             }

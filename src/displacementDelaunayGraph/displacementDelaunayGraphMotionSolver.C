@@ -674,6 +674,7 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
     const scalar tBuild = returnReduce(stats.buildTime, maxOp<scalar>());
     const scalar tLocate = returnReduce(stats.locateTime, maxOp<scalar>());
     const scalar tMap = returnReduce(stats.mapTime, maxOp<scalar>());
+    const scalar tCheck = returnReduce(stats.checkTime, maxOp<scalar>());
 
     const delaunayGraph::graph* g = graph0_.get();
 
@@ -694,7 +695,12 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
         << ", " << nOutside << " point(s) outside the hull"
         << "; build " << formatSeconds(tBuild).c_str()
         << ", locate " << formatSeconds(tLocate).c_str()
-        << ", map " << formatSeconds(tMap).c_str() << endl;
+        << ", map " << formatSeconds(tMap).c_str();
+    if (checkMeshMotion_)
+    {
+        Info<< ", mesh check " << formatSeconds(tCheck).c_str();
+    }
+    Info<< endl;
 }
 
 
