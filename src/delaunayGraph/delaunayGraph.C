@@ -263,14 +263,18 @@ void move
     for (int forced = 0; forced <= maxLevels; ++forced)
     {
         std::vector<double> result(disp, disp + nd);
+        const int nBuilds = stats.nGraphBuilds, nSubSteps = stats.nSubSteps;
         moveLevel
         (
             g, w, Y, P, n, result.data(), 0, maxLevels, forced, stats,
             hooks.combineOccupied
         );
+        const bool single =
+            stats.nGraphBuilds == nBuilds && stats.nSubSteps == nSubSteps + 1;
 
         const auto t0 = clock::now();
-        const bool accepted = !hooks.accept || hooks.accept(result.data());
+        const bool accepted =
+            !hooks.accept || hooks.accept(result.data(), single ? &w : nullptr);
         stats.checkTime += seconds(t0);
 
         if (accepted)

@@ -110,6 +110,10 @@ struct pointWeights
     //- Barycentric weights, nVerts per point, summing to one
     std::vector<double> weights;
 
+    //- Graph element of each point: points in one element move by one
+    //  affine map
+    std::vector<int> elements;
+
     //- Per graph element: whether a point is strictly inside it (not on
     //  a face, an edge or a vertex)
     std::vector<char> occupied;
@@ -279,8 +283,13 @@ void mapIncrement
 );
 
 //- A check of a motion's result (the points' displacements, dim per
-//  point): false rejects it, e.g. a mesh whose cells it would invert
-typedef std::function<bool(const double* disp)> acceptFunction;
+//  point): false rejects it, e.g. a mesh whose cells it would invert.
+//  single: the location of the points, if the result is one map of one
+//  graph whose elements that hold points all stay positive (a cell whose
+//  points are in one element then moves by one positive affine map and
+//  needs no check), else nullptr
+typedef std::function<bool(const double* disp, const pointWeights* single)>
+    acceptFunction;
 
 //- Combines the elements that hold points (pointWeights::occupied) over
 //  the processors of a decomposed run (an OR), so that all decide alike

@@ -25,7 +25,7 @@ Description
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
-#include <CGAL/spatial_sort.h>
+#include <CGAL/hilbert_sort.h>
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/property_map.h>
@@ -502,6 +502,7 @@ public:
         w.nVerts = nv;
         w.vertices.assign(nv*n, 0);
         w.weights.assign(nv*n, 0.0);
+        w.elements.assign(n, -1);
         w.occupied.assign(flat_.size(), 0);
         w.nOutside = 0;
 
@@ -516,11 +517,12 @@ public:
         // from the previous point's element
         std::vector<std::size_t> order(n);
         std::iota(order.begin(), order.end(), 0);
-        CGAL::spatial_sort
+        CGAL::hilbert_sort
         (
             order.begin(),
             order.end(),
-            typename Cgal::SortTraits(CGAL::make_property_map(pts))
+            typename Cgal::SortTraits(CGAL::make_property_map(pts)),
+            CGAL::Hilbert_sort_middle_policy()
         );
 
         Cell hint;
@@ -579,6 +581,7 @@ public:
                 }
             }
 
+            w.elements[i] = c->info();
             if (holds)
             {
                 w.occupied[c->info()] = 1;

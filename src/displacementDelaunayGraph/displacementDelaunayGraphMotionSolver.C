@@ -286,8 +286,7 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     }
 
     controlReady_ = false;
-    graph0_.reset();
-    weights0_.reset();
+    clearGraphs();
 }
 
 
@@ -631,8 +630,46 @@ void Foam::displacementDelaunayGraphMotionSolver::calcControlPoints()
     Info<< ", graphUpdate " << graphUpdateTypeNames[graphUpdate_] << endl;
 
     controlReady_ = true;
+    clearGraphs();
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::clearGraphs()
+{
     graph0_.reset();
     weights0_.reset();
+    points0Mapped_.clear();
+    checkCells0_.reset();
+    graphB_.reset();
+    weightsB_.reset();
+    pointsB_.clear();
+    dispB_.clear();
+    timeB_.clear();
+}
+
+
+Foam::bitSet Foam::displacementDelaunayGraphMotionSolver::cellsToCheck
+(
+    const delaunayGraph::pointWeights& w
+) const
+{
+    const labelListList& cellPoints = mesh().cellPoints();
+    bitSet check(mesh().nCells());
+    forAll(cellPoints, celli)
+    {
+        const labelList& cp = cellPoints[celli];
+        const int e = w.elements[pointToMapped_[cp[0]]];
+        bool inOne = e >= 0 && w.occupied[e];
+        for (label k = 1; inOne && k < cp.size(); ++k)
+        {
+            inOne = w.elements[pointToMapped_[cp[k]]] == e;
+        }
+        if (!inOne)
+        {
+            check.set(celli);
+        }
+    }
+    return check;
 }
 
 
@@ -679,6 +716,11 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
     const delaunayGraph::graph* g = graph0_.get();
 
     Info<< typeName << ": graph ";
+    if (graphB_ && !timeB_.empty())
+    {
+        g = graphB_.get();
+        Info<< "of time " << timeB_ << ", ";
+    }
     if (g)
     {
         Info<< g->nVertices() << " vertices "
@@ -802,7 +844,8 @@ displacementDelaunayGraphMotionSolver
     e1_(1, 0, 0),
     e2_(0, 1, 0),
     normal_(0, 0, 1),
-    controlReady_(false)
+    controlReady_(false),
+    motionCheck_(mesh)
 {
     readCoeffs();
 }
@@ -826,7 +869,8 @@ displacementDelaunayGraphMotionSolver
     e1_(1, 0, 0),
     e2_(0, 1, 0),
     normal_(0, 0, 1),
-    controlReady_(false)
+    controlReady_(false),
+    motionCheck_(mesh)
 {
     readCoeffs();
 }
@@ -895,14 +939,44 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     // some is done again in more sub-steps
     if (checkMeshMotion_)
     {
-        hooks.accept = [this](const double* d)
+        hooks.accept =
+            [this](const double* d, const delaunayGraph::pointWeights* single)
         {
             vectorField D;
             unproject
             (
                 std::vector<double>(d, d + nDim_*mappedPoints_.size()), D
             );
-            return !mesh().checkMeshMotion(points0() + D, false);
+            const pointField newPoints(points0() + D);
+
+            // One map of one valid graph: only the cells that straddle its
+            // elements can invert. OpenFOAM's whole-mesh check is the
+            // faster where most do (a graph as fine as the mesh)
+            bitSet straddling;
+            const bitSet* cells = nullptr;
+            if (single == weights0_.get())
+            {
+                if (!checkCells0_)
+                {
+                    checkCells0_.reset(new bitSet(cellsToCheck(*single)));
+                }
+                cells = checkCells0_.get();
+            }
+            else if (single)
+            {
+                straddling = cellsToCheck(*single);
+                cells = &straddling;
+            }
+            if
+            (
+                !cells
+             || returnReduce(cells->count(), sumOp<label>())
+              > returnReduce(mesh().nCells(), sumOp<label>())/3
+            )
+            {
+                return !mesh().checkMeshMotion(newPoints, false);
+            }
+            return !motionCheck_.invalid(newPoints, *cells);
         };
     }
 
@@ -911,16 +985,15 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
         if (graphUpdate_ == FIXED)
         {
             // Graph on points0 once; each step maps the total displacement
-            const std::vector<double> P0(projectMapped(points0()));
-
             if (!graph0_)
             {
+                points0Mapped_ = projectMapped(points0());
                 weights0_.reset(new delaunayGraph::pointWeights);
                 graph0_ = delaunayGraph::buildAndLocate
                 (
                     nd, controlPoints0_.data(), controlGathered_.size(),
-                    P0.data(), nMapped, *weights0_, stats, nullptr,
-                    hooks.combineOccupied
+                    points0Mapped_.data(), nMapped, *weights0_, stats,
+                    nullptr, hooks.combineOccupied
                 );
 
                 if (writeGraph_)
@@ -939,11 +1012,51 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
                 writeGraphVTK(*graph0_, Y, time().timeName());
             }
 
+            const delaunayGraph::graph* g = graph0_.get();
+            const delaunayGraph::pointWeights* w = weights0_.get();
+            const std::vector<double>* P = &points0Mapped_;
             disp.assign(nd*nMapped, 0.0);
+
+            // Where the graph on points0 would invert: the graph rebuilt
+            // last, or one rebuilt on the current configuration, and the
+            // step from there
+            if (graph0_->nInverted(Y.data(), weights0_.get()))
+            {
+                if (!graphB_ || graphB_->nInverted(Y.data(), weightsB_.get()))
+                {
+                    std::vector<double> X(controlValues(oldDisp));
+                    for (std::size_t i = 0; i < X.size(); ++i)
+                    {
+                        X[i] += controlPoints0_[i];
+                    }
+                    pointsB_ = projectMapped(points0() + oldDisp);
+                    dispB_ = projectMapped(oldDisp);
+                    weightsB_.reset(new delaunayGraph::pointWeights);
+                    graphB_ = delaunayGraph::buildAndLocate
+                    (
+                        nd, X.data(), controlGathered_.size(),
+                        pointsB_.data(), nMapped, *weightsB_, stats,
+                        nullptr, hooks.combineOccupied
+                    );
+                    timeB_ = time().timeName
+                    (
+                        time().value() - time().deltaTValue()
+                    );
+                }
+                g = graphB_.get();
+                w = weightsB_.get();
+                P = &pointsB_;
+                disp = dispB_;
+            }
+            else
+            {
+                timeB_.clear();
+            }
+
             delaunayGraph::move
             (
-                *graph0_, *weights0_, Y.data(), P0.data(), nMapped,
-                disp.data(), maxSubSteps_, stats, hooks
+                *g, *w, Y.data(), P->data(), nMapped, disp.data(),
+                maxSubSteps_, stats, hooks
             );
         }
         else
@@ -1024,8 +1137,7 @@ void Foam::displacementDelaunayGraphMotionSolver::updateMesh
 
     // Point labels and points0 changed: no stale indices
     controlReady_ = false;
-    graph0_.reset();
-    weights0_.reset();
+    clearGraphs();
 }
 
 

@@ -96,15 +96,25 @@ Usage
     \endtable
 
     With graphUpdate fixed the graph is built once on points0 and each step
-    maps the total displacement: the mesh is a function of the boundary
-    displacement alone, so an oscillation returns exactly to the original
-    mesh. With everyStep the graph is rebuilt on the current configuration
-    at each time step and maps the increment, as the paper does for flap
+    maps the total displacement while that graph stays valid: the mesh is
+    then a function of the boundary displacement alone, so an oscillation
+    returns exactly to the original mesh. Where the graph on points0 would
+    invert, the step starts from a graph rebuilt on the current
+    configuration instead, kept for the next steps while it stays valid
+    (the log names its time; a restart starts from points0 again). With
+    everyStep the graph is rebuilt on the current configuration at each
+    time step and maps the increment, as the paper does for flap
     deployment.
+
+    The moved mesh is checked with polyMesh::checkMeshMotion's criteria,
+    on the cells that straddle graph elements only when the step was one
+    map of one valid graph (a cell inside one element moves by one positive
+    affine map: meshMotionCheck), on the whole mesh otherwise.
 
 See also
     Foam::displacementLaplacianFvMotionSolver
     Foam::pointConstraints
+    Foam::meshMotionCheck
 
 SourceFiles
     displacementDelaunayGraphMotionSolver.C
@@ -117,6 +127,8 @@ SourceFiles
 #include "displacementMotionSolver.H"
 #include "Enum.H"
 #include "HashSet.H"
+#include "bitSet.H"
+#include "meshMotionCheck.H"
 
 #include <memory>
 #include <vector>
@@ -224,6 +236,24 @@ private:
             //- Location of points0 in graph0_
             std::unique_ptr<delaunayGraph::pointWeights> weights0_;
 
+            //- points0 projected, nDim_ per mapped point
+            std::vector<double> points0Mapped_;
+
+            //- Cells that straddle elements of graph0_
+            std::unique_ptr<bitSet> checkCells0_;
+
+            //- The graph rebuilt where graph0_ would invert, its points'
+            //  location, positions and displacement (projected) and time
+            std::unique_ptr<delaunayGraph::graph> graphB_;
+            std::unique_ptr<delaunayGraph::pointWeights> weightsB_;
+            std::vector<double> pointsB_;
+            std::vector<double> dispB_;
+            word timeB_;
+
+
+        //- The check of the moved mesh
+        meshMotionCheck motionCheck_;
+
 
     // Private Member Functions
 
@@ -256,6 +286,13 @@ private:
         //- Graph control-point values of a point field: gathered from all
         //  processors, in the graph's order
         std::vector<double> controlValues(const UList<vector>& pf) const;
+
+        //- Forget the graphs (fixed) and what depends on them
+        void clearGraphs();
+
+        //- The cells whose points are not all in one graph element that
+        //  holds points (in the elements of w)
+        bitSet cellsToCheck(const delaunayGraph::pointWeights& w) const;
 
         //- Write the log line of a step
         void writeLog(const delaunayGraph::motionStats& stats) const;

@@ -707,6 +707,32 @@ def sphere3D_topologyChangeRebuildsTheGraph(runDir):
     return topologyChange(runDir, 'sphere3D')
 
 
+def meshCheckAgrees(runDir, name):
+    """meshMotionCheck on the cells that hold moved points decides as
+    polyMesh::checkMeshMotion on the whole mesh (tests/apps), over random
+    perturbations from harmless to tangling."""
+    app = os.path.join(HERE, '..', 'apps', 'Test-meshMotionCheck')
+    subprocess.check_call(['wmake', '-s', app], stdout=subprocess.DEVNULL,
+                          stderr=subprocess.DEVNULL)
+    case = newCase(name, runDir, 'meshMotionCheck')
+    log = case.run('Test-meshMotionCheck')
+    check('\nOK\n' in log, log[-1500:])
+    m = re.search(r'Agree (\d+), disagree (\d+); (\d+) valid, (\d+) invalid',
+                  log)
+    return ('%s perturbations decided alike (%s valid, %s invalid)'
+            % (m.group(1), m.group(3), m.group(4)))
+
+
+@test
+def box2D_meshCheckAgreesWithCheckMeshMotion(runDir):
+    return meshCheckAgrees(runDir, 'box2D')
+
+
+@test
+def sphere3D_meshCheckAgreesWithCheckMeshMotion(runDir):
+    return meshCheckAgrees(runDir, 'sphere3D')
+
+
 @test
 def wedge_axisymmetricPiston(runDir):
     """A wedge (axisymmetric) case: the piston's motion decays linearly to

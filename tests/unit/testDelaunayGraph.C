@@ -662,7 +662,19 @@ TEST_P(coreTest, randomLargeMotionsNeverTangleSilently)
         motionStats stats;
         try
         {
-            move(g, w, Y.data(), P.data(), n, disp.data(), 5, stats, {valid, {}});
+            // The accept hook is told when the result is one map of this
+            // graph, valid where it holds points (and only then)
+            const acceptFunction accept =
+                [&](const double* d, const pointWeights* single)
+            {
+                if (single)
+                {
+                    EXPECT_EQ(single, &w);
+                    EXPECT_EQ(g.nInverted(Y.data(), &w), 0u);
+                }
+                return valid(d);
+            };
+            move(g, w, Y.data(), P.data(), n, disp.data(), 5, stats, {accept, {}});
             ASSERT_TRUE(valid(disp.data())) << "trial " << trial;
             ++nAccepted;
             nSubStepped += stats.nSubSteps > 1;

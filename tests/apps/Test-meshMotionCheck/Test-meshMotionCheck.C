@@ -1,0 +1,106 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+Application
+    Test-meshMotionCheck
+
+Description
+    meshMotionCheck on some cells against polyMesh::checkMeshMotion on the
+    whole mesh: random perturbations of a random third of the points, from
+    harmless to tangling (a fraction of each point's shortest edge), checked
+    on the cells that hold a perturbed point. Both must decide alike every
+    time, and both outcomes must occur. Exits non-zero otherwise.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "meshMotionCheck.H"
+#include "Random.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    const pointField& p0 = mesh.points();
+    const edgeList& edges = mesh.edges();
+    scalarField hMin(mesh.nPoints(), GREAT);
+    for (const edge& e : edges)
+    {
+        const scalar l = e.mag(p0);
+        hMin[e.start()] = min(hMin[e.start()], l);
+        hMin[e.end()] = min(hMin[e.end()], l);
+    }
+
+    const meshMotionCheck check(mesh);
+    Random rnd(1234);
+    label nAgree = 0, nValid = 0, nInvalid = 0, nDisagree = 0;
+    for (const scalar amplitude : {0.05, 0.2, 0.4, 0.6, 0.8, 1.0, 1.5})
+    {
+        for (label trial = 0; trial < 8; ++trial)
+        {
+            pointField p(p0);
+            bitSet moved(mesh.nPoints());
+            forAll(p, pointi)
+            {
+                if (rnd.sample01<scalar>() < 1.0/3.0)
+                {
+                    vector d(rnd.sample01<vector>() - vector::uniform(0.5));
+                    p[pointi] += amplitude*hMin[pointi]*d/(mag(d) + VSMALL);
+                    moved.set(pointi);
+                }
+            }
+            bitSet cells(mesh.nCells());
+            forAll(mesh.cellPoints(), celli)
+            {
+                for (const label pointi : mesh.cellPoints()[celli])
+                {
+                    if (moved.test(pointi))
+                    {
+                        cells.set(celli);
+                        break;
+                    }
+                }
+            }
+
+            const bool whole = mesh.checkMeshMotion(p, false);
+            const bool some = check.invalid(p, cells);
+            const bool all = check.invalid(p, bitSet(mesh.nCells(), true));
+            if (whole == some && whole == all)
+            {
+                ++nAgree;
+            }
+            else
+            {
+                ++nDisagree;
+                Info<< "Disagree at amplitude " << amplitude << " trial "
+                    << trial << ": checkMeshMotion " << whole
+                    << ", meshMotionCheck on the moved cells " << some
+                    << ", on all " << all << endl;
+            }
+            (whole ? nInvalid : nValid) += 1;
+        }
+    }
+
+    Info<< "Agree " << nAgree << ", disagree " << nDisagree << "; "
+        << nValid << " valid, " << nInvalid << " invalid" << endl;
+
+    if (nDisagree || !nValid || !nInvalid)
+    {
+        Info<< "FAILED" << endl;
+        return 1;
+    }
+
+    Info<< "OK" << nl << "End" << endl;
+    return 0;
+}
+
+
+// ************************************************************************* //
