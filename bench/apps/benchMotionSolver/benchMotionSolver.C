@@ -1,0 +1,155 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+Application
+    benchMotionSolver
+
+Description
+    moveMesh with stopwatches: runs the motion solver of
+    constant/dynamicMeshDict over the case's time steps and times, apart,
+    the motion solver's own work (motionSolver::newPoints: boundary
+    conditions, solve, new points) and OpenFOAM's bookkeeping
+    (fvMesh::movePoints: geometry, fluxes). No mesh check per step, unlike
+    moveDynamicMesh. Writes the last time's mesh and prints one
+    "benchMotionSolver:" line per figure, for bench/run to collect:
+
+        solverTotal, solverFirst, solverMax   wall seconds of newPoints
+        movePointsTotal                       wall seconds of movePoints
+        steps                                 time steps run
+        meshRSS, peakRSS                      MB: resident after reading the
+                                              mesh, and the high-water mark
+                                              (summed over processors)
+
+    Times are the largest over the processors.
+
+Usage
+    \verbatim
+    benchMotionSolver [-case dir] [-parallel]
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "motionSolver.H"
+
+#include <chrono>
+#include <fstream>
+#include <string>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- A line of /proc/self/status in MB ("VmRSS", "VmHWM")
+double statusMB(const std::string& key)
+{
+    std::ifstream is("/proc/self/status");
+    std::string line;
+    while (std::getline(is, line))
+    {
+        if (line.compare(0, key.size() + 1, key + ":") == 0)
+        {
+            return std::stod(line.substr(key.size() + 1))/1024.0;
+        }
+    }
+    return 0;
+}
+
+double secondsSince(const std::chrono::steady_clock::time_point& t0)
+{
+    return std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - t0
+    ).count();
+}
+
+void report(const char* key, const double value, const char* unit)
+{
+    Info<< "benchMotionSolver: " << key << " " << value << " " << unit
+        << endl;
+}
+
+} // End anonymous namespace
+
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Times the motion solver of constant/dynamicMeshDict apart from"
+        " the mesh's own bookkeeping, over the case's time steps"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    const double meshRSS = returnReduce(statusMB("VmRSS"), sumOp<scalar>());
+
+    autoPtr<motionSolver> motionPtr = motionSolver::New(mesh);
+
+    double solverTotal = 0, solverFirst = 0, solverMax = 0;
+    double movePointsTotal = 0;
+    label nSteps = 0;
+
+    while (runTime.loop())
+    {
+        Info<< "Time = " << runTime.timeName() << endl;
+
+        auto t0 = std::chrono::steady_clock::now();
+        tmp<pointField> newPoints(motionPtr->newPoints());
+        const double tSolver = returnReduce(secondsSince(t0), maxOp<scalar>());
+
+        t0 = std::chrono::steady_clock::now();
+        mesh.movePoints(newPoints);
+        const double tMove = returnReduce(secondsSince(t0), maxOp<scalar>());
+
+        if (nSteps == 0)
+        {
+            solverFirst = tSolver;
+        }
+        solverTotal += tSolver;
+        solverMax = max(solverMax, tSolver);
+        movePointsTotal += tMove;
+        ++nSteps;
+
+        Info<< "benchMotionSolver: step " << nSteps << " solver " << tSolver
+            << " s, movePoints " << tMove << " s" << endl;
+    }
+
+    // The final points, for checkMesh (faces and cells stay in constant)
+    pointIOField
+    (
+        IOobject
+        (
+            "points",
+            runTime.timeName(),
+            polyMesh::meshSubDir,
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh.points()
+    ).write();
+
+    report("steps", nSteps, "");
+    report("solverTotal", solverTotal, "s");
+    report("solverFirst", solverFirst, "s");
+    report("solverMax", solverMax, "s");
+    report("movePointsTotal", movePointsTotal, "s");
+    report("meshRSS", meshRSS, "MB");
+    report("peakRSS", returnReduce(statusMB("VmHWM"), sumOp<scalar>()), "MB");
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,584 @@
+#!/usr/bin/python3
+"""
+The benchmark of bench/README.md, run by bench/run: every figure measured in
+this run, on this machine.
+
+    runBench.py -out DIR [-small] [-np N] [-noScaling]
+
+1. Table 1 case (after Liu, Qin & Xia 2006, Sec. 3.5): a wing-body Euler
+   mesh of tetrahedra (bench/resources/wingBodyMesh), the wing bent 20 deg
+   about its root in 20 steps of 1 deg, moved by displacementDelaunayGraph
+   (graphUpdate fixed and everyStep), OpenFOAM's displacementLaplacian and
+   displacementSBRStress (quadratic inverseDistance diffusivity on the
+   wing) and a Batina spring analogy (bench/src/displacementSpringAnalogy,
+   50 Jacobi iterations per step at most). Each runs benchMotionSolver
+   (bench/apps): the motion solver's own time (newPoints) apart from
+   OpenFOAM's fvMesh::movePoints; peak memory; the final mesh's checkMesh.
+2. Parallel: the Table 1 case on 1 and N processors (the parallel-capable
+   solvers), and the largest difference from the serial points.
+3. Scaling: bench/scaling/benchScaling (the core alone): build, locate and
+   map against the number of points, 2D and 3D, beside a STREAM triad.
+
+Writes DIR/*.md, DIR/*.png and DIR/cases/. Exits non-zero if a run fails or
+a mesh moved by displacementDelaunayGraph is invalid; never on a timing.
+"""
+import argparse
+import importlib.machinery
+import math
+import os
+import platform
+import re
+import shutil
+import subprocess
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+project = os.path.abspath(os.path.join(here, '..', '..'))
+qualityTable = importlib.machinery.SourceFileLoader(
+    'meshQualityTable', os.path.join(project, 'bin', 'meshQualityTable')
+).load_module()
+
+STEPS = 20              # of 1 deg
+ROOT_Z = 0.5            # the wing's root: the body's radius
+SPAN = 3.0              # root to tip
+
+SOLVERS = [
+    # label, motionSolver, coefficients, libraries, parallel
+    ('delaunayGraph fixed', 'displacementDelaunayGraph',
+     'graphUpdate fixed;', ['delaunayGraphMotion'], True),
+    ('delaunayGraph everyStep', 'displacementDelaunayGraph',
+     'graphUpdate everyStep;', ['delaunayGraphMotion'], True),
+    ('displacementLaplacian', 'displacementLaplacian',
+     'diffusivity quadratic inverseDistance (wing);', ['fvMotionSolvers'],
+     True),
+    ('displacementSBRStress', 'displacementSBRStress',
+     'diffusivity quadratic inverseDistance (wing);', ['fvMotionSolvers'],
+     True),
+    ('spring analogy (Batina)', 'displacementSpringAnalogy',
+     'maxIter 50; tolerance 1e-6;', ['springAnalogyMotion'], False),
+]
+REFERENCE = 'displacementLaplacian'
+
+HEADER = '''FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       %s;
+    object      %s;
+}
+'''
+
+
+def caseName(label):
+    return re.sub(r'[^A-Za-z0-9]+', '_', label).strip('_')
+
+
+def run(cmd, log, cwd=None, check=True):
+    """Run cmd (a list) with output to log; return the output"""
+    with open(log, 'w') as out:
+        rc = subprocess.call(cmd, cwd=cwd, stdout=out,
+                             stderr=subprocess.STDOUT,
+                             stdin=subprocess.DEVNULL)
+    text = open(log).read()
+    if check and rc != 0:
+        sys.stderr.write(text[-3000:])
+        sys.exit('runBench: %s failed (rc %d), log %s'
+                 % (' '.join(cmd), rc, log))
+    return text if rc == 0 else None
+
+
+def write(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, 'w') as f:
+        f.write(text)
+
+
+def bendingTable():
+    """Tip deflection at time t for a bending of t deg: the quadratic
+    deflection's slope at the tip, 2 w/span, is tan(t)"""
+    rows = ' '.join('(%d %.12g)' % (t, 0.5*SPAN*math.tan(math.radians(t)))
+                    for t in range(STEPS + 1))
+    return 'table (%s)' % rows
+
+
+def makeCase(mesh, case, solver, coeffs, libs, np):
+    if os.path.exists(case):
+        shutil.rmtree(case)
+    os.makedirs(os.path.join(case, 'constant'))
+    os.symlink(os.path.relpath(os.path.join(mesh, 'constant', 'polyMesh'),
+                               os.path.join(case, 'constant')),
+               os.path.join(case, 'constant', 'polyMesh'))
+    write(os.path.join(case, 'system', 'controlDict'),
+          HEADER % ('dictionary', 'controlDict') + '''
+application     benchMotionSolver;
+libs            (delaunayGraphMotion);
+startFrom       startTime;
+startTime       0;
+stopAt          endTime;
+endTime         %d;
+deltaT          1;
+writeControl    timeStep;
+writeInterval   %d;
+writeFormat     binary;
+writePrecision  17;
+timeFormat      general;
+runTimeModifiable false;
+''' % (STEPS, STEPS))
+    write(os.path.join(case, 'system', 'fvSchemes'),
+          HEADER % ('dictionary', 'fvSchemes') + '''
+ddtSchemes { default steadyState; }
+gradSchemes { default Gauss linear; }
+divSchemes { default Gauss linear; }
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes { default corrected; }
+''')
+    # OpenFOAM's own tutorials' settings for the displacement equation
+    write(os.path.join(case, 'system', 'fvSolution'),
+          HEADER % ('dictionary', 'fvSolution') + '''
+solvers
+{
+    "cellDisplacement.*"
+    {
+        solver          GAMG;
+        tolerance       1e-6;
+        relTol          0;
+        smoother        GaussSeidel;
+    }
+}
+''')
+    write(os.path.join(case, 'system', 'decomposeParDict'),
+          HEADER % ('dictionary', 'decomposeParDict') + '''
+numberOfSubdomains %d;
+method          hierarchical;
+coeffs          { n (%d 1 1); }
+''' % (np, np))
+    write(os.path.join(case, 'constant', 'dynamicMeshDict'),
+          HEADER % ('dictionary', 'dynamicMeshDict') + '''
+dynamicFvMesh       dynamicMotionSolverFvMesh;
+motionSolverLibs    (%s);
+motionSolver        %s;
+%sCoeffs
+{
+    %s
+}
+''' % (' '.join(libs), solver, solver, coeffs))
+    write(os.path.join(case, '0', 'pointDisplacement'),
+          HEADER % ('pointVectorField', 'pointDisplacement') + '''
+dimensions      [0 1 0 0 0 0 0];
+internalField   uniform (0 0 0);
+boundaryField
+{
+    wing
+    {
+        // Deflection quadratic along the span, its slope at the tip
+        // tan(t deg) at time t
+        type            bendingTwistDisplacement;
+        origin          (0 0 %g);
+        spanDirection   (0 0 1);
+        bendingDirection (0 1 0);
+        span            %g;
+        tipDisplacement %s;
+        bendingExponent 2;
+        value           uniform (0 0 0);
+    }
+    body
+    {
+        type            fixedValue;
+        value           uniform (0 0 0);
+    }
+    farField
+    {
+        type            fixedValue;
+        value           uniform (0 0 0);
+    }
+    symmetry
+    {
+        type            symmetryPlane;
+    }
+}
+''' % (ROOT_Z, SPAN, bendingTable()))
+
+
+def parseBench(text):
+    """The figures benchMotionSolver and our solver's log lines print"""
+    out = {}
+    for key, value in re.findall(r'^benchMotionSolver: (\w+) (\S+)', text,
+                                 re.M):
+        if key != 'step':
+            out[key] = float(value)
+    split = {'build': 0.0, 'locate': 0.0, 'map': 0.0, 'mesh check': 0.0}
+    for line in re.findall(r'^displacementDelaunayGraph: graph .*$', text,
+                           re.M):
+        for key in split:
+            m = re.search(r'\b%s (\S+) s' % key, line)
+            if m:
+                split[key] += float(m.group(1))
+    out['split'] = split
+    out['subSteps'] = sum(int(n) for n in
+                          re.findall(r', (\d+) sub-step\(s\)', text))
+    springs = re.findall(r'(\d+) iterations?', text)
+    out['iterations'] = [int(n) for n in springs]
+    return out
+
+
+def failure(text):
+    """Why and when a benchMotionSolver run stopped"""
+    steps = re.findall(r'^benchMotionSolver: step (\d+)', text, re.M)
+    at = int(steps[-1]) + 1 if steps else 1
+    if 'sigFpe' in text:
+        why = 'floating-point exception (tangled mesh)'
+    else:
+        m = re.search(r'FOAM FATAL (?:IO )?ERROR:?\s*\n(.*)', text)
+        why = m.group(1).strip() if m else 'crashed'
+    return 'failed at step %d: %s' % (at, why)
+
+
+def fmt(x, digits=3):
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return '-'
+    if x == 0:
+        return '0'
+    if abs(x) >= 100:
+        return '%.0f' % x
+    return '%.*g' % (digits, x)
+
+
+def machine():
+    cpu = 'unknown CPU'
+    try:
+        for line in open('/proc/cpuinfo'):
+            if line.startswith('model name'):
+                cpu = line.split(':', 1)[1].strip()
+                break
+    except OSError:
+        pass
+    mem = 0
+    for line in open('/proc/meminfo'):
+        if line.startswith('MemTotal'):
+            mem = int(line.split()[1])/1024.0**2
+    osName = 'Linux'
+    if os.path.exists('/etc/os-release'):
+        m = re.search(r'PRETTY_NAME="([^"]*)"', open('/etc/os-release').read())
+        osName = m.group(1) if m else osName
+    cgal = '?'
+    v = '/usr/include/CGAL/version.h'
+    if os.path.exists(v):
+        m = re.search(r'#define CGAL_VERSION (\S+)', open(v).read())
+        cgal = m.group(1) if m else cgal
+    gcc = subprocess.run(['g++', '-dumpfullversion'], capture_output=True,
+                         text=True).stdout.strip()
+    return ('%s, %d cores, %.1f GB; %s (kernel %s); OpenFOAM %s (%s), '
+            'CGAL %s, g++ %s'
+            % (cpu, os.cpu_count(), mem, osName, platform.release(),
+               os.environ.get('WM_PROJECT_VERSION', '?'),
+               os.environ.get('WM_OPTIONS', '?'), cgal, gcc))
+
+
+def meshSize(mesh):
+    text = open(os.path.join(mesh, 'log.checkMesh')).read()
+    cells = int(re.search(r'^\s*cells:\s+(\d+)', text, re.M).group(1))
+    points = int(re.search(r'^\s*points:\s+(\d+)', text, re.M).group(1))
+    tets = re.search(r'^\s*tetrahedra:\s+(\d+)', text, re.M)
+    return cells, points, int(tets.group(1)) if tets else 0
+
+
+def table1(out, mesh, np, small):
+    cells, points, tets = meshSize(mesh)
+    results = {}
+    for label, solver, coeffs, libs, parallel in SOLVERS:
+        case = os.path.join(out, 'cases', caseName(label))
+        makeCase(mesh, case, solver, coeffs, libs, np)
+        print('runBench: %s (serial)' % label, flush=True)
+        log = os.path.join(case, 'log.benchMotionSolver')
+        text = run(['benchMotionSolver', '-case', case], log, check=False)
+        if text is None:
+            # A solver that fails (a tangled mesh: floating-point exception
+            # or a FatalError) is a result, not the benchmark's failure
+            text = open(log).read()
+            r = parseBench(text)
+            r['failed'] = failure(text)
+            print('runBench: %s failed: %s' % (label, r['failed']))
+        else:
+            r = parseBench(text)
+            r['quality'] = qualityTable.figures(case, str(STEPS))
+        r['case'] = case
+        results[label] = r
+    original = qualityTable.figures(mesh, '0')
+
+    ref = results[REFERENCE]
+    refStep = (ref['solverTotal']/ref['steps']
+               if 'failed' not in ref else float('nan'))
+    rows = [
+        '| motion solver | solver, 20 steps (s) | per step (s) | first step '
+        '(s) | x faster than %s | movePoints per step (s) | whole step (s) '
+        '| peak memory (MB) | above the mesh (MB) | max non-orth (deg) | '
+        'max skewness | min volume | negative volumes |' % REFERENCE,
+        '|---|---|---|---|---|---|---|---|---|---|---|---|---|',
+        '| (original mesh) | | | | | | | | | %.1f | %s | %s | %d |'
+        % (original['nonOrth'], fmt(original['skew']),
+           fmt(original['minVol']), original['negative'])]
+    for label, r in results.items():
+        if 'failed' in r:
+            rows.append('| %s | %s | | | | | | | | | | | |'
+                        % (label, r['failed']))
+            continue
+        n = r['steps']
+        step = r['solverTotal']/n
+        q = r['quality']
+        rows.append(
+            '| %s | %s | %s | %s | %s | %s | %s | %.0f | %.0f | %.1f | %s | '
+            '%s | %d |'
+            % (label, fmt(r['solverTotal']), fmt(step),
+               fmt(r['solverFirst']), fmt(refStep/step),
+               fmt(r['movePointsTotal']/n),
+               fmt((r['solverTotal'] + r['movePointsTotal'])/n),
+               r['peakRSS'], r['peakRSS'] - r['meshRSS'], q['nonOrth'],
+               fmt(q['skew']), fmt(q['minVol']), q['negative']))
+
+    split = ['| delaunayGraph | build (s) | locate (s) | map (s) | mesh '
+             'check (s) | rest (s) | solver total (s) | sub-steps |',
+             '|---|---|---|---|---|---|---|---|']
+    for label, r in results.items():
+        if not label.startswith('delaunayGraph') or 'failed' in r:
+            continue
+        s = r['split']
+        rest = r['solverTotal'] - sum(s.values())
+        split.append('| %s | %s | %s | %s | %s | %s | %s | %d |'
+                     % (label.split()[1], fmt(s['build']), fmt(s['locate']),
+                        fmt(s['map']), fmt(s['mesh check']), fmt(rest),
+                        fmt(r['solverTotal']), r['subSteps']))
+
+    spring = results[SOLVERS[-1][0]]['iterations']
+    text = ('## Table 1 case: wing-body, %d tetrahedra (%d cells), %d points'
+            '\n\nThe wing bent 20 deg about its root in %d steps of 1 deg '
+            '(deflection quadratic along the span, its slope at the tip '
+            'tan(t); the tip rises span/2 tan(t)). '
+            '"solver" is the motion solver\'s own work '
+            '(motionSolver::newPoints); "whole step" adds OpenFOAM\'s '
+            'fvMesh::movePoints (geometry, fluxes), as a flow solver\'s '
+            'mesh.update() pays it, without moveDynamicMesh\'s full '
+            'checkMesh. Memory: the process\'s high-water mark, and that '
+            'less the resident size once the mesh is read.\n\n'
+            % (tets, cells, points, STEPS)
+            + '\n'.join(rows) + '\n\n'
+            + 'Spring analogy: Jacobi iterations per step %s (limit 50).\n\n'
+            % (', '.join(str(i) for i in spring) if spring else '-')
+            + '### Where displacementDelaunayGraph\'s time goes (20 steps)\n\n'
+            + '\n'.join(split) + '\n')
+    bad = [label for label, r in results.items()
+           if label.startswith('delaunayGraph')
+           and ('failed' in r or r['quality']['negative']
+                or r['quality']['wrong'])]
+    return text, results, bad
+
+
+def parallelRuns(out, results, np):
+    rows = ['| motion solver | processors | solver per step (s) | speed-up | '
+            'movePoints per step (s) | peak memory, all processors (MB) | '
+            'largest difference from serial points |',
+            '|---|---|---|---|---|---|---|']
+    bad = []
+    for label, solver, coeffs, libs, parallel in SOLVERS:
+        serial = results[label]
+        if not parallel or 'failed' in serial:
+            continue
+        case = serial['case'] + '_np%d' % np
+        if os.path.exists(case):
+            shutil.rmtree(case)
+        shutil.copytree(serial['case'], case, symlinks=True,
+                        ignore=shutil.ignore_patterns('log.*', str(STEPS)))
+        print('runBench: %s (%d processors)' % (label, np), flush=True)
+        run(['decomposePar', '-force', '-case', case],
+            os.path.join(case, 'log.decomposePar'))
+        log = os.path.join(case, 'log.benchMotionSolver')
+        text = run(['mpirun', '--allow-run-as-root', '--oversubscribe',
+                    '-np', str(np), 'benchMotionSolver', '-parallel',
+                    '-case', case], log, check=False)
+        if text is None:
+            why = failure(open(log).read())
+            rows.append('| %s | %d | %s | | | | |' % (label, np, why))
+            if label.startswith('delaunayGraph'):
+                bad.append('%s on %d processors %s' % (label, np, why))
+            continue
+        r = parseBench(text)
+        run(['reconstructPar', '-time', str(STEPS), '-case', case],
+            os.path.join(case, 'log.reconstructPar'))
+        diff = pointsDifference(serial['case'], case)
+        if label.startswith('delaunayGraph') and not diff < 1e-9:
+            bad.append('%s on %d processors differs from serial by %g'
+                       % (label, np, diff))
+        s1 = serial['solverTotal']/serial['steps']
+        sN = r['solverTotal']/r['steps']
+        rows.append('| %s | 1 | %s | 1 | %s | %.0f | |'
+                    % (label, fmt(s1),
+                       fmt(serial['movePointsTotal']/serial['steps']),
+                       serial['peakRSS']))
+        rows.append('| %s | %d | %s | %s | %s | %.0f | %s |'
+                    % (label, np, fmt(sN), fmt(s1/sN),
+                       fmt(r['movePointsTotal']/r['steps']), r['peakRSS'],
+                       fmt(diff)))
+    text = ('## Parallel: the Table 1 case on 1 and %d processors\n\n'
+            'Decomposed with hierarchical (%d 1 1); the spring analogy '
+            'reference is serial only.\n\n' % (np, np)
+            + '\n'.join(rows) + '\n')
+    return text, bad
+
+
+def pointsDifference(serialCase, parallelCase):
+    """Largest coordinate difference of the final points"""
+    import numpy
+    pts = [loadPoints(os.path.join(case, str(STEPS), 'polyMesh', 'points'))
+           for case in (serialCase, parallelCase)]
+    return float(numpy.max(numpy.abs(pts[0] - pts[1])))
+
+
+def loadPoints(path):
+    """An OpenFOAM points file, ascii or binary (double, 32-bit labels)"""
+    import numpy
+    data = open(path, 'rb').read()
+    header = data[:data.index(b'}') + 1].decode('latin-1')
+    body = data[data.index(b'}') + 1:]
+    m = re.search(rb'\s*(?://[^\n]*\n\s*)*(\d+)\s*\(', body)
+    n = int(m.group(1))
+    start = m.end()
+    if 'binary' in header:
+        arr = numpy.frombuffer(body[start:start + 24*n], dtype='<f8')
+    else:
+        nums = re.findall(rb'[-+0-9.eE]+', body[start:])
+        arr = numpy.array([float(x) for x in nums[:3*n]])
+    return arr.reshape(n, 3)
+
+
+def scaling(out, small, bandwidthOut):
+    exe = os.path.join(project, 'build', 'bench', 'benchScaling')
+    args = [exe] + (['-max', '3e4', '-streamMB', '64'] if small else
+                    ['-max', '2.1e6'])
+    print('runBench: scaling', flush=True)
+    text = run(args, os.path.join(out, 'log.benchScaling'))
+    triad = None
+    data = {2: [], 3: []}
+    for line in text.splitlines():
+        f = line.split(',')
+        if f[0] != 'csv':
+            continue
+        if f[1] == 'triad':
+            triad = float(f[2])
+        else:
+            dim = int(f[1])
+            data[dim].append([float(x) for x in f[2:]])
+    rows = ['| dim | points | control points | graph elements | build (s) | '
+            'locate (s) | locate (s per million points) | graph check (s) | '
+            'map (s) | bandwidth bound (s) | map / bound |',
+            '|---|---|---|---|---|---|---|---|---|---|---|']
+    for dim in (2, 3):
+        for n, nc, ne, b, loc, chk, mp, bound in data[dim]:
+            rows.append('| %dD | %d | %d | %d | %s | %s | %.2f | %s | %s | '
+                        '%s | %.2f |'
+                        % (dim, n, nc, ne, fmt(b), fmt(loc), loc/n*1e6,
+                           fmt(chk), fmt(mp), fmt(bound), mp/bound))
+    md = ('## Scaling: the core alone, a body in a far field (O-grid)\n\n'
+          'STREAM triad on one core, this run: **%.1f GB/s**. The map reads '
+          'dim+1 indices (4 bytes) and weights (8 bytes) per point and reads '
+          'and writes its dim displacements: the bound is those bytes over '
+          'the triad rate. Build, locate and graph check once per graph; '
+          'the map once per step.\n\n' % (triad/1e9)
+          + '\n'.join(rows) + '\n')
+
+    try:
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+        fig, axes = plt.subplots(1, 2, figsize=(12, 5))
+        for ax, dim in zip(axes, (2, 3)):
+            d = data[dim]
+            n = [r[0] for r in d]
+            for col, name, style in ((3, 'build graph', 'o-'),
+                                     (4, 'locate all points', 's-'),
+                                     (6, 'map one step', '^-'),
+                                     (7, 'map: bandwidth bound', 'k--')):
+                ax.loglog(n, [r[col] for r in d], style, label=name)
+            ax.loglog(n, [1e-6*x for x in n], ':', color='grey',
+                      label='1 s per million points')
+            for r in d:
+                ax.annotate('%d' % r[1], (r[0], r[3]), fontsize=7,
+                            textcoords='offset points', xytext=(3, -10))
+            ax.set_xlabel('mesh points (labels: control points)')
+            ax.set_ylabel('seconds')
+            ax.set_title('%dD' % dim)
+            ax.grid(True, which='both', alpha=0.3)
+            ax.legend(fontsize=8)
+        fig.suptitle('Delaunay graph core: scaling (triad %.1f GB/s)'
+                     % (triad/1e9))
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, 'scaling.png'), dpi=110)
+    except ImportError:
+        md += '\n(matplotlib missing: no plot)\n'
+    return md
+
+
+def timingPlot(out, results):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    labels = [l for l in results if 'failed' not in results[l]]
+    solver = [results[l]['solverTotal']/results[l]['steps'] for l in labels]
+    move = [results[l]['movePointsTotal']/results[l]['steps'] for l in labels]
+    fig, ax = plt.subplots(figsize=(9, 4))
+    y = range(len(labels))
+    ax.barh(y, solver, label='motion solver (newPoints)')
+    ax.barh(y, move, left=solver, label='fvMesh::movePoints', alpha=0.6)
+    ax.set_yticks(list(y))
+    ax.set_yticklabels(labels)
+    ax.set_xscale('log')
+    ax.set_xlabel('seconds per step (log)')
+    ax.legend(fontsize=8)
+    ax.set_title('Table 1 case: time per step')
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, 'table1.png'), dpi=110)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[1])
+    ap.add_argument('-out', required=True)
+    ap.add_argument('-small', action='store_true',
+                    help='a coarse mesh and small sizes: checks it runs')
+    ap.add_argument('-np', type=int, default=2)
+    ap.add_argument('-noScaling', action='store_true')
+    args = ap.parse_args()
+
+    out = os.path.abspath(args.out)
+    os.makedirs(os.path.join(out, 'cases'), exist_ok=True)
+
+    mesh = os.path.join(out, 'cases', 'mesh')
+    print('runBench: meshing the wing-body', flush=True)
+    run([os.path.join(here, 'wingBodyMesh'), '-case', mesh]
+        + (['-scale', '3'] if args.small else []),
+        os.path.join(out, 'log.wingBodyMesh'))
+
+    text = '# delaunayGraphMotion benchmark\n\nMachine: %s.\n\n' % machine()
+    t1, results, bad = table1(out, mesh, args.np, args.small)
+    write(os.path.join(out, 'table1.md'), t1)
+    timingPlot(out, results)
+    text += t1 + '\n'
+
+    par, badPar = parallelRuns(out, results, args.np)
+    write(os.path.join(out, 'parallel.md'), par)
+    text += par + '\n'
+    bad += badPar
+
+    if not args.noScaling:
+        sc = scaling(out, args.small, None)
+        write(os.path.join(out, 'scaling.md'), sc)
+        text += sc
+
+    write(os.path.join(out, 'results.md'), text)
+    print()
+    print(text)
+    if bad:
+        sys.exit('runBench: invalid results: %s' % '; '.join(bad))
+    print('runBench: tables and plots in %s' % out)
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,323 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+Application
+    benchScaling
+
+Description
+    Scaling of the Delaunay graph core with the number of mesh points, and
+    this machine's memory bandwidth (STREAM triad), in the same run.
+
+    The case: a body in a far field, meshed as an O-grid, the way a body's
+    mesh is graded: a circle (2D) or a sphere (3D) of radius 0.5 inside a
+    far field of radius 20, nr layers growing geometrically outwards, ns
+    points on each layer (Fibonacci points on the sphere). The control
+    points are the body's and the far field's points, the graph's vertices;
+    every point is mapped. The motion: the body turns 2 degrees and moves by
+    a 25th of its radius, the far field stays.
+
+    For each size: the time to build the graph, to locate every point (walk
+    over spatially sorted points), to check the moved graph (exact
+    orientation of the occupied elements) and to map one step (gather and
+    weighted sum), best of a few repetitions. The map reads, per point,
+    dim+1 vertex indices (int) and weights (double) and updates dim
+    displacements (read and write): its bandwidth bound is those bytes over
+    the triad's rate.
+
+    Prints a table per dimension and a CSV line per size ("csv,").
+
+Usage
+    \verbatim
+    benchScaling [-max N] [-min N] [-streamMB M]
+    \endverbatim
+    Sizes from -min (1e4) to -max (2e6 points) in steps of about sqrt(10);
+    triad arrays of -streamMB (256) MB each.
+
+\*---------------------------------------------------------------------------*/
+
+#include "delaunayGraph.H"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace delaunayGraph;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+typedef std::chrono::steady_clock clock;
+
+double since(const clock::time_point& t0)
+{
+    return std::chrono::duration<double>(clock::now() - t0).count();
+}
+
+
+//- STREAM triad a = b + s c, best of nRep: bytes moved per second (24 per
+//  element, STREAM's count, no write-allocate)
+double triadBandwidth(const std::size_t n, const int nRep)
+{
+    std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+    const double s = 3.0;
+    double best = 1e30;
+    for (int rep = 0; rep < nRep; ++rep)
+    {
+        const auto t0 = clock::now();
+        double* __restrict__ pa = a.data();
+        const double* __restrict__ pb = b.data();
+        const double* __restrict__ pc = c.data();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            pa[i] = pb[i] + s*pc[i];
+        }
+        best = std::min(best, since(t0));
+    }
+    // Keep the result alive
+    if (a[n/2] != 7.0)
+    {
+        std::fprintf(stderr, "triad: wrong result\n");
+        std::exit(1);
+    }
+    return 24.0*n/best;
+}
+
+
+//- Unit direction k of ns (Fibonacci lattice on the sphere, or the circle)
+void direction(const int dim, const std::size_t k, const std::size_t ns,
+    double* d)
+{
+    if (dim == 2)
+    {
+        const double t = 2*M_PI*(k + 0.5)/ns;
+        d[0] = std::cos(t);
+        d[1] = std::sin(t);
+        return;
+    }
+    const double golden = M_PI*(3 - std::sqrt(5.0));
+    const double z = 1 - 2*(k + 0.5)/ns;
+    const double r = std::sqrt(1 - z*z);
+    d[0] = r*std::cos(golden*k);
+    d[1] = r*std::sin(golden*k);
+    d[2] = z;
+}
+
+
+struct oGrid
+{
+    int dim;
+    std::size_t ns, nr;
+    std::vector<double> points;     // all, layer by layer
+    std::vector<double> control;    // body and far field
+    std::vector<double> moved;      // control points moved
+};
+
+
+//- An O-grid of about n points: nr layers of ns points, cells of aspect
+//  ratio about one at the body growing geometrically to the far field
+oGrid makeGrid(const int dim, const double n)
+{
+    const double r0 = 0.5, r1 = 20;
+    // Layers: growth g with ns points per layer such that the first cell
+    // is about as thick as wide: nr ~ log(r1/r0)/log(g), g = 1 + h/r0 with
+    // h the spacing on the body, h ~ 2 pi r0/ns (2D) or sqrt(4 pi/ns) r0
+    oGrid grid;
+    grid.dim = dim;
+    std::size_t ns = 8;
+    for (;; ns = std::size_t(ns*1.05) + 1)
+    {
+        const double h =
+            dim == 2 ? 2*M_PI*r0/ns : r0*std::sqrt(4*M_PI/ns);
+        const std::size_t nr =
+            std::size_t(std::log(r1/r0)/std::log(1 + h/r0)) + 1;
+        if (double(ns*nr) >= n)
+        {
+            grid.ns = ns;
+            grid.nr = nr;
+            break;
+        }
+    }
+
+    const double g = std::pow(r1/r0, 1.0/(grid.nr - 1));
+    double d[3];
+    for (std::size_t j = 0; j < grid.nr; ++j)
+    {
+        const double r = (j == grid.nr - 1) ? r1 : r0*std::pow(g, double(j));
+        // Each layer turned a little against the last, as a graded mesh's
+        // points are: not all on the rays through the body's points (the
+        // graph's edges), which would make every point degenerate
+        const double a = 0.61*j, b = 0.37*j, ca = std::cos(a), sa = std::sin(a),
+            cb = std::cos(b), sb = std::sin(b);
+        for (std::size_t k = 0; k < grid.ns; ++k)
+        {
+            direction(dim, k, grid.ns, d);
+            const double x = d[0], y = ca*d[1] - sa*d[2]*(dim == 3);
+            const double z = dim == 3 ? sa*d[1] + ca*d[2] : 0;
+            d[0] = cb*x - sb*y;
+            d[1] = sb*x + cb*y;
+            d[2] = z;
+            for (int c = 0; c < dim; ++c)
+            {
+                grid.points.push_back(r*d[c]);
+            }
+            if (j == 0 || j == grid.nr - 1)
+            {
+                for (int c = 0; c < dim; ++c)
+                {
+                    grid.control.push_back(r*d[c]);
+                }
+            }
+        }
+    }
+
+    // The body turns 2 degrees about z and moves by 0.02 along x
+    const double a = 2*M_PI/180, ca = std::cos(a), sa = std::sin(a);
+    grid.moved = grid.control;
+    for (std::size_t k = 0; k < grid.ns; ++k)
+    {
+        double* p = &grid.moved[dim*k];
+        const double x = p[0], y = p[1];
+        p[0] = ca*x - sa*y + 0.02;
+        p[1] = sa*x + ca*y;
+    }
+    return grid;
+}
+
+
+struct timings
+{
+    double build = 1e30, locate = 1e30, check = 1e30, map = 1e30;
+    std::size_t nElements = 0, nInverted = 0, nOutside = 0;
+    double maxError = 0;
+};
+
+
+timings run(const oGrid& grid, const int nRep)
+{
+    const int dim = grid.dim;
+    const std::size_t n = grid.points.size()/dim;
+    const std::size_t nc = grid.control.size()/dim;
+
+    timings t;
+    std::vector<double> disp(dim*n);
+    for (int rep = 0; rep < nRep; ++rep)
+    {
+        auto t0 = clock::now();
+        const graph g(dim, grid.control.data(), nc);
+        t.build = std::min(t.build, since(t0));
+
+        pointWeights w;
+        t0 = clock::now();
+        g.locate(grid.points.data(), n, w);
+        t.locate = std::min(t.locate, since(t0));
+
+        t0 = clock::now();
+        t.nInverted = g.nInverted(grid.moved.data(), &w);
+        t.check = std::min(t.check, since(t0));
+
+        // The map of one step, hot (as every step after the first)
+        for (int k = 0; k < 3; ++k)
+        {
+            std::fill(disp.begin(), disp.end(), 0.0);
+            t0 = clock::now();
+            mapIncrement(g, w, grid.moved.data(), disp.data());
+            t.map = std::min(t.map, since(t0));
+        }
+
+        t.nElements = g.nElements();
+        t.nOutside = w.nOutside;
+    }
+
+    // Sanity: the body's points (mapped) follow the body exactly
+    for (std::size_t k = 0; k < grid.ns; ++k)
+    {
+        for (int c = 0; c < dim; ++c)
+        {
+            const double expected = grid.moved[dim*k + c] - grid.control[dim*k + c];
+            t.maxError =
+                std::max(t.maxError, std::abs(disp[dim*k + c] - expected));
+        }
+    }
+    return t;
+}
+
+} // End anonymous namespace
+
+
+int main(int argc, char* argv[])
+{
+    double nMin = 1e4, nMax = 2e6, streamMB = 256;
+    for (int i = 1; i + 1 < argc; i += 2)
+    {
+        if (!std::strcmp(argv[i], "-min")) nMin = std::atof(argv[i + 1]);
+        else if (!std::strcmp(argv[i], "-max")) nMax = std::atof(argv[i + 1]);
+        else if (!std::strcmp(argv[i], "-streamMB"))
+            streamMB = std::atof(argv[i + 1]);
+        else
+        {
+            std::fprintf(stderr, "benchScaling: unknown option %s\n", argv[i]);
+            return 1;
+        }
+    }
+
+    const double bw =
+        triadBandwidth(std::size_t(streamMB*1024*1024/8), 10);
+    std::printf("STREAM triad (one core): %.2f GB/s\n\n", bw/1e9);
+    std::printf("csv,triad,%.6g\n", bw);
+
+    int status = 0;
+    for (const int dim : {2, 3})
+    {
+        std::printf(
+            "%dD | points | control points | elements | build (s) | "
+            "locate (s) | locate (s/Mpt) | check (s) | map (s) | "
+            "map bound (s) | map/bound\n", dim);
+        std::printf("---|---|---|---|---|---|---|---|---|---|---\n");
+        for (double n = nMin; n <= nMax*1.01; n *= std::sqrt(10.0))
+        {
+            const oGrid grid(makeGrid(dim, n));
+            const std::size_t np = grid.points.size()/dim;
+            const std::size_t nc = grid.control.size()/dim;
+            const int nRep = np < 300000 ? 3 : 1;
+            const timings t(run(grid, nRep));
+
+            // indices, weights; displacement read and written
+            const double bytes = np*((dim + 1)*(4.0 + 8.0) + 2*dim*8.0);
+            const double bound = bytes/bw;
+
+            std::printf(
+                "%dD | %zu | %zu | %zu | %.4f | %.4f | %.3f | %.5f | %.5f | "
+                "%.5f | %.2f\n",
+                dim, np, nc, t.nElements, t.build, t.locate, t.locate/np*1e6,
+                t.check, t.map, bound, t.map/bound);
+            std::printf("csv,%d,%zu,%zu,%zu,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+                dim, np, nc, t.nElements, t.build, t.locate, t.check, t.map,
+                bound);
+            std::fflush(stdout);
+
+            if (t.nInverted || t.maxError > 1e-12)
+            {
+                std::fprintf(stderr,
+                    "benchScaling: %dD %zu points: %zu inverted elements, "
+                    "body error %g\n", dim, np, t.nInverted, t.maxError);
+                status = 1;
+            }
+        }
+        std::printf("\n");
+    }
+    return status;
+}
+
+
+// ************************************************************************* //
