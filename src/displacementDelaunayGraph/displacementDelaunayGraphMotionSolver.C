@@ -639,7 +639,8 @@ void Foam::displacementDelaunayGraphMotionSolver::clearGraphs()
     graph0_.reset();
     weights0_.reset();
     points0Mapped_.clear();
-    checkCells0_.reset();
+    checkCells_.clear();
+    checkCellsOf_ = nullptr;
     graphB_.reset();
     weightsB_.reset();
     pointsB_.clear();
@@ -845,6 +846,7 @@ displacementDelaunayGraphMotionSolver
     e2_(0, 1, 0),
     normal_(0, 0, 1),
     controlReady_(false),
+    checkCellsOf_(nullptr),
     motionCheck_(mesh)
 {
     readCoeffs();
@@ -870,6 +872,7 @@ displacementDelaunayGraphMotionSolver
     e2_(0, 1, 0),
     normal_(0, 0, 1),
     controlReady_(false),
+    checkCellsOf_(nullptr),
     motionCheck_(mesh)
 {
     readCoeffs();
@@ -954,13 +957,19 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
             // faster where most do (a graph as fine as the mesh)
             bitSet straddling;
             const bitSet* cells = nullptr;
-            if (single == weights0_.get())
+            if
+            (
+                single
+             && (single == weights0_.get() || single == weightsB_.get())
+            )
             {
-                if (!checkCells0_)
+                // A fixed graph's: once
+                if (checkCellsOf_ != single)
                 {
-                    checkCells0_.reset(new bitSet(cellsToCheck(*single)));
+                    checkCells_ = cellsToCheck(*single);
+                    checkCellsOf_ = single;
                 }
-                cells = checkCells0_.get();
+                cells = &checkCells_;
             }
             else if (single)
             {
@@ -1019,8 +1028,13 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
 
             // Where the graph on points0 would invert: the graph rebuilt
             // last, or one rebuilt on the current configuration, and the
-            // step from there
-            if (graph0_->nInverted(Y.data(), weights0_.get()))
+            // step from there (unless that is points0: the graph on points0
+            // then sub-steps)
+            if
+            (
+                graph0_->nInverted(Y.data(), weights0_.get())
+             && returnReduce(gMax(mag(oldDisp)) > 0, orOp<bool>())
+            )
             {
                 if (!graphB_ || graphB_->nInverted(Y.data(), weightsB_.get()))
                 {
@@ -1031,6 +1045,10 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
                     }
                     pointsB_ = projectMapped(points0() + oldDisp);
                     dispB_ = projectMapped(oldDisp);
+                    if (checkCellsOf_ == weightsB_.get())
+                    {
+                        checkCellsOf_ = nullptr;
+                    }
                     weightsB_.reset(new delaunayGraph::pointWeights);
                     graphB_ = delaunayGraph::buildAndLocate
                     (

@@ -239,8 +239,10 @@ private:
             //- points0 projected, nDim_ per mapped point
             std::vector<double> points0Mapped_;
 
-            //- Cells that straddle elements of graph0_
-            std::unique_ptr<bitSet> checkCells0_;
+            //- Cells that straddle the elements of a fixed graph (graph0_
+            //  or graphB_), and the location they are for
+            bitSet checkCells_;
+            const delaunayGraph::pointWeights* checkCellsOf_;
 
             //- The graph rebuilt where graph0_ would invert, its points'
             //  location, positions and displacement (projected) and time
