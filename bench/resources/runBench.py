@@ -48,6 +48,14 @@ SOLVERS = [
      'graphUpdate fixed;', ['delaunayGraphMotion'], True),
     ('delaunayGraph everyStep', 'displacementDelaunayGraph',
      'graphUpdate everyStep;', ['delaunayGraphMotion'], True),
+    # The paper's method as it is: no check of the moved mesh (the graph
+    # is still checked and sub-stepped)
+    ('delaunayGraph fixed, no mesh check', 'displacementDelaunayGraph',
+     'graphUpdate fixed; checkMeshMotion false;', ['delaunayGraphMotion'],
+     False),
+    ('delaunayGraph everyStep, no mesh check', 'displacementDelaunayGraph',
+     'graphUpdate everyStep; checkMeshMotion false;',
+     ['delaunayGraphMotion'], False),
     ('displacementLaplacian', 'displacementLaplacian',
      'diffusivity quadratic inverseDistance (wing);', ['fvMotionSolvers'],
      True),
@@ -207,6 +215,9 @@ def parseBench(text):
                                  re.M):
         if key != 'step':
             out[key] = float(value)
+    steps = sorted(float(t) for t in re.findall(
+        r'^benchMotionSolver: step \d+ solver (\S+) s', text, re.M))
+    out['median'] = steps[len(steps)//2] if steps else float('nan')
     split = {'build': 0.0, 'locate': 0.0, 'map': 0.0, 'mesh check': 0.0}
     for line in re.findall(r'^displacementDelaunayGraph: graph .*$', text,
                            re.M):
@@ -309,28 +320,31 @@ def table1(out, mesh, np, small):
     ref = results[REFERENCE]
     refStep = (ref['solverTotal']/ref['steps']
                if 'failed' not in ref else float('nan'))
+    refMedian = ref.get('median', float('nan'))
     rows = [
-        '| motion solver | solver, 20 steps (s) | per step (s) | first step '
-        '(s) | x faster than %s | movePoints per step (s) | whole step (s) '
-        '| peak memory (MB) | above the mesh (MB) | max non-orth (deg) | '
-        'max skewness | min volume | negative volumes |' % REFERENCE,
-        '|---|---|---|---|---|---|---|---|---|---|---|---|---|',
-        '| (original mesh) | | | | | | | | | %.1f | %s | %s | %d |'
+        '| motion solver | solver, 20 steps (s) | mean step (s) | x faster '
+        '(mean) | median step (s) | x faster (median) | first step (s) | '
+        'movePoints per step (s) | whole step (s) | peak memory (MB) | '
+        'above the mesh (MB) | max non-orth (deg) | max skewness | '
+        'min volume | negative volumes |',
+        '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|',
+        '| (original mesh) | | | | | | | | | | | %.1f | %s | %s | %d |'
         % (original['nonOrth'], fmt(original['skew']),
            fmt(original['minVol']), original['negative'])]
     for label, r in results.items():
         if 'failed' in r:
-            rows.append('| %s | %s | | | | | | | | | | | |'
+            rows.append('| %s | %s | | | | | | | | | | | | | |'
                         % (label, r['failed']))
             continue
         n = r['steps']
         step = r['solverTotal']/n
         q = r['quality']
         rows.append(
-            '| %s | %s | %s | %s | %s | %s | %s | %.0f | %.0f | %.1f | %s | '
-            '%s | %d |'
-            % (label, fmt(r['solverTotal']), fmt(step),
-               fmt(r['solverFirst']), fmt(refStep/step),
+            '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f | %.0f | '
+            '%.1f | %s | %s | %d |'
+            % (label, fmt(r['solverTotal']), fmt(step), fmt(refStep/step),
+               fmt(r['median']), fmt(refMedian/r['median']),
+               fmt(r['solverFirst']),
                fmt(r['movePointsTotal']/n),
                fmt((r['solverTotal'] + r['movePointsTotal'])/n),
                r['peakRSS'], r['peakRSS'] - r['meshRSS'], q['nonOrth'],
@@ -345,11 +359,12 @@ def table1(out, mesh, np, small):
         s = r['split']
         rest = r['solverTotal'] - sum(s.values())
         split.append('| %s | %s | %s | %s | %s | %s | %s | %d |'
-                     % (label.split()[1], fmt(s['build']), fmt(s['locate']),
+                     % (label[len('delaunayGraph '):], fmt(s['build']),
+                        fmt(s['locate']),
                         fmt(s['map']), fmt(s['mesh check']), fmt(rest),
                         fmt(r['solverTotal']), r['subSteps']))
 
-    spring = results[SOLVERS[-1][0]]['iterations']
+    spring = results[SOLVERS[-1][0]].get('iterations', [])
     text = ('## Table 1 case: wing-body, %d tetrahedra (%d cells), %d points'
             '\n\nThe wing bent 20 deg about its root in %d steps of 1 deg '
             '(deflection quadratic along the span, its slope at the tip '
@@ -359,8 +374,11 @@ def table1(out, mesh, np, small):
             'fvMesh::movePoints (geometry, fluxes), as a flow solver\'s '
             'mesh.update() pays it, without moveDynamicMesh\'s full '
             'checkMesh. Memory: the process\'s high-water mark, and that '
-            'less the resident size once the mesh is read.\n\n'
-            % (tets, cells, points, STEPS)
+            'less the resident size once the mesh is read. "x faster": '
+            'against %s, on the mean step (the first step\'s graph and '
+            'any rebuild included) and on the median step (a step as most '
+            'are).\n\n'
+            % (tets, cells, points, STEPS, REFERENCE)
             + '\n'.join(rows) + '\n\n'
             + 'Spring analogy: Jacobi iterations per step %s (limit 50).\n\n'
             % (', '.join(str(i) for i in spring) if spring else '-')

@@ -34,7 +34,7 @@ Usage
     \verbatim
     benchScaling [-max N] [-min N] [-streamMB M]
     \endverbatim
-    Sizes from -min (1e4) to -max (2e6 points) in steps of about sqrt(10);
+    Sizes from -min (1e4) in steps of about sqrt(10), and -max (2e6);
     triad arrays of -streamMB (256) MB each.
 
 \*---------------------------------------------------------------------------*/
@@ -284,7 +284,14 @@ int main(int argc, char* argv[])
             "locate (s) | locate (s/Mpt) | check (s) | map (s) | "
             "map bound (s) | map/bound\n", dim);
         std::printf("---|---|---|---|---|---|---|---|---|---|---\n");
-        for (double n = nMin; n <= nMax*1.01; n *= std::sqrt(10.0))
+        // Steps of sqrt(10) from nMin, and nMax itself
+        std::vector<double> sizes;
+        for (double n = nMin; n < nMax*0.99; n *= std::sqrt(10.0))
+        {
+            sizes.push_back(n);
+        }
+        sizes.push_back(nMax);
+        for (const double n : sizes)
         {
             const oGrid grid(makeGrid(dim, n));
             const std::size_t np = grid.points.size()/dim;
