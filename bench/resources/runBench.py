@@ -127,7 +127,7 @@ endTime         %d;
 deltaT          1;
 writeControl    timeStep;
 writeInterval   %d;
-writeFormat     binary;
+writeFormat     ascii;
 writePrecision  17;
 timeFormat      general;
 runTimeModifiable false;
@@ -536,24 +536,66 @@ def scaling(out, small, bandwidthOut):
 
 
 def timingPlot(out, results):
+    """Bars per solver: mean and median step of the solver, movePoints"""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     labels = [l for l in results if 'failed' not in results[l]]
-    solver = [results[l]['solverTotal']/results[l]['steps'] for l in labels]
+    mean = [results[l]['solverTotal']/results[l]['steps'] for l in labels]
+    median = [results[l]['median'] for l in labels]
     move = [results[l]['movePointsTotal']/results[l]['steps'] for l in labels]
-    fig, ax = plt.subplots(figsize=(9, 4))
+    fig, ax = plt.subplots(figsize=(10, 0.6*len(labels) + 1.5))
     y = range(len(labels))
-    ax.barh(y, solver, label='motion solver (newPoints)')
-    ax.barh(y, move, left=solver, label='fvMesh::movePoints', alpha=0.6)
+    h = 0.27
+    ax.barh([k - h for k in y], mean, h, label='motion solver, mean step')
+    ax.barh(list(y), median, h, label='motion solver, median step')
+    ax.barh([k + h for k in y], move, h, label='fvMesh::movePoints')
+    for k in y:
+        ax.annotate('%.3g s' % mean[k], (mean[k], k - h), fontsize=7,
+                    va='center', xytext=(3, 0), textcoords='offset points')
+        ax.annotate('%.3g s' % median[k], (median[k], k), fontsize=7,
+                    va='center', xytext=(3, 0), textcoords='offset points')
     ax.set_yticks(list(y))
     ax.set_yticklabels(labels)
-    ax.set_xscale('log')
-    ax.set_xlabel('seconds per step (log)')
-    ax.legend(fontsize=8)
-    ax.set_title('Table 1 case: time per step')
+    ax.invert_yaxis()
+    ax.set_xlabel('seconds per step')
+    ax.legend(fontsize=8, loc='lower right')
+    failed = [l for l in results if 'failed' in results[l]]
+    ax.set_title('Table 1 case: time per step'
+                 + ('' if not failed else ' (%s)' % '; '.join(
+                     '%s %s' % (l, results[l]['failed'].split(':')[0])
+                     for l in failed)), fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(out, 'table1.png'), dpi=110)
+
+
+def pictures(out, mesh, results):
+    """Sections of the wing near its tip, before and after, where
+    displacementLaplacian tangles: images/*.png"""
+    z = ROOT_Z + 0.97*SPAN
+    x0 = 0.5 + (z - ROOT_Z)*math.tan(math.radians(25))
+    lift = 0.5*SPAN*math.tan(math.radians(STEPS))*0.97**2
+    plot = os.path.join(project, 'bin', 'plotMeshSlice')
+    os.makedirs(os.path.join(out, 'images'), exist_ok=True)
+    shots = [('original', mesh, 'constant', 0.0)]
+    shots += [(label, r['case'], str(STEPS), lift)
+              for label, r in results.items()
+              if 'failed' not in r and 'no mesh check' not in label]
+    names = []
+    for label, case, time, dy in shots:
+        name = 'section_%s.png' % caseName(label)
+        run([plot, '-case', case, '-time', time, '-normal', 'z',
+             '-at', '%g' % z, '-window', '%g' % (x0 - 0.12),
+             '%g' % (x0 + 0.55), '%g' % (dy - 0.17), '%g' % (dy + 0.17),
+             '-title', 'section z = %.2f near the tip, %s%s'
+             % (z, label, '' if time == 'constant' else ', %s deg' % STEPS),
+             '-o', os.path.join(out, 'images', name)],
+            os.path.join(out, 'log.plotMeshSlice'))
+        names.append((label, name))
+    return ('### Sections near the wing tip (z = %.2f), where '
+            'displacementLaplacian tangles\n\n' % z
+            + '\n'.join('![%s](images/%s)' % (l, n) for l, n in names)
+            + '\n')
 
 
 def main():
@@ -576,8 +618,9 @@ def main():
 
     text = '# delaunayGraphMotion benchmark\n\nMachine: %s.\n\n' % machine()
     t1, results, bad = table1(out, mesh, args.np, args.small)
-    write(os.path.join(out, 'table1.md'), t1)
     timingPlot(out, results)
+    t1 += '\n![time per step](table1.png)\n\n' + pictures(out, mesh, results)
+    write(os.path.join(out, 'table1.md'), t1)
     text += t1 + '\n'
 
     par, badPar = parallelRuns(out, results, args.np)
