@@ -65,6 +65,14 @@ Foam::displacementSpringAnalogyMotionSolver::predictorTypeNames
 
 void Foam::displacementSpringAnalogyMotionSolver::readCoeffs()
 {
+    if (Pstream::parRun())
+    {
+        FatalErrorInFunction
+            << "The reference spring analogy is serial only: a parallel "
+            << "version needs the springs across processor boundaries "
+            << "(coupled edges) synchronised." << exit(FatalError);
+    }
+
     const dictionary& dict = coeffDict();
 
     // A misspelt keyword is an error, not a silent default
@@ -320,14 +328,6 @@ displacementSpringAnalogyMotionSolver
     curTimeIndex_(-1),
     nHistory_(0)
 {
-    if (Pstream::parRun())
-    {
-        FatalErrorInFunction
-            << "The reference spring analogy is serial only: a parallel "
-            << "version needs the springs across processor boundaries "
-            << "(coupled edges) synchronised." << exit(FatalError);
-    }
-
     readCoeffs();
 }
 
@@ -349,14 +349,6 @@ displacementSpringAnalogyMotionSolver
     curTimeIndex_(-1),
     nHistory_(0)
 {
-    if (Pstream::parRun())
-    {
-        FatalErrorInFunction
-            << "The reference spring analogy is serial only: a parallel "
-            << "version needs the springs across processor boundaries "
-            << "(coupled edges) synchronised." << exit(FatalError);
-    }
-
     readCoeffs();
 }
 

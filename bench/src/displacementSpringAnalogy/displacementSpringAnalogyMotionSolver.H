@@ -201,7 +201,7 @@ private:
 
     // Private Member Functions
 
-        //- Read and check the coefficients
+        //- Read and check the coefficients, and that the run is serial
         void readCoeffs();
 
         //- Build the CSR graph, the fixed and free sets and the constraints
