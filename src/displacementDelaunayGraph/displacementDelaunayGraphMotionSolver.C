@@ -702,6 +702,21 @@ Foam::displacementDelaunayGraphMotionSolver::controlValues
 }
 
 
+std::vector<double>
+Foam::displacementDelaunayGraphMotionSolver::controlPositions
+(
+    const UList<vector>& disp
+) const
+{
+    std::vector<double> x(controlValues(disp));
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        x[i] += controlPoints0_[i];
+    }
+    return x;
+}
+
+
 void Foam::displacementDelaunayGraphMotionSolver::writeLog
 (
     const delaunayGraph::motionStats& stats
@@ -913,11 +928,10 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     pointDisplacement_.boundaryFieldRef().updateCoeffs();
     pointDisplacement_.correctBoundaryConditions();
 
-    std::vector<double> Y(controlValues(pointDisplacement_.primitiveField()));
-    for (std::size_t i = 0; i < Y.size(); ++i)
-    {
-        Y[i] += controlPoints0_[i];
-    }
+    const std::vector<double> Y
+    (
+        controlPositions(pointDisplacement_.primitiveField())
+    );
 
     delaunayGraph::motionStats stats;
     std::vector<double> disp;
@@ -1038,11 +1052,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
             {
                 if (!graphB_ || graphB_->nInverted(Y.data(), weightsB_.get()))
                 {
-                    std::vector<double> X(controlValues(oldDisp));
-                    for (std::size_t i = 0; i < X.size(); ++i)
-                    {
-                        X[i] += controlPoints0_[i];
-                    }
+                    const std::vector<double> X(controlPositions(oldDisp));
                     pointsB_ = projectMapped(points0() + oldDisp);
                     dispB_ = projectMapped(oldDisp);
                     if (checkCellsOf_ == weightsB_.get())
@@ -1080,11 +1090,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
         else
         {
             // Graph on the current configuration; maps the increment
-            std::vector<double> X(controlValues(oldDisp));
-            for (std::size_t i = 0; i < X.size(); ++i)
-            {
-                X[i] += controlPoints0_[i];
-            }
+            const std::vector<double> X(controlPositions(oldDisp));
 
             disp = projectMapped(oldDisp);
 

@@ -289,6 +289,10 @@ private:
         //  processors, in the graph's order
         std::vector<double> controlValues(const UList<vector>& pf) const;
 
+        //- Graph control-point positions for a displacement field:
+        //  controlPoints0_ plus its control values
+        std::vector<double> controlPositions(const UList<vector>& disp) const;
+
         //- Forget the graphs (fixed) and what depends on them
         void clearGraphs();
 
