@@ -6,11 +6,11 @@
      \\/     M anipulation  |
 -------------------------------------------------------------------------------
 License
-    This file is part of delaunayGraphMotion, built on OpenFOAM.
+    This file is part of delaunayGraphMotion.
 
-    OpenFOAM is free software: you can redistribute it and/or modify it
-    under the terms of the GNU General Public License as published by
-    the Free Software Foundation, either version 3 of the License, or
+    delaunayGraphMotion is free software: you can redistribute it and/or
+    modify it under the terms of the GNU General Public License as published
+    by the Free Software Foundation, either version 3 of the License, or
     (at your option) any later version.
 
 Namespace
@@ -118,7 +118,8 @@ struct pointWeights
     //  a face, an edge or a vertex)
     std::vector<char> occupied;
 
-    //- Number of points outside the hull of the control points
+    //- Number of points outside the hull of the control points, by more
+    //  than round-off (weights on virtual corners over 1e-6)
     std::size_t nOutside = 0;
 
     //- Number of points located
@@ -190,9 +191,6 @@ public:
 
         //- Number of graph vertices from control points (distinct ones)
         std::size_t nVertices() const;
-
-        //- Number of virtual corners: 2^dim
-        std::size_t nVirtualPoints() const;
 
         //- Number of graph elements (triangles or tetrahedra)
         std::size_t nElements() const;

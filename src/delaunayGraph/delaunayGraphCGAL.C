@@ -5,6 +5,14 @@
     \\  /    A nd           | Delaunay graph mapping for OpenFOAM
      \\/     M anipulation  |
 -------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion.
+
+    delaunayGraphMotion is free software: you can redistribute it and/or
+    modify it under the terms of the GNU General Public License as published
+    by the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
 Description
     CGAL side of delaunayGraph::graph: Delaunay_triangulation_2 and
     Delaunay_triangulation_3 (Fast_location) with the control-point index as
@@ -106,6 +114,16 @@ constexpr double nudge = 1e-6;
 
 //- Virtual corners: the bounding box grown by this fraction of its size
 constexpr double virtualMargin = 0.5;
+
+//- A point is strictly inside its element (holds it) when every weight is
+//  above this: one on a face, an edge or a vertex to round-off is not
+constexpr double insideTolerance = 1e-12;
+
+//- A point counts as outside the hull of the control points when its
+//  weights on virtual corners add up to more than this: a point on a hull
+//  face of a mesh written with 8 digits (OpenFOAM's movingCone: 1e-10) is
+//  not
+constexpr double outsideTolerance = 1e-6;
 
 
 std::string degenerateMessage
@@ -567,7 +585,7 @@ public:
                 // face or an edge moves with those alone, whichever
                 // element the walk returned, so that the occupancy depends
                 // on the points, not on the walk
-                holds = *std::min_element(e, e + nv) > 1e-12;
+                holds = *std::min_element(e, e + nv) > insideTolerance;
 
                 // A sliver, whose inversion the slightest motion may
                 // decide: a point in it goes to the neighbour it is on the
@@ -587,16 +605,16 @@ public:
                 w.occupied[c->info()] = 1;
             }
 
-            bool outside = false;
+            double virtualWeight = 0;
             for (int j = 0; j < nv; ++j)
             {
                 vi[j] = c->vertex(j)->info();
-                if (vi[j] >= int(nControl_) && std::abs(e[j]) > 1e-12)
+                if (vi[j] >= int(nControl_))
                 {
-                    outside = true;
+                    virtualWeight += std::abs(e[j]);
                 }
             }
-            w.nOutside += outside;
+            w.nOutside += (virtualWeight > outsideTolerance);
         }
     }
 
@@ -720,12 +738,6 @@ std::size_t graph::nControlPoints() const
 std::size_t graph::nVertices() const
 {
     return impl_->nVertices();
-}
-
-
-std::size_t graph::nVirtualPoints() const
-{
-    return std::size_t(1) << impl_->dim();
 }
 
 

@@ -17,7 +17,7 @@ Class
     Foam::affineMotionDisplacementPointPatchVectorField
 
 Group
-    grpPointBoundaryConditions
+    grpMeshMotion
 
 Description
     Point displacement of an affine motion prescribed in time: a stretch
@@ -58,7 +58,7 @@ Usage
         angle       | Rotation angle (degrees), Function1 | no  | 0
         scale       | Stretch factors along x y z, Function1 | no | (1 1 1)
         translation | Translation, Function1              | no  | (0 0 0)
-        p0          | Patch points at the start (written for restarts) | no | current points
+        p0          | Patch points at the start (for restarts) | no | points
     \endtable
 
 See also

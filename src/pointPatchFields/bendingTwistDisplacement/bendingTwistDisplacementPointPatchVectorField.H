@@ -17,7 +17,7 @@ Class
     Foam::bendingTwistDisplacementPointPatchVectorField
 
 Group
-    grpPointBoundaryConditions
+    grpMeshMotion
 
 Description
     Point displacement of a wing (or any slender body) that twists and bends
@@ -53,9 +53,9 @@ Usage
         Property        | Description                    | Required | Default
         origin          | Root point of the twist axis   | yes |
         spanDirection   | Span direction                 | yes |
-        bendingDirection | Direction of the deflection (made normal to the span) | yes |
+        bendingDirection | Deflection direction (normal to span) | yes |
         span            | Length from root to tip        | yes |
-        twist           | Tip twist angle (degrees, right-handed about spanDirection), Function1 | no | 0
+        twist           | Tip twist (degrees about span), Function1 | no | 0
         tipDisplacement | Tip deflection, Function1      | no  | 0
         twistExponent   | Spanwise law of the twist      | no  | 1
         bendingExponent | Spanwise law of the deflection | no  | 2

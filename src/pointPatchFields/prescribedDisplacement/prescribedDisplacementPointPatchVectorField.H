@@ -17,7 +17,7 @@ Class
     Foam::prescribedDisplacementPointPatchVectorField
 
 Group
-    grpPointBoundaryConditions
+    grpMeshMotion
 
 Description
     Abstract base of point displacement conditions that are a function of

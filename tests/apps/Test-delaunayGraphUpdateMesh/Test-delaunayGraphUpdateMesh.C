@@ -5,6 +5,14 @@
     \\  /    A nd           | Delaunay graph mapping for OpenFOAM
      \\/     M anipulation  |
 -------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
 Application
     Test-delaunayGraphUpdateMesh
 
