@@ -40,8 +40,11 @@ Description
     Points on a flat boundary thus get elements on both sides, with no
     round-off slivers on the hull that would tie them to nothing, and mesh
     points that round-off puts just outside the hull are inside. Points in
-    an element with a virtual corner (outside the hull of the control
-    points) are mapped by it, and counted in pointWeights::nOutside.
+    an element with a virtual corner are mapped with it, and counted in
+    pointWeights::nOutside: those outside the hull of the control points,
+    and those inside it in elements that reach across it (the Delaunay
+    graph of control points and corners need not contain the hull's faces;
+    a thin wedge's has many such elements).
 
     Structured and ruled surfaces (a wing's, a blockMesh face) give the
     graph hundreds of slivers: four coplanar, cocircular points, whose
@@ -118,8 +121,10 @@ struct pointWeights
     //  a face, an edge or a vertex)
     std::vector<char> occupied;
 
-    //- Number of points outside the hull of the control points, by more
-    //  than round-off (weights on virtual corners over 1e-6)
+    //- Number of points mapped with virtual corners (their weights on
+    //  them over 1e-6): those outside the hull of the control points, and
+    //  those inside it in elements that reach across it (the graph of a
+    //  thin domain such as a wedge has many)
     std::size_t nOutside = 0;
 
     //- Number of points located
@@ -251,7 +256,7 @@ struct motionStats
     //- Graphs built (rebuilds at intermediate configurations)
     int nGraphBuilds = 0;
 
-    //- Points outside the hull, largest over the graphs used
+    //- Points mapped with virtual corners, largest over the graphs used
     std::size_t nOutside = 0;
 
     //- Seconds spent building graphs, locating points, mapping (with the

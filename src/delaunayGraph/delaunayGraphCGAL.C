@@ -119,10 +119,9 @@ constexpr double virtualMargin = 0.5;
 //  above this: one on a face, an edge or a vertex to round-off is not
 constexpr double insideTolerance = 1e-12;
 
-//- A point counts as outside the hull of the control points when its
-//  weights on virtual corners add up to more than this: a point on a hull
-//  face of a mesh written with 8 digits (OpenFOAM's movingCone: 1e-10) is
-//  not
+//- A point counts as mapped with virtual corners when its weights on them
+//  add up to more than this: one on a hull face of a mesh written with 8
+//  digits (weights of 1e-10) does not
 constexpr double outsideTolerance = 1e-6;
 
 

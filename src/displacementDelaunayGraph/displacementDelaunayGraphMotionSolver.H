@@ -22,30 +22,39 @@ Group
 Description
     Mesh motion by Delaunay graph mapping (Liu, Qin & Xia, J. Comput. Phys.
     211 (2006) 405-423). Non-iterative and independent of the cell types.
+    Each time step:
 
-    - The Delaunay graph is the triangulation (2D) or tetrahedralisation (3D)
-      of the control points: the points of the control patches, at points0.
-    - Every mesh point is located in a graph element by a walk and keeps its
-      barycentric weights.
-    - Each time step the graph vertices move with the pointDisplacement
-      boundary conditions; if a graph element that holds mesh points would
-      invert, the graph is rebuilt nudged towards the target (cocircular
-      ambiguities then follow the motion), then the step is halved (the
-      graph rebuilt at the midway configuration), up to maxSubSteps levels;
-      the moved mesh is checked (checkMeshMotion) and a motion that would
-      invert a cell is sub-stepped further; if nothing works a FatalError
-      stops the run before anything is written.
-    - Every mesh point moves with the weighted sum of its element's vertex
-      displacements; then the boundary conditions and the constraint patches
-      (empty, symmetryPlane, slip, wedge, cyclic, processor) are applied as
-      OpenFOAM's own solvers do (pointConstraints).
+    1. The control points (the points of the control patches at points0,
+       delaunayGraphControls) are triangulated (2D) or tetrahedralised
+       (3D): the Delaunay graph. Every mesh point is located in a graph
+       element by a walk and keeps its barycentric weights
+       (locatedDelaunayGraph). With graphUpdate fixed this is done once, on
+       points0; with everyStep on the current configuration each step.
+    2. The graph vertices move with the pointDisplacement boundary
+       conditions.
+    3. If a graph element that holds mesh points would invert, the graph is
+       rebuilt nudged towards the target (cocircular ambiguities then follow
+       the motion), then the step is halved (the graph rebuilt at the midway
+       configuration), up to maxSubSteps levels.
+    4. Every mesh point moves with the weighted sum of its element's vertex
+       displacements.
+    5. The displacement is constrained (displacementConstraints): OpenFOAM's
+       pointConstraints (fixed values, slip, symmetry, wedge, cyclic,
+       processor, corners), then the sliding points are put back on their
+       planes with normals that do not move.
+    6. The moved mesh, with the constrained displacement that is used, is
+       checked with polyMesh::checkMeshMotion's criteria (checkMeshMotion):
+       a motion that would invert a cell is done again in more sub-steps,
+       and if it still would, a FatalError stops the run before anything is
+       written.
 
-    A case one cell thick with empty front and back patches is 2D: the graph
-    is triangulated in the plane of the front layer, the front-layer points
-    are mapped and each back-layer point takes the displacement of its front
-    partner, so both layers move alike, to the bit. Points outside the convex hull of the control points (possible
-    only with cornerPointPatches or a restricted patch list) are extrapolated
-    linearly from the hull element the walk ends in, and counted in the log.
+    A case one cell thick with empty front and back patches is 2D
+    (delaunayGraphSpace). The graph has 2^d virtual corners beyond the
+    control points' bounding box, moving with the least-squares affine fit
+    of the hull's displacement, so that points outside the hull of the
+    control points (possible with cornerPointPatches or a restricted patch
+    list, or by round-off) are interpolated towards the far field's affine
+    motion.
 
     Decomposed runs gather the control points on every processor (sorted
     and merged by coordinates), so that each builds the same graph as the
@@ -73,7 +82,7 @@ Usage
         // Halvings of a step before giving up
         maxSubSteps         6;
 
-        // Write the graph as VTK at write times (and at the start):
+        // Write the graph that moves the mesh as VTK at write times:
         // postProcessing/delaunayGraph/<time>/graph.vtk
         writeGraph          false;
 
@@ -83,16 +92,22 @@ Usage
     \endverbatim
 
     The coefficients dictionary is optional: with none, every patch with a
-    fixed-value pointDisplacement condition is a control patch.
+    fixed-value pointDisplacement condition is a control patch. A
+    misspelt dictionary name (a sub-dictionary whose name begins with
+    displacementDelaunayGraph but is not displacementDelaunayGraphCoeffs)
+    is a FatalIOError; so is a wall patch whose condition neither
+    prescribes nor constrains the displacement (calculated: a body that
+    would silently not move), and any other such patch is named in a
+    warning.
 
     \table
         Property           | Description                   | Required | Default
         patches            | Control patches (names, regex) | no  | see above
-        cornerPointPatches | Patches reduced to their 2^d bounding-box corners, each moving with the patch point nearest to it | no | ()
+        cornerPointPatches | Patches reduced to bounding-box corners | no | ()
         graphUpdate        | fixed or everyStep             | no  | fixed
-        maxSubSteps        | Maximum halving levels of a step | no  | 6
-        writeGraph         | Write the graph (VTK) at write times | no | false
-        checkMeshMotion    | Check the moved cells, sub-step if any inverts | no | true
+        maxSubSteps        | Maximum halvings of a step     | no  | 6
+        writeGraph         | Write the graph as VTK         | no  | false
+        checkMeshMotion    | Check the moved mesh, sub-step if needed | no | true
     \endtable
 
     With graphUpdate fixed the graph is built once on points0 and each step
@@ -104,12 +119,16 @@ Usage
     (the log names its time; a restart starts from points0 again). With
     everyStep the graph is rebuilt on the current configuration at each
     time step and maps the increment, as the paper does for flap
-    deployment.
+    deployment. writeGraph writes the graph the step started from: with
+    fixed the graph on points0 at the start time and the graph in use at
+    each write time; with everyStep the step's graph before
+    (<time>-before) and after the motion.
 
-    The moved mesh is checked with polyMesh::checkMeshMotion's criteria,
-    on the cells that straddle graph elements only when the step was one
-    map of one valid graph (a cell inside one element moves by one positive
-    affine map: meshMotionCheck), on the whole mesh otherwise.
+    When a step is one map of one valid graph, only the cells that
+    straddle graph elements, and those with a point that the constraints
+    moved, are checked (a cell inside one element moves by one positive
+    affine map: meshMotionCheck); where those are more than a third of the
+    mesh, and after sub-stepping, the whole mesh is.
 
 See also
     Foam::displacementLaplacianFvMotionSolver
@@ -118,6 +137,7 @@ See also
 
 SourceFiles
     displacementDelaunayGraphMotionSolver.C
+    displacementDelaunayGraphMotionSolverIO.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -127,20 +147,16 @@ SourceFiles
 #include "displacementMotionSolver.H"
 #include "Enum.H"
 #include "HashSet.H"
-#include "bitSet.H"
+#include "delaunayGraphSpace.H"
+#include "delaunayGraphControls.H"
+#include "locatedDelaunayGraph.H"
+#include "displacementConstraints.H"
 #include "meshMotionCheck.H"
 
 #include <memory>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-namespace delaunayGraph
-{
-    class graph;
-    struct pointWeights;
-    struct motionStats;
-}
 
 namespace Foam
 {
@@ -194,123 +210,100 @@ private:
             bool checkMeshMotion_;
 
 
-        // Geometry
+        // Made at the first step, again after a topology change
 
-            //- Dimension of the graph: 2 for one-cell-thick (empty) cases
-            label nDim_;
+            //- The graph's space: 2D plane or 3D, mapped points
+            std::unique_ptr<delaunayGraphSpace> space_;
 
-            //- In-plane basis of a 2D case (e1, e2, normal)
-            vector e1_, e2_, normal_;
+            //- The control points
+            std::unique_ptr<delaunayGraphControls> controls_;
 
+            //- The constraints on the displacement
+            std::unique_ptr<displacementConstraints> constraints_;
 
-        // Control points and mapped points
-
-            //- Whether the sets below are up to date with the mesh
-            bool controlReady_;
-
-            //- Mesh points that are located and mapped: all in 3D, the
-            //  front layer in 2D
-            labelList mappedPoints_;
-
-            //- For every mesh point its index in mappedPoints_: in 2D a
-            //  back-layer point takes its front partner's displacement
-            labelList pointToMapped_;
-
-            //- Local mesh points whose displacement this processor sends,
-            //  one per local control candidate
-            labelList controlSources_;
-
-            //- For each graph control point (sorted, merged) its index in
-            //  the gathered list of candidates of all processors
-            labelList controlGathered_;
-
-            //- Graph control points at points0, nDim_ per point
-            std::vector<double> controlPoints0_;
+            //- The check of the moved mesh
+            std::unique_ptr<meshMotionCheck> motionCheck_;
 
 
-        // Fixed graph (graphUpdate fixed)
+        // Graphs (graphUpdate fixed)
 
             //- The graph on points0
-            std::unique_ptr<delaunayGraph::graph> graph0_;
+            std::unique_ptr<locatedDelaunayGraph> graph0_;
 
-            //- Location of points0 in graph0_
-            std::unique_ptr<delaunayGraph::pointWeights> weights0_;
-
-            //- points0 projected, nDim_ per mapped point
-            std::vector<double> points0Mapped_;
-
-            //- Cells that straddle the elements of a fixed graph (graph0_
-            //  or graphB_), and the location they are for
-            bitSet checkCells_;
-            const delaunayGraph::pointWeights* checkCellsOf_;
-
-            //- The graph rebuilt where graph0_ would invert, its points'
-            //  location, positions and displacement (projected) and time
-            std::unique_ptr<delaunayGraph::graph> graphB_;
-            std::unique_ptr<delaunayGraph::pointWeights> weightsB_;
-            std::vector<double> pointsB_;
-            std::vector<double> dispB_;
-            word timeB_;
-
-
-        //- The check of the moved mesh
-        meshMotionCheck motionCheck_;
+            //- The graph rebuilt where graph0_ would invert, kept while it
+            //  stays valid
+            std::unique_ptr<locatedDelaunayGraph> rebuilt_;
 
 
     // Private Member Functions
 
-        //- Read and check the coefficients
-        void readCoeffs();
+        // I/O (displacementDelaunayGraphMotionSolverIO.C)
 
-        //- Patch set from a coefficient entry, with checks
-        labelHashSet readPatchSet(const word& key) const;
+            //- Read and check the coefficients
+            void readCoeffs();
 
-        //- Find the 2D plane, if any
-        void calcGeometry();
+            //- Patch set from a coefficient entry, with checks
+            labelHashSet readPatchSet(const word& key) const;
 
-        //- Select, gather, sort and merge the control points
-        void calcControlPoints();
+            //- Stop on a misspelt coefficients dictionary, and on patches
+            //  that neither prescribe nor constrain the displacement
+            void checkUserMistakes() const;
 
-        //- Projection of a point or vector on the graph's space
-        inline void project(const vector& v, double* x) const;
+            //- Write the log line of a step that started from graph g
+            void writeLog
+            (
+                const delaunayGraph::motionStats& stats,
+                const locatedDelaunayGraph* g
+            ) const;
 
-        //- Projection of the mapped points' entries of a point field,
-        //  nDim_ per entry
-        std::vector<double> projectMapped(const UList<vector>& pf) const;
+            //- Write graph g with its control points at y as legacy VTK
+            //  under postProcessing/delaunayGraph/<time>/graph.vtk (master
+            //  only)
+            void writeGraphVTK
+            (
+                const delaunayGraph::graph& g,
+                const std::vector<double>& y,
+                const word& timeName
+            ) const;
 
-        //- Displacement of every mesh point from that of the mapped points
-        //  (nDim_ per point); a 2D graph has no normal displacement
-        void unproject(const std::vector<double>& disp, vectorField& D) const;
 
-        //- Pair the two layers of a 2D mesh (false: they do not pair)
-        bool pairLayers(const boolList& inFront);
+        // The step
 
-        //- Graph control-point values of a point field: gathered from all
-        //  processors, in the graph's order
-        std::vector<double> controlValues(const UList<vector>& pf) const;
+            //- Make the space, the control points, the constraints and the
+            //  check, and forget the graphs (first step, topology change)
+            void makeControls();
 
-        //- Graph control-point positions for a displacement field:
-        //  controlPoints0_ plus its control values
-        std::vector<double> controlPositions(const UList<vector>& disp) const;
+            //- Forget the graphs
+            void clearGraphs();
 
-        //- Forget the graphs (fixed) and what depends on them
-        void clearGraphs();
+            //- The graph a fixed-graph step starts from: the graph on
+            //  points0, or where that would invert at Y the graph rebuilt
+            //  last, or one rebuilt on the current configuration
+            const locatedDelaunayGraph& fixedGraph
+            (
+                const std::vector<double>& Y,
+                const vectorField& oldDisp,
+                delaunayGraph::motionStats& stats,
+                const delaunayGraph::combineFunction& combine
+            );
 
-        //- The cells whose points are not all in one graph element that
-        //  holds points (in the elements of w)
-        bitSet cellsToCheck(const delaunayGraph::pointWeights& w) const;
+            //- Put the mapped displacement (nDim per mapped point) into
+            //  pointDisplacement_, back in 3D, with the prescribed values
+            //  and constrained; returns it as mapped, back in 3D
+            tmp<vectorField> constrain(const double* disp);
 
-        //- Write the log line of a step
-        void writeLog(const delaunayGraph::motionStats& stats) const;
+            //- The accept decision on a motion's result (the mapped
+            //  displacement): constrained into pointDisplacement_, whether
+            //  the moved mesh satisfies checkMeshMotion's criteria. single:
+            //  the location of the points if the result is one map of one
+            //  valid graph (from), else null.
+            bool accept
+            (
+                const double* disp,
+                const delaunayGraph::pointWeights* single,
+                const locatedDelaunayGraph& from
+            );
 
-        //- Write graph g with its control points at y as legacy VTK under
-        //  postProcessing/delaunayGraph/<time>/graph.vtk (master only)
-        void writeGraphVTK
-        (
-            const delaunayGraph::graph& g,
-            const std::vector<double>& y,
-            const word& timeName
-        ) const;
 
         //- No copy construct
         displacementDelaunayGraphMotionSolver

@@ -123,8 +123,8 @@ def readPoints(path):
     return np.array([[float(v) for v in t.split()] for t in nums])
 
 
-def readPatchPointLabels(case, patch):
-    """Mesh point labels of a patch (from the boundary and faces files)."""
+def readPatchFaces(case, patch):
+    """Faces of a patch as point label lists (boundary and faces files)."""
     boundary = open(case.file('constant', 'polyMesh', 'boundary')).read()
     m = re.search(patch + r'\s*\{[^}]*?nFaces\s+(\d+);[^}]*?startFace\s+(\d+);',
                   boundary)
@@ -133,9 +133,14 @@ def readPatchPointLabels(case, patch):
     faces = open(case.file('constant', 'polyMesh', 'faces')).read()
     faces = faces[re.search(r'\n(\d+)\s*\n\(', faces).end():]
     allFaces = re.findall(r'\d+\(([^()]*)\)', faces)
+    return [[int(v) for v in f.split()] for f in allFaces[start:start + nFaces]]
+
+
+def readPatchPointLabels(case, patch):
+    """Mesh point labels of a patch."""
     labels = set()
-    for f in allFaces[start:start + nFaces]:
-        labels.update(int(v) for v in f.split())
+    for f in readPatchFaces(case, patch):
+        labels.update(f)
     return np.array(sorted(labels))
 
 
@@ -689,7 +694,8 @@ def topologyChange(runDir, name):
                           stderr=subprocess.DEVNULL)
     case = newCase(name, runDir, 'updateMesh')
     log = case.run('Test-delaunayGraphUpdateMesh')
-    check(log.count('graph of') == 2, 'the graph was not rebuilt')
+    nBuilt = len(re.findall(r'\dD graph of \d+ control points', log))
+    check(nBuilt == 2, 'the control set was made %d times, not twice' % nBuilt)
     check('\nOK\n' in log, log[-1500:])
     m = re.search(r'Largest difference.*?: (\S+)', log)
     r = re.search(r'Renumbered (\d+) of (\d+)', log)
@@ -785,6 +791,266 @@ def box2D_tiltedPlane(runDir):
     check(np.all(p1 == p0), 'did not return bit for bit')
     return 'normal %s: in-plane to %.1g, returned bit for bit' \
         % (np.round(n, 3), normalDrift)
+
+
+# ------------------------------------------------ constraints after the map
+
+MOVING_CONE = os.path.join('incompressible', 'pimpleFoam', 'laminar',
+                           'movingCone')
+
+
+def movingCone(runDir, label, topCondition, endTime='0.003'):
+    """OpenFOAM's movingCone tutorial (wedge), copied from the OpenFOAM
+    source tree at run time, with our solver: the cone pushed towards the
+    fixed end (3 mm in the tutorial's 600 steps, 0.003 s), the top patches
+    with topCondition."""
+    src = os.path.join(os.environ['FOAM_TUTORIALS'], MOVING_CONE)
+    check(os.path.isdir(src), 'no OpenFOAM tutorial ' + src)
+    dst = os.path.join(runDir, 'movingCone-' + label)
+    shutil.rmtree(dst, ignore_errors=True)
+    shutil.copytree(src, dst)
+    case = Case(dst)
+    os.remove(case.file('0', 'pointMotionUx'))
+    case.write('0/pointDisplacement', """FoamFile
+{
+    version 2.0; format ascii; class pointVectorField;
+    object pointDisplacement;
+}
+dimensions      [0 1 0 0 0 0 0];
+internalField   uniform (0 0 0);
+boundaryField
+{
+    movingWall
+    {
+        type uniformFixedValue;
+        uniformValue table ((0 (0 0 0)) (1 (1 0 0)));
+    }
+    farFieldMoving  { %(top)s }
+    fixedWall       { type fixedValue; value uniform (0 0 0); }
+    left            { type fixedValue; value uniform (0 0 0); }
+    farField        { %(top)s }
+    back            { type wedge; }
+    front           { type wedge; }
+}
+""" % {'top': topCondition})
+    case.write('constant/dynamicMeshDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object dynamicMeshDict;
+}
+dynamicFvMesh       dynamicMotionSolverFvMesh;
+motionSolverLibs    (delaunayGraphMotion);
+motionSolver        displacementDelaunayGraph;
+""")
+    for entry, value in [('endTime', endTime), ('writeInterval', '40'),
+                         ('writeFormat', 'ascii'),
+                         ('writePrecision', '17'), ('functions', '{}')]:
+        case.set('system/controlDict', entry, value)
+    case.run('blockMesh')
+    return case
+
+
+def wedgeNormals(case):
+    """The wedge patches' points and unit normals at points0: the sum of
+    their faces' area vectors, as the solver keeps them."""
+    p0 = case.points()
+    out = []
+    for patch in ['front', 'back']:
+        faces = readPatchFaces(case, patch)
+        n = np.zeros(3)
+        for f in faces:
+            c = p0[f].mean(axis=0)
+            for a, b in zip(f, f[1:] + f[:1]):
+                n += 0.5*np.cross(p0[a] - c, p0[b] - c)
+        out.append((readPatchPointLabels(case, patch), n/np.linalg.norm(n)))
+    return out
+
+
+def stepsAllValid(log):
+    """moveDynamicMesh checks the mesh at every step: all must pass."""
+    nSteps = len(re.findall(r'^Time = ', log, re.M))
+    nOK = log.count('\nMesh OK.')
+    bad = re.findall(r'\*\*\*.*', log)
+    check(nOK == nSteps and not bad,
+          '%d of %d steps Mesh OK; errors: %s' % (nOK, nSteps,
+                                                 sorted(set(bad))[:5]))
+    return nSteps
+
+
+@test
+def movingCone_slipTopStaysValid(runDir):
+    """Slip top patches: OpenFOAM's slip projects the total displacement
+    with the current normals, which amplified round-off threefold a step
+    until cells inverted at t = 0.0003, unseen by a check made before the
+    constraints. Every step must now be valid, the top points on their
+    plane, the wedge points on theirs."""
+    case = movingCone(runDir, 'slip', 'type slip;')
+    log = case.run('moveDynamicMesh')
+    nSteps = stepsAllValid(log)
+    check(len(stepLines(log)) == nSteps, 'a step without our log line')
+
+    p0 = case.points()
+    L = np.abs(p0.max(axis=0) - p0.min(axis=0)).max()
+    p = case.points(case.times()[-1])
+    top = np.concatenate([readPatchPointLabels(case, t)
+                          for t in ['farField', 'farFieldMoving']])
+    topDrift = np.abs(p[top, 1] - p0[top, 1]).max()/L
+    check(topDrift < 1e-12, 'top points left their plane by %.3g' % topDrift)
+    wedgeDrift = max(np.abs((p[pts] - p0[pts]) @ n).max()
+                     for pts, n in wedgeNormals(case))/L
+    check(wedgeDrift < 1e-12,
+          'wedge points left their planes by %.3g' % wedgeDrift)
+    cone = readPatchPointLabels(case, 'movingWall')
+    moved = p[cone, 0] - p0[cone, 0]
+    check(np.abs(moved - 0.003).max() < 1e-15, 'the cone did not move 3 mm')
+    check(len(case.times()) == 16, 'written times %s' % case.times())
+    return '%d steps Mesh OK; top and wedge points on their planes to ' \
+        '%.1g, %.1g of the domain' % (nSteps, topDrift, wedgeDrift)
+
+
+@test
+def movingCone_fixedNormalSlipParallelMatchesSerial(runDir):
+    """fixedNormalSlip top patches, 2 processors cut across and along the
+    cone: the wedge condition's projection used each processor's own first
+    point, so that points left the wedge planes by 3.4e-8 and the run
+    stopped at t = 0.0005. Now the serial points, on the planes, over the
+    first 200 steps (1 mm)."""
+    top = 'type fixedNormalSlip; n (0 1 0); value uniform (0 0 0);'
+    serial = movingCone(runDir, 'fixedNormalSlip-serial', top, '0.001')
+    stepsAllValid(serial.run('moveDynamicMesh'))
+    p0 = serial.points()
+    L = np.abs(p0.max(axis=0) - p0.min(axis=0)).max()
+    normals = wedgeNormals(serial)
+    times = serial.times()[1:]
+    check(len(times) == 5, 'written times %s' % times)
+
+    worst = drift = 0
+    for n in ['(2 1 1)', '(1 2 1)']:
+        par = movingCone(runDir, 'fixedNormalSlip-' + n[1:-1].replace(' ', ''),
+                         top, '0.001')
+        par.write('system/decomposeParDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object decomposeParDict;
+}
+numberOfSubdomains 2;
+method simple;
+coeffs { n %s; }
+""" % n)
+        par.run('decomposePar')
+        log = par.run('moveDynamicMesh', np_=2)
+        stepsAllValid(log)
+        par.run('reconstructPar')
+        for t in times:
+            ps, pp = serial.points(t), par.points(t)
+            worst = max(worst, np.abs(ps - pp).max()/L)
+            for pts, nw in normals:
+                drift = max(drift, np.abs((pp[pts] - p0[pts]) @ nw).max()/L)
+    check(worst < 1e-12, 'parallel differs from serial by %.3g' % worst)
+    check(drift < 1e-12, 'wedge points left their planes by %.3g' % drift)
+    return '2 decompositions equal serial to %.2g, on the wedge planes to ' \
+        '%.1g of the domain, %d times' % (worst, drift, len(times))
+
+
+def periodicPairs(case):
+    """Point pairs of the cyclic patches left (x = -2) and right (x = 4),
+    matched by their points0 coordinates."""
+    p0 = case.points()
+    left = readPatchPointLabels(case, 'left')
+    right = readPatchPointLabels(case, 'right')
+    key = lambda i: (round(p0[i, 1], 12), round(p0[i, 2], 12))
+    byKey = {key(i): i for i in right}
+    pairs = [(i, byKey[key(i)]) for i in left]
+    check(len(pairs) == len(left) == len(right), 'cyclic points do not pair')
+    return np.array(pairs)
+
+
+@test
+def channel2D_symmetryPlaneAndCyclicStayValid(runDir):
+    """A body in a channel periodic in x (cyclic), a symmetryPlane above:
+    both constraints change the mapped displacement, and the moved mesh is
+    checked after them. Valid at every step, the symmetryPlane points on
+    it, the cyclic sides periodic, back bit for bit at the end."""
+    case = newCase('channel2D', runDir, 'outAndBack')
+    log = case.run('moveDynamicMesh')
+    check(len(stepLines(log)) == 4, 'expected 4 step lines')
+    p0 = case.points()
+    pairs = periodicPairs(case)
+    top = readPatchPointLabels(case, 'top')
+    worstPeriodic = worstTop = 0
+    for t in ['0.25', '0.5', '0.75']:
+        checkMesh(case, t)
+        p = case.points(t)
+        gap = p[pairs[:, 1]] - p[pairs[:, 0]] - np.array([6.0, 0, 0])
+        worstPeriodic = max(worstPeriodic, np.abs(gap).max())
+        worstTop = max(worstTop, np.abs(p[top, 1] - 2).max())
+    check(worstPeriodic < 1e-12, 'cyclic sides apart by %.3g' % worstPeriodic)
+    check(worstTop < 1e-14, 'symmetryPlane points off it by %.3g' % worstTop)
+    pHalf = case.points('0.5')
+    check(np.abs(pHalf[pairs[:, 0]] - p0[pairs[:, 0]]).max() > 0.01,
+          'the cyclic points did not move')
+    check(np.all(case.points('1') == p0), 'did not return bit for bit')
+    return 'valid at 3 times, periodic to %.1g, symmetryPlane to %.1g, ' \
+        'returned bit for bit' % (worstPeriodic, worstTop)
+
+
+@test
+def channel2D_constraintThatFoldsIsRefused(runDir):
+    """The body heaved towards the symmetryPlane, which holds the top
+    points: the constrained displacement would invert the cells below it
+    (a check made before the constraints passed it, and the tangled mesh
+    was written). A FatalError at that time instead, nothing written."""
+    case = newCase('channel2D', runDir, 'folding')
+    pd = open(case.file('0', 'pointDisplacement')).read()
+    case.write('0/pointDisplacement',
+               pd.replace('(0.5  (0.4 0.2 0))', '(0.5  (0.3 0.3 0))'))
+    log = case.run('moveDynamicMesh', fail=True)
+    check('FOAM FATAL ERROR' in log and 'at time 0.5' in log
+          and 'inverts cells' in log, 'no clear error:\n' + log[-2000:])
+    check('constraint' in log.split('FOAM FATAL ERROR')[-1],
+          'the error does not name the constraints:\n' + log[-2000:])
+    written = case.times()
+    check('0.25' in written and '0.5' not in written,
+          'times written: %s (0.5 must not be written)' % written)
+    checkMesh(case, '0.25')
+    return 'FatalError at t = 0.5 naming the constraints, nothing written'
+
+
+@test
+def box2D_userMistakesAreNamed(runDir):
+    """A misspelt coefficients dictionary, a body left 'calculated' (as in
+    OpenFOAM's sixDoF tutorials): errors naming them, not silent defaults;
+    a free patch left 'calculated': a warning naming it."""
+    case = newCase('box2D', runDir, 'misspeltCoeffs')
+    text = open(case.file('constant', 'dynamicMeshDict')).read()
+    case.write('constant/dynamicMeshDict',
+               text.replace('displacementDelaunayGraphCoeffs',
+                            'displacementDelaunayGraphCoeff'))
+    log = case.run('moveDynamicMesh', fail=True)
+    check("'displacementDelaunayGraphCoeff'" in log
+          and "'displacementDelaunayGraphCoeffs'" in log
+          and 'FOAM FATAL IO ERROR' in log, log[-1500:])
+
+    def withCondition(label, patch, condition):
+        case = newCase('box2D', runDir, label)
+        pd = open(case.file('0', 'pointDisplacement')).read()
+        pd = re.sub(r'(\n    %s\n)    \{.*?\n    \}\n' % patch,
+                    r'\1    {\n        %s\n    }\n' % condition, pd,
+                    flags=re.S)
+        case.write('0/pointDisplacement', pd)
+        return case
+
+    case = withCondition('calculatedBody', 'body',
+                         'type calculated; value uniform (0 0 0);')
+    log = case.run('moveDynamicMesh', fail=True)
+    check("Wall patch 'body' has pointDisplacement condition 'calculated'"
+          in log and 'sixDoFRigidBodyDisplacement' in log, log[-1500:])
+
+    case = withCondition('calculatedFarField', 'farField',
+                         'type calculated; value uniform (0 0 0);')
+    log = case.run('moveDynamicMesh')
+    check("Patch 'farField' has pointDisplacement condition 'calculated'"
+          in log, log[-1500:])
+    return 'misspelt Coeffs and a calculated body stop, a calculated ' \
+        'far field is named'
 
 
 # -------------------------------------------------------------------- main

@@ -1,0 +1,281 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "delaunayGraphControls.H"
+#include "foamCompat.H"
+
+#include <algorithm>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Concatenation of every processor's list, in processor order
+std::vector<double> gatherAll(const std::vector<double>& local)
+{
+    using namespace Foam;
+
+    if (!Pstream::parRun())
+    {
+        return local;
+    }
+
+    List<scalarList> all(Pstream::nProcs());
+    scalarList& mine = all[Pstream::myProcNo()];
+    mine.setSize(label(local.size()));
+    std::copy(local.begin(), local.end(), mine.begin());
+
+    Pstream::gatherList(all);
+    foamCompat::scatterList(all);
+
+    std::vector<double> result;
+    for (const scalarList& l : all)
+    {
+        result.insert(result.end(), l.begin(), l.end());
+    }
+    return result;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::delaunayGraphControls::delaunayGraphControls
+(
+    const polyMesh& mesh,
+    const delaunayGraphSpace& space,
+    const pointField& points0,
+    const labelHashSet& controlPatches,
+    const labelHashSet& cornerPatches,
+    const dictionary& dict
+)
+:
+    space_(space)
+{
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    const label nd = space.nDim();
+
+    // Points of the control patches, once each, with the lowest patch
+    labelList patchOf(points0.size(), -1);
+    for (const label patchi : controlPatches.sortedToc())
+    {
+        for (const label pointi : pbm[patchi].meshPoints())
+        {
+            if (patchOf[pointi] < 0 && space.inLayer(pointi))
+            {
+                patchOf[pointi] = patchi;
+            }
+        }
+    }
+
+    DynamicList<label> sources;
+    std::vector<double> positions, groups;
+    double x[3];
+
+    forAll(patchOf, pointi)
+    {
+        if (patchOf[pointi] >= 0)
+        {
+            sources.append(pointi);
+            space.project(points0[pointi], x);
+            positions.insert(positions.end(), x, x + nd);
+            groups.push_back(patchOf[pointi]);
+        }
+    }
+
+    // Corner patches: the corners of the bounding box, each moving with the
+    // patch point nearest to it (found over all processors)
+    for (const label patchi : cornerPatches.sortedToc())
+    {
+        const labelList& meshPoints = pbm[patchi].meshPoints();
+
+        FixedList<scalar, 3> lo(GREAT), hi(-GREAT);
+        label nPatchPoints = 0;
+        for (const label pointi : meshPoints)
+        {
+            if (!space.inLayer(pointi)) continue;
+            space.project(points0[pointi], x);
+            for (label k = 0; k < nd; ++k)
+            {
+                lo[k] = min(lo[k], x[k]);
+                hi[k] = max(hi[k], x[k]);
+            }
+            ++nPatchPoints;
+        }
+        for (label k = 0; k < nd; ++k)
+        {
+            reduce(lo[k], minOp<scalar>());
+            reduce(hi[k], maxOp<scalar>());
+        }
+        if (returnReduce(nPatchPoints, sumOp<label>()) == 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Patch '" << pbm[patchi].name() << "' in "
+                << "'cornerPointPatches' has no points." << exit(FatalIOError);
+        }
+
+        for (label c = 0; c < (1 << nd); ++c)
+        {
+            double corner[3];
+            for (label k = 0; k < nd; ++k)
+            {
+                corner[k] = ((c >> k) & 1) ? hi[k] : lo[k];
+            }
+
+            scalar best = GREAT;
+            label bestPoint = -1;
+            for (const label pointi : meshPoints)
+            {
+                if (!space.inLayer(pointi)) continue;
+                space.project(points0[pointi], x);
+                scalar d2 = 0;
+                for (label k = 0; k < nd; ++k)
+                {
+                    d2 += sqr(x[k] - corner[k]);
+                }
+                if (d2 < best)
+                {
+                    best = d2;
+                    bestPoint = pointi;
+                }
+            }
+
+            // The nearest over all processors; lowest processor on a tie
+            const scalar globalBest = returnReduce(best, minOp<scalar>());
+            const label owner = returnReduce
+            (
+                (bestPoint >= 0 && best == globalBest)
+              ? Pstream::myProcNo() : Pstream::nProcs(),
+                minOp<label>()
+            );
+
+            if (owner == Pstream::myProcNo())
+            {
+                sources.append(bestPoint);
+                positions.insert(positions.end(), corner, corner + nd);
+                groups.push_back(patchi);
+            }
+        }
+    }
+
+    sources_.transfer(sources);
+
+    // Every processor: all candidates, sorted by coordinates, merged where
+    // they coincide (points shared by patches or processors) with the
+    // lowest patch, so that the graph and its groups are the serial ones
+    const std::vector<double> all = gatherAll(positions);
+    const std::vector<double> allGroups = gatherAll(groups);
+    const label nAll = label(allGroups.size());
+
+    labelList order(identity(nAll));
+    std::stable_sort
+    (
+        order.begin(),
+        order.end(),
+        [&](const label a, const label b)
+        {
+            return std::lexicographical_compare
+            (
+                &all[nd*a], &all[nd*a] + nd,
+                &all[nd*b], &all[nd*b] + nd
+            );
+        }
+    );
+
+    DynamicList<label> unique(nAll);
+    DynamicList<label> uniqueGroups(nAll);
+    for (const label i : order)
+    {
+        if
+        (
+            unique.size()
+         && std::equal(&all[nd*i], &all[nd*i] + nd, &all[nd*unique.last()])
+        )
+        {
+            uniqueGroups.last() =
+                min(uniqueGroups.last(), label(allGroups[i]));
+        }
+        else
+        {
+            unique.append(i);
+            uniqueGroups.append(label(allGroups[i]));
+        }
+    }
+    gathered_.transfer(unique);
+    groups_.transfer(uniqueGroups);
+
+    points0_.resize(nd*gathered_.size());
+    forAll(gathered_, k)
+    {
+        std::copy
+        (
+            &all[nd*gathered_[k]],
+            &all[nd*gathered_[k]] + nd,
+            &points0_[nd*k]
+        );
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+std::vector<double> Foam::delaunayGraphControls::values
+(
+    const UList<vector>& pf
+) const
+{
+    const label nd = space_.nDim();
+
+    std::vector<double> local(nd*sources_.size());
+    forAll(sources_, i)
+    {
+        space_.project(pf[sources_[i]], &local[nd*i]);
+    }
+
+    const std::vector<double> all = gatherAll(local);
+
+    std::vector<double> result(nd*gathered_.size());
+    forAll(gathered_, k)
+    {
+        std::copy
+        (
+            &all[nd*gathered_[k]],
+            &all[nd*gathered_[k]] + nd,
+            &result[nd*k]
+        );
+    }
+    return result;
+}
+
+
+std::vector<double> Foam::delaunayGraphControls::positions
+(
+    const UList<vector>& disp
+) const
+{
+    std::vector<double> x(values(disp));
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        x[i] += points0_[i];
+    }
+    return x;
+}
+
+
+// ************************************************************************* //

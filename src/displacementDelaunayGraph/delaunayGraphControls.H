@@ -1,0 +1,157 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+Class
+    Foam::delaunayGraphControls
+
+Description
+    The control points of a Delaunay graph, the vertices that move with the
+    boundary:
+
+    - every point of the control patches (in 2D of their front layer);
+    - for each corner patch the 2^d corners of its bounding box (the
+      paper's far field of four corner points), each moving with the patch
+      point nearest to it, found over all processors (the lowest processor
+      on a tie);
+    - gathered from every processor, sorted by coordinates and merged where
+      they coincide (points shared by patches or processors are one control
+      point), so that every processor has the serial run's control set in
+      the serial order and builds the serial graph.
+
+    Each control point carries the index of its patch (the lowest of the
+    patches it is on), its group.
+
+Usage
+    \verbatim
+    const delaunayGraphControls controls
+    (
+        mesh, space, points0, controlPatches, cornerPatches, coeffDict
+    );
+
+    // Control points at points0 and at points0 + D, nDim per point
+    const std::vector<double>& X0 = controls.points0();
+    const std::vector<double> Y(controls.positions(D));
+    \endverbatim
+
+SourceFiles
+    delaunayGraphControls.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef delaunayGraphControls_H
+#define delaunayGraphControls_H
+
+#include "delaunayGraphSpace.H"
+#include "HashSet.H"
+
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class delaunayGraphControls Declaration
+\*---------------------------------------------------------------------------*/
+
+class delaunayGraphControls
+{
+    // Private data
+
+        //- The graph's space
+        const delaunayGraphSpace& space_;
+
+        //- Local mesh points whose values this processor sends, one per
+        //  local candidate
+        labelList sources_;
+
+        //- For each control point (sorted, merged) its index in the
+        //  gathered list of candidates of all processors
+        labelList gathered_;
+
+        //- Control points at points0, nDim per point
+        std::vector<double> points0_;
+
+        //- Patch index of each control point
+        labelList groups_;
+
+
+    // Private Member Functions
+
+        //- No copy construct
+        delaunayGraphControls(const delaunayGraphControls&) = delete;
+
+        //- No copy assignment
+        void operator=(const delaunayGraphControls&) = delete;
+
+
+public:
+
+    // Constructors
+
+        //- Select, gather, sort and merge the control points of the given
+        //  patches; dict (the coefficients) for the errors. A reduction:
+        //  every processor constructs it.
+        delaunayGraphControls
+        (
+            const polyMesh& mesh,
+            const delaunayGraphSpace& space,
+            const pointField& points0,
+            const labelHashSet& controlPatches,
+            const labelHashSet& cornerPatches,
+            const dictionary& dict
+        );
+
+
+    // Member Functions
+
+        //- Number of control points
+        label size() const
+        {
+            return gathered_.size();
+        }
+
+        //- Control points at points0, nDim per point
+        const std::vector<double>& points0() const
+        {
+            return points0_;
+        }
+
+        //- Patch index of each control point
+        const labelList& groups() const
+        {
+            return groups_;
+        }
+
+        //- Control-point values of a point field, gathered from all
+        //  processors, in the graph's order (nDim per point). A reduction.
+        std::vector<double> values(const UList<vector>& pf) const;
+
+        //- Control-point positions for a displacement field: points0()
+        //  plus its values. A reduction.
+        std::vector<double> positions(const UList<vector>& disp) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,244 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "displacementConstraints.H"
+#include "pointConstraints.H"
+#include "pointConstraint.H"
+#include "syncTools.H"
+#include "valuePointPatchFields.H"
+#include "fixedNormalSlipPointPatchField.H"
+#include "basicSymmetryPointPatchField.H"
+#include "wedgePolyPatch.H"
+#include "symmetryPlanePolyPatch.H"
+#include "processorPolyPatch.H"
+#include "IStringStream.H"
+#include "OStringStream.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The normal of a fixedNormalSlip condition: v1912 has no accessor, but
+//  writes it
+Foam::vector fixedNormal(const Foam::pointPatchField<Foam::vector>& ppf)
+{
+    using namespace Foam;
+
+    OStringStream os;
+    ppf.write(os);
+    IStringStream is(os.str());
+    const dictionary dict(is);
+    const vector n(dict.get<vector>("n"));
+    return n/mag(n);
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::displacementConstraints::displacementConstraints
+(
+    const pointVectorField& pointDisplacement,
+    const pointField& points0
+)
+:
+    mesh_(pointDisplacement.mesh()())
+{
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    const label nPoints = mesh_.nPoints();
+
+    // The normals of every sliding patch at each of its points; the patch
+    // list is the same on every processor up to the processor patches, so
+    // the reductions match
+    List<pointConstraint> constraints(nPoints);
+    DynamicList<word> names;
+
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        const pointPatchField<vector>& ppf =
+            pointDisplacement.boundaryField()[patchi];
+        const labelList& meshPoints = pp.meshPoints();
+
+        if (pp.coupled() && !isA<processorPolyPatch>(pp))
+        {
+            names.append(pp.name());
+        }
+
+        if (isA<wedgePolyPatch>(pp) || isA<symmetryPlanePolyPatch>(pp))
+        {
+            names.append(pp.name());
+            // A plane: the normal of all its faces at points0
+            vector sum(Zero);
+            for (const face& f : pp)
+            {
+                sum += f.areaNormal(points0);
+            }
+            sum = gSum(List<vector>(1, sum));
+            if (mag(sum) > VSMALL)
+            {
+                const vector n(sum/mag(sum));
+                for (const label pointi : meshPoints)
+                {
+                    constraints[pointi].applyConstraint(n);
+                }
+            }
+        }
+        else if (isA<fixedNormalSlipPointPatchField<vector>>(ppf))
+        {
+            names.append(pp.name());
+            const vector n(fixedNormal(ppf));
+            for (const label pointi : meshPoints)
+            {
+                constraints[pointi].applyConstraint(n);
+            }
+        }
+        else if (isA<basicSymmetryPointPatchField<vector>>(ppf))
+        {
+            names.append(pp.name());
+            // slip, symmetry: the point normals at points0, summed over
+            // the processors that share a point
+            vectorField sum(nPoints, Zero);
+            for (const face& f : pp)
+            {
+                const vector a(f.areaNormal(points0));
+                for (const label pointi : f)
+                {
+                    sum[pointi] += a;
+                }
+            }
+            syncTools::syncPointList
+            (
+                mesh_, sum, plusEqOp<vector>(), vector::zero
+            );
+            for (const label pointi : meshPoints)
+            {
+                if (mag(sum[pointi]) > VSMALL)
+                {
+                    constraints[pointi].applyConstraint
+                    (
+                        sum[pointi]/mag(sum[pointi])
+                    );
+                }
+            }
+        }
+    }
+
+    // A point slides alike on every processor
+    syncTools::syncPointList
+    (
+        mesh_, constraints, combineConstraintsEqOp(), pointConstraint()
+    );
+
+    DynamicList<label> sliding;
+    DynamicList<FixedList<vector, 3>> directions;
+    forAll(constraints, pointi)
+    {
+        if (constraints[pointi].first() > 0)
+        {
+            sliding.append(pointi);
+            FixedList<vector, 3> dirs(vector::zero);
+            const pointConstraint& pc = constraints[pointi];
+            if (pc.first() == 1)
+            {
+                // The normal
+                dirs[0] = pc.second();
+            }
+            else if (pc.first() == 2)
+            {
+                // Along a line: the two normals to it
+                const vector& t = pc.second();
+                const direction d = findMin(cmptMag(t));
+                vector a(Zero);
+                a[d] = 1;
+                dirs[0] = a - (a & t)*t;
+                dirs[0] /= mag(dirs[0]);
+                dirs[1] = t ^ dirs[0];
+            }
+            else
+            {
+                // Fixed
+                dirs[0] = vector(1, 0, 0);
+                dirs[1] = vector(0, 1, 0);
+                dirs[2] = vector(0, 0, 1);
+            }
+            directions.append(dirs);
+        }
+    }
+    slidingPoints_.transfer(sliding);
+    directions_.transfer(directions);
+    patchNames_.transfer(names);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::displacementConstraints::prescribe
+(
+    const pointVectorField& pointDisplacement,
+    vectorField& D
+)
+{
+    for (const pointPatchField<vector>& ppf : pointDisplacement.boundaryField())
+    {
+        if (isA<valuePointPatchField<vector>>(ppf))
+        {
+            const Field<vector>& values =
+                refCast<const valuePointPatchField<vector>>(ppf);
+            ppf.setInInternalField(D, values);
+        }
+    }
+}
+
+
+void Foam::displacementConstraints::apply
+(
+    pointVectorField& pointDisplacement,
+    const vectorField& U
+) const
+{
+    // OpenFOAM's constraints, as its displacement solvers apply them
+    pointConstraints::New(pointDisplacement.mesh()).constrain
+    (
+        pointDisplacement,
+        false
+    );
+
+    // The sliding points from their unconstrained displacement, projected
+    // with normals that do not move, alike on every processor
+    vectorField& D = pointDisplacement.primitiveFieldRef();
+    forAll(slidingPoints_, i)
+    {
+        const label pointi = slidingPoints_[i];
+        vector d(U[pointi]);
+        for (const vector& n : directions_[i])
+        {
+            d -= (d & n)*n;
+        }
+        D[pointi] = d;
+    }
+
+    syncTools::syncPointList
+    (
+        mesh_, D, maxMagSqrEqOp<vector>(), vector::zero
+    );
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,421 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+Description
+    The input and output of displacementDelaunayGraphMotionSolver: the
+    coefficients and the checks of a user's set-up, the log line, the graph
+    as VTK.
+
+\*---------------------------------------------------------------------------*/
+
+#include "displacementDelaunayGraphMotionSolver.H"
+#include "delaunayGraph.H"
+#include "fixedValuePointPatchFields.H"
+#include "calculatedPointPatchFields.H"
+#include "zeroGradientPointPatchFields.H"
+#include "wallPolyPatch.H"
+#include "OFstream.H"
+
+#include <sstream>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Seconds with three significant digits, whatever the stream precision
+std::string formatSeconds(double t)
+{
+    std::ostringstream os;
+    os.precision(3);
+    os << t << " s";
+    return os.str();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::labelHashSet
+Foam::displacementDelaunayGraphMotionSolver::readPatchSet
+(
+    const word& key
+) const
+{
+    const dictionary& dict = coeffDict();
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+
+    labelHashSet ids;
+
+    if (!dict.found(key))
+    {
+        return ids;
+    }
+
+    const wordRes names(dict.get<wordRes>(key));
+
+    for (const wordRe& name : names)
+    {
+        if (name.isPattern())
+        {
+            // A pattern selects what it matches, constraint patches aside
+            forAll(pbm, patchi)
+            {
+                if
+                (
+                    name.match(pbm[patchi].name())
+                 && !polyPatch::constraintType(pbm[patchi].type())
+                )
+                {
+                    ids.insert(patchi);
+                }
+            }
+            continue;
+        }
+
+        const label patchi = pbm.findPatchID(name);
+
+        if (patchi < 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown patch '" << name << "' in '" << key
+                << "'. The patches of this mesh are " << nl
+                << "    " << flatOutput(pbm.names()) << nl
+                << exit(FatalIOError);
+        }
+
+        if (polyPatch::constraintType(pbm[patchi].type()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Patch '" << name << "' in '" << key << "' is of "
+                << "constraint type '" << pbm[patchi].type() << "': its "
+                << "points follow the constraint, they cannot be control "
+                << "points. Remove it from '" << key << "'."
+                << exit(FatalIOError);
+        }
+
+        ids.insert(patchi);
+    }
+
+    if (ids.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "'" << key << " " << flatOutput(names) << "' selects no "
+            << "patch. The patches of this mesh are " << nl
+            << "    " << flatOutput(pbm.names()) << nl
+            << exit(FatalIOError);
+    }
+
+    return ids;
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
+{
+    const dictionary& dict = coeffDict();
+
+    // A misspelt keyword is an error, not a silent default
+    if (found(typeName + "Coeffs"))
+    {
+        const wordList valid
+        ({
+            "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps",
+            "writeGraph", "checkMeshMotion"
+        });
+
+        for (const entry& e : dict)
+        {
+            if (!valid.found(e.keyword()))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Unknown entry '" << e.keyword() << "' in "
+                    << dict.name() << nl
+                    << "    Valid entries: " << flatOutput(valid) << nl
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    graphUpdate_ =
+        graphUpdateTypeNames.getOrDefault("graphUpdate", dict, FIXED);
+
+    maxSubSteps_ = dict.getOrDefault<label>("maxSubSteps", 6);
+
+    if (maxSubSteps_ < 0 || maxSubSteps_ > 20)
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxSubSteps " << maxSubSteps_ << " in " << dict.name()
+            << " is out of range: it counts halvings of a step (2^n "
+            << "sub-steps), from 0 to 20." << exit(FatalIOError);
+    }
+
+    writeGraph_ = dict.getOrDefault<bool>("writeGraph", false);
+    checkMeshMotion_ = dict.getOrDefault<bool>("checkMeshMotion", true);
+
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+
+    cornerPatches_ = readPatchSet("cornerPointPatches");
+
+    if (dict.found("patches"))
+    {
+        controlPatches_ = readPatchSet("patches");
+    }
+    else
+    {
+        // Default: every non-constraint patch whose displacement is given
+        controlPatches_.clear();
+        forAll(pbm, patchi)
+        {
+            if
+            (
+                !polyPatch::constraintType(pbm[patchi].type())
+             && isA<fixedValuePointPatchField<vector>>
+                (
+                    pointDisplacement_.boundaryField()[patchi]
+                )
+            )
+            {
+                controlPatches_.insert(patchi);
+            }
+        }
+    }
+
+    controlPatches_ -= cornerPatches_;
+
+    // Control points move as prescribed, so their condition must prescribe
+    for (const labelHashSet* set : {&controlPatches_, &cornerPatches_})
+    {
+        for (const label patchi : set->sortedToc())
+        {
+            const pointPatchField<vector>& ppf =
+                pointDisplacement_.boundaryField()[patchi];
+
+            if (!isA<fixedValuePointPatchField<vector>>(ppf))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Control patch '" << pbm[patchi].name()
+                    << "' has pointDisplacement condition '" << ppf.type()
+                    << "', which does not prescribe the displacement. "
+                    << "Control patches need a fixed-value condition "
+                    << "(fixedValue, uniformFixedValue, "
+                    << "angularOscillatingDisplacement, ...); leave other "
+                    << "patches out of 'patches'." << exit(FatalIOError);
+            }
+        }
+    }
+
+    if (controlPatches_.empty() && cornerPatches_.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "No control patch: no patch of " << flatOutput(pbm.names())
+            << " has a fixed-value pointDisplacement condition. Give the "
+            << "moving and the fixed boundaries fixed-value conditions, or "
+            << "name them in 'patches'." << exit(FatalIOError);
+    }
+
+    checkUserMistakes();
+
+    // Made anew at the next step
+    controls_.reset();
+    clearGraphs();
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
+{
+    // A misspelt coefficients dictionary would run the defaults silently
+    const word coeffsName(typeName + "Coeffs");
+    for (const entry& e : *this)
+    {
+        if
+        (
+            e.isDict()
+         && e.keyword() != coeffsName
+         && word(e.keyword()).find("elaunay") != std::string::npos
+        )
+        {
+            FatalIOErrorInFunction(*this)
+                << "Dictionary '" << e.keyword() << "' in " << name()
+                << " is not read: the coefficients of " << typeName
+                << " are read from '" << coeffsName << "' only. Rename it "
+                << "'" << coeffsName << "' (or remove it for the defaults)."
+                << exit(FatalIOError);
+        }
+    }
+
+    // Patches that neither prescribe nor constrain the displacement (a
+    // calculated or zeroGradient condition) follow the map: right for a
+    // free boundary, never for a body, whose points would silently not move
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+    forAll(pbm, patchi)
+    {
+        const pointPatchField<vector>& ppf =
+            pointDisplacement_.boundaryField()[patchi];
+
+        if
+        (
+            controlPatches_.found(patchi)
+         || cornerPatches_.found(patchi)
+         || !(
+                isA<calculatedPointPatchField<vector>>(ppf)
+             || isA<zeroGradientPointPatchField<vector>>(ppf)
+             )
+        )
+        {
+            continue;
+        }
+
+        if (isA<wallPolyPatch>(pbm[patchi]))
+        {
+            FatalIOErrorInFunction(coeffDict())
+                << "Wall patch '" << pbm[patchi].name() << "' has "
+                << "pointDisplacement condition '" << ppf.type() << "': "
+                << "it is no control point of the Delaunay graph, its points "
+                << "follow the far field's motion and it would not move as a "
+                << "body. Give it a condition that prescribes its "
+                << "displacement (fixedValue for a fixed wall, "
+                << "uniformFixedValue, angularOscillatingDisplacement, "
+                << "sixDoFRigidBodyDisplacement for a body moved by the "
+                << "flow, ...), or slip if its points should slide."
+                << exit(FatalIOError);
+        }
+
+        WarningInFunction
+            << "Patch '" << pbm[patchi].name() << "' has pointDisplacement "
+            << "condition '" << ppf.type() << "': its points are no control "
+            << "points and follow the map. If the patch moves or stays "
+            << "fixed, give it a fixed-value condition." << endl;
+    }
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::writeLog
+(
+    const delaunayGraph::motionStats& stats,
+    const locatedDelaunayGraph* g
+) const
+{
+    const label nOutside =
+        returnReduce(label(stats.nOutside), sumOp<label>());
+    const scalar tBuild = returnReduce(stats.buildTime, maxOp<scalar>());
+    const scalar tLocate = returnReduce(stats.locateTime, maxOp<scalar>());
+    const scalar tMap = returnReduce(stats.mapTime, maxOp<scalar>());
+    const scalar tCheck = returnReduce(stats.checkTime, maxOp<scalar>());
+
+    Info<< typeName << ": graph ";
+    if (g && g == rebuilt_.get())
+    {
+        Info<< "of time " << g->timeName() << ", ";
+    }
+    if (g)
+    {
+        const delaunayGraph::graph& dg = g->graph();
+        Info<< dg.nVertices() << " vertices " << dg.nElements()
+            << (space_->nDim() == 2 ? " triangles" : " tetrahedra")
+            << " (" << dg.nFlatElements() << " flat)";
+    }
+    else
+    {
+        Info<< controls_->size() << " control points";
+    }
+    Info<< ", " << stats.nSubSteps << " sub-step(s)"
+        << " (" << stats.nGraphBuilds << " build(s), "
+        << stats.nRejected << " rejected)"
+        << ", " << nOutside << " point(s) mapped with virtual corners"
+        << "; build " << formatSeconds(tBuild).c_str()
+        << ", locate " << formatSeconds(tLocate).c_str()
+        << ", map " << formatSeconds(tMap).c_str();
+    if (checkMeshMotion_)
+    {
+        Info<< ", mesh check " << formatSeconds(tCheck).c_str();
+    }
+    Info<< endl;
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::writeGraphVTK
+(
+    const delaunayGraph::graph& g,
+    const std::vector<double>& y,
+    const word& timeName
+) const
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    const fileName dir
+    (
+        time().globalPath()/"postProcessing"/"delaunayGraph"/timeName
+    );
+    mkDir(dir);
+    OFstream os(dir/"graph.vtk");
+    os.precision(12);
+
+    const std::vector<double> x(g.allPoints(y.data()));
+    const label nd = space_->nDim();
+    const label nPts = label(x.size())/nd;
+    const label nv = nd + 1;
+    const std::vector<int>& el = g.elements();
+    const label nEl = label(g.nElements());
+    const label nControl = label(g.nControlPoints());
+
+    os  << "# vtk DataFile Version 2.0" << nl
+        << "Delaunay graph of " << mesh().name() << " at time " << timeName
+        << nl << "ASCII" << nl
+        << "DATASET UNSTRUCTURED_GRID" << nl
+        << "POINTS " << nPts << " double" << nl;
+    for (label i = 0; i < nPts; ++i)
+    {
+        const vector p(space_->position(&x[nd*i]));
+        os  << p.x() << ' ' << p.y() << ' ' << p.z() << nl;
+    }
+
+    os  << "CELLS " << nEl << ' ' << nEl*(nv + 1) << nl;
+    for (label e = 0; e < nEl; ++e)
+    {
+        os  << nv;
+        for (label j = 0; j < nv; ++j)
+        {
+            os  << ' ' << el[nv*e + j];
+        }
+        os  << nl;
+    }
+    os  << "CELL_TYPES " << nEl << nl;
+    for (label e = 0; e < nEl; ++e)
+    {
+        os  << (nd == 2 ? 5 : 10) << nl;
+    }
+
+    // 1: an element with a virtual corner (outside the control points)
+    os  << "CELL_DATA " << nEl << nl
+        << "SCALARS virtualCorner int 1" << nl
+        << "LOOKUP_TABLE default" << nl;
+    for (label e = 0; e < nEl; ++e)
+    {
+        bool virt = false;
+        for (label j = 0; j < nv; ++j)
+        {
+            virt = virt || el[nv*e + j] >= nControl;
+        }
+        os  << label(virt) << nl;
+    }
+}
+
+
+
+// ************************************************************************* //
