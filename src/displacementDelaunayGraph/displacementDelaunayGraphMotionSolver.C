@@ -243,12 +243,9 @@ displacementDelaunayGraphMotionSolver
     const IOdictionary& dict
 )
 :
-    displacementMotionSolver(mesh, dict, typeName),
-    graphUpdate_(FIXED),
-    maxSubSteps_(6),
-    writeGraph_(false),
-    checkMeshMotion_(true)
+    displacementMotionSolver(mesh, dict, typeName)
 {
+    // The settings, with their defaults
     readCoeffs();
 }
 
@@ -262,12 +259,9 @@ displacementDelaunayGraphMotionSolver
     const pointIOField& points0
 )
 :
-    displacementMotionSolver(mesh, dict, pointDisplacement, points0, typeName),
-    graphUpdate_(FIXED),
-    maxSubSteps_(6),
-    writeGraph_(false),
-    checkMeshMotion_(true)
+    displacementMotionSolver(mesh, dict, pointDisplacement, points0, typeName)
 {
+    // The settings, with their defaults
     readCoeffs();
 }
 
