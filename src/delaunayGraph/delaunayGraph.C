@@ -15,6 +15,7 @@ Description
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 namespace delaunayGraph
@@ -63,6 +64,233 @@ void mapIncrementDim
 }
 
 
+//- A direction is in the span of a vertex's neighbours where the
+//  eigenvalue of their (unit-weighted) moment matrix exceeds this fraction
+//  of the largest: neighbours spread by less than about 2 degrees out of
+//  a line or plane (a flat patch) leave that direction to the fit over
+//  all neighbours
+constexpr double spanTolerance = 1e-3;
+
+
+//- Eigen-decomposition of the symmetric Dim x Dim matrix A (destroyed) by
+//  cyclic Jacobi rotations: A = V diag(l) V^T, eigenvectors in V's columns
+template<int Dim>
+void symmetricEigen(double A[Dim][Dim], double V[Dim][Dim], double l[Dim])
+{
+    for (int a = 0; a < Dim; ++a)
+    {
+        for (int b = 0; b < Dim; ++b) V[a][b] = (a == b);
+    }
+    for (int sweep = 0; sweep < 50; ++sweep)
+    {
+        double off = 0, diag = 0;
+        for (int a = 0; a < Dim; ++a)
+        {
+            diag += A[a][a]*A[a][a];
+            for (int b = a + 1; b < Dim; ++b) off += A[a][b]*A[a][b];
+        }
+        if (off <= 1e-32*diag) break;
+
+        for (int p = 0; p < Dim; ++p)
+        {
+            for (int q = p + 1; q < Dim; ++q)
+            {
+                if (A[p][q] == 0) continue;
+                const double theta = 0.5*(A[q][q] - A[p][p])/A[p][q];
+                const double t =
+                    (theta >= 0 ? 1 : -1)
+                   /(std::abs(theta) + std::sqrt(theta*theta + 1));
+                const double c = 1/std::sqrt(t*t + 1), s = t*c;
+                for (int k = 0; k < Dim; ++k)
+                {
+                    const double akp = A[k][p], akq = A[k][q];
+                    A[k][p] = c*akp - s*akq;
+                    A[k][q] = s*akp + c*akq;
+                }
+                for (int k = 0; k < Dim; ++k)
+                {
+                    const double apk = A[p][k], aqk = A[q][k];
+                    A[p][k] = c*apk - s*aqk;
+                    A[q][k] = s*apk + c*aqk;
+                }
+                for (int k = 0; k < Dim; ++k)
+                {
+                    const double vkp = V[k][p], vkq = V[k][q];
+                    V[k][p] = c*vkp - s*vkq;
+                    V[k][q] = s*vkp + c*vkq;
+                }
+            }
+        }
+    }
+    for (int a = 0; a < Dim; ++a) l[a] = A[a][a];
+}
+
+
+//- Least-squares gradient from the moments M = sum w dx dx^T and
+//  B = sum w dd dx^T: G = B M^+ on the span of M, whose projector goes to
+//  Pr. Where M spans nothing, G and Pr are zero.
+template<int Dim>
+void fitOnSpan
+(
+    const double M[Dim][Dim],
+    const double B[Dim][Dim],
+    double G[Dim][Dim],
+    double Pr[Dim][Dim]
+)
+{
+    double A[Dim][Dim], V[Dim][Dim], l[Dim];
+    std::copy(&M[0][0], &M[0][0] + Dim*Dim, &A[0][0]);
+    symmetricEigen<Dim>(A, V, l);
+    const double lMax = *std::max_element(l, l + Dim);
+
+    double Mp[Dim][Dim] = {};
+    for (int a = 0; a < Dim; ++a)
+    {
+        for (int b = 0; b < Dim; ++b) Pr[a][b] = 0;
+    }
+    for (int e = 0; e < Dim; ++e)
+    {
+        if (!(lMax > 0) || l[e] <= spanTolerance*lMax) continue;
+        for (int a = 0; a < Dim; ++a)
+        {
+            for (int b = 0; b < Dim; ++b)
+            {
+                Mp[a][b] += V[a][e]*V[b][e]/l[e];
+                Pr[a][b] += V[a][e]*V[b][e];
+            }
+        }
+    }
+    for (int a = 0; a < Dim; ++a)
+    {
+        for (int b = 0; b < Dim; ++b)
+        {
+            double sum = 0;
+            for (int k = 0; k < Dim; ++k) sum += B[a][k]*Mp[k][b];
+            G[a][b] = sum;
+        }
+    }
+}
+
+
+template<int Dim>
+void fitGradientsDim
+(
+    const graph& g,
+    const std::vector<double>& y,
+    const int* groups,
+    const double* hullGradient,
+    double* grad
+)
+{
+    const std::vector<double>& x = g.points();
+    const std::vector<int>& start = g.neighbourStart();
+    const std::vector<int>& nbrs = g.neighbours();
+    const std::size_t nc = g.nControlPoints();
+    const std::size_t nPoints = x.size()/Dim;
+
+    for (std::size_t i = 0; i < nPoints; ++i)
+    {
+        double* Gi = grad + Dim*Dim*i;
+        if (i >= nc)
+        {
+            std::copy(hullGradient, hullGradient + Dim*Dim, Gi);
+            continue;
+        }
+
+        // Moments over the same-group neighbours and over all
+        double Mg[Dim][Dim] = {}, Bg[Dim][Dim] = {};
+        double Ma[Dim][Dim] = {}, Ba[Dim][Dim] = {};
+        for (int n = start[i]; n < start[i + 1]; ++n)
+        {
+            const std::size_t j = nbrs[n];
+            double dx[Dim], dd[Dim], l2 = 0;
+            for (int k = 0; k < Dim; ++k)
+            {
+                dx[k] = x[Dim*j + k] - x[Dim*i + k];
+                dd[k] =
+                    (y[Dim*j + k] - x[Dim*j + k])
+                  - (y[Dim*i + k] - x[Dim*i + k]);
+                l2 += dx[k]*dx[k];
+            }
+            if (!(l2 > 0)) continue;
+            const bool same =
+                j < nc && (!groups || groups[j] == groups[i]);
+            for (int a = 0; a < Dim; ++a)
+            {
+                for (int b = 0; b < Dim; ++b)
+                {
+                    const double m = dx[a]*dx[b]/l2, d = dd[a]*dx[b]/l2;
+                    Ma[a][b] += m;
+                    Ba[a][b] += d;
+                    if (same)
+                    {
+                        Mg[a][b] += m;
+                        Bg[a][b] += d;
+                    }
+                }
+            }
+        }
+
+        // G = G_group P + G_all (I - P), P the projector onto the group's
+        // span (G_group = G_group P already)
+        double Gg[Dim][Dim], Pg[Dim][Dim], Ga[Dim][Dim], Pa[Dim][Dim];
+        fitOnSpan<Dim>(Mg, Bg, Gg, Pg);
+        fitOnSpan<Dim>(Ma, Ba, Ga, Pa);
+        for (int a = 0; a < Dim; ++a)
+        {
+            for (int b = 0; b < Dim; ++b)
+            {
+                double sum = Gg[a][b] + Ga[a][b];
+                for (int k = 0; k < Dim; ++k) sum -= Ga[a][k]*Pg[k][b];
+                Gi[Dim*a + b] = sum;
+            }
+        }
+    }
+}
+
+
+template<int Dim>
+void mapRotationAwareDim
+(
+    const pointWeights& w,
+    const double* x,
+    const double* inc,
+    const double* grad,
+    const double* P,
+    double* disp
+)
+{
+    constexpr int nv = Dim + 1;
+    const std::size_t n = w.size();
+    const int* __restrict__ v = w.vertices.data();
+    const double* __restrict__ e = w.weights.data();
+
+    for (std::size_t i = 0; i < n; ++i, v += nv, e += nv)
+    {
+        const double* p = P + Dim*i;
+        double sum[Dim] = {};
+        for (int j = 0; j < nv; ++j)
+        {
+            const double* __restrict__ d = inc + Dim*v[j];
+            const double* __restrict__ G = grad + Dim*Dim*v[j];
+            const double* __restrict__ xj = x + Dim*v[j];
+            double r[Dim];
+            for (int k = 0; k < Dim; ++k) r[k] = p[k] - xj[k];
+            for (int a = 0; a < Dim; ++a)
+            {
+                double s = d[a];
+                for (int b = 0; b < Dim; ++b) s += G[Dim*a + b]*r[b];
+                sum[a] += e[j]*s;
+            }
+        }
+        for (int k = 0; k < Dim; ++k)
+        {
+            disp[Dim*i + k] += sum[k];
+        }
+    }
+}
+
+
 //- Recursive halving: see move()
 void moveLevel
 (
@@ -76,7 +304,8 @@ void moveLevel
     const int maxLevels,
     const int forcedLevels,
     motionStats& stats,
-    const combineFunction& combine
+    const combineFunction& combine,
+    const mapping& m
 )
 {
     const int dim = g.dim();
@@ -94,7 +323,14 @@ void moveLevel
     if (nBad == 0 && level >= forcedLevels)
     {
         t0 = clock::now();
-        mapIncrement(g, w, Y, disp);
+        if (m.rotationAware)
+        {
+            mapIncrement(g, w, Y, P, disp, m);
+        }
+        else
+        {
+            mapIncrement(g, w, Y, disp);
+        }
         stats.mapTime += seconds(t0);
         ++stats.nSubSteps;
         return;
@@ -113,7 +349,7 @@ void moveLevel
         moveLevel
         (
             *gN, wN, Y, P, n, disp, level, maxLevels, forcedLevels, stats,
-            combine
+            combine, m
         );
         return;
     }
@@ -142,7 +378,7 @@ void moveLevel
     moveLevel
     (
         g, w, M.data(), P, n, half.data(), level + 1, maxLevels, forcedLevels,
-        stats, combine
+        stats, combine, m
     );
 
     // Rebuild the graph at the midway configuration and locate the points
@@ -163,7 +399,7 @@ void moveLevel
     moveLevel
     (
         *gM, wM, Y, PM.data(), n, half.data(), level + 1, maxLevels,
-        forcedLevels, stats, combine
+        forcedLevels, stats, combine, m
     );
 
     for (std::size_t i = 0; i < half.size(); ++i)
@@ -240,6 +476,76 @@ void mapIncrement
 }
 
 
+std::vector<double> fitGradients
+(
+    const graph& g,
+    const double* Y,
+    const int* groups
+)
+{
+    const int dim = g.dim();
+    double hullGradient[9];
+    const std::vector<double> y(g.allPoints(Y, hullGradient));
+    std::vector<double> grad(dim*dim*(y.size()/dim));
+    if (dim == 2)
+    {
+        fitGradientsDim<2>(g, y, groups, hullGradient, grad.data());
+    }
+    else
+    {
+        fitGradientsDim<3>(g, y, groups, hullGradient, grad.data());
+    }
+    return grad;
+}
+
+
+void mapIncrement
+(
+    const graph& g,
+    const pointWeights& w,
+    const double* Y,
+    const double* P,
+    double* disp,
+    const mapping& m
+)
+{
+    if (!m.rotationAware)
+    {
+        mapIncrement(g, w, Y, disp);
+        return;
+    }
+    const int dim = g.dim();
+    if (w.nVerts != dim + 1)
+    {
+        throw error("mapIncrement: weights and dimension do not match");
+    }
+    if (!m.groups.empty() && m.groups.size() != g.nControlPoints())
+    {
+        throw error("mapIncrement: one group per control point is needed");
+    }
+
+    const std::vector<double> grad
+    (
+        fitGradients(g, Y, m.groups.empty() ? nullptr : m.groups.data())
+    );
+    std::vector<double> inc(g.allPoints(Y));
+    const std::vector<double>& x = g.points();
+    for (std::size_t i = 0; i < inc.size(); ++i)
+    {
+        inc[i] -= x[i];
+    }
+
+    if (dim == 2)
+    {
+        mapRotationAwareDim<2>(w, x.data(), inc.data(), grad.data(), P, disp);
+    }
+    else
+    {
+        mapRotationAwareDim<3>(w, x.data(), inc.data(), grad.data(), P, disp);
+    }
+}
+
+
 void move
 (
     const graph& g,
@@ -250,12 +556,17 @@ void move
     double* disp,
     int maxLevels,
     motionStats& stats,
-    const motionHooks& hooks
+    const motionHooks& hooks,
+    const mapping& m
 )
 {
     if (w.size() != n)
     {
         throw error("move: the points were not located in this graph");
+    }
+    if (!m.groups.empty() && m.groups.size() != g.nControlPoints())
+    {
+        throw error("move: one group per control point is needed");
     }
 
     // Work on a copy so that disp is untouched when the motion fails
@@ -267,10 +578,13 @@ void move
         moveLevel
         (
             g, w, Y, P, n, result.data(), 0, maxLevels, forced, stats,
-            hooks.combineOccupied
+            hooks.combineOccupied, m
         );
+
+        // The rotation-aware map is not affine inside an element
         const bool single =
-            stats.nGraphBuilds == nBuilds && stats.nSubSteps == nSubSteps + 1;
+            !m.rotationAware
+         && stats.nGraphBuilds == nBuilds && stats.nSubSteps == nSubSteps + 1;
 
         const auto t0 = clock::now();
         const bool accepted =

@@ -57,6 +57,18 @@ Description
     facet to within the sliver's thickness. A point on a control point
     moves with it alone.
 
+    Rotation-aware map (mapping::rotationAware): the barycentric map
+    translates the points of an element that joins a rotating body's sharp
+    edge to the far field without turning them, and the cells next to the
+    edge fold. Each graph point i gets a displacement gradient G_i fitted
+    to its graph neighbours of the same group (fitGradients), and a point x
+    of an element with vertices k moves by sum_k l_k [d_k + G_k (x - x_k)]
+    (x, x_k at the graph's build configuration). Since sum_k l_k (x - x_k)
+    = 0 this is the barycentric map wherever the vertices share one G: an
+    affine motion stays exact, zero motion gives G = 0 and no motion at
+    all. It interpolates and is continuous, but not affine inside an
+    element, so the mesh check must see every cell.
+
 SourceFiles
     delaunayGraph.C
     delaunayGraphCGAL.C
@@ -209,8 +221,21 @@ public:
         const std::vector<double>& points() const;
 
         //- Positions of all graph points with the control points at y:
-        //  y, then the virtual corners moved with the hull's affine fit
-        std::vector<double> allPoints(const double* y) const;
+        //  y, then the virtual corners moved with the hull's affine fit.
+        //  With gradient (dim*dim, row-major): that fit's displacement
+        //  gradient
+        std::vector<double> allPoints
+        (
+            const double* y,
+            double* gradient = nullptr
+        ) const;
+
+        //- Graph neighbours of every graph point (control points, then
+        //  virtual corners), CSR: those of point i are
+        //  neighbours()[neighbourStart()[i] .. neighbourStart()[i + 1]).
+        //  Made on first use.
+        const std::vector<int>& neighbourStart() const;
+        const std::vector<int>& neighbours() const;
 
         //- Locate n points (dim coordinates each) and store their elements
         //  and weights. Walks from the previous point's element over the
@@ -295,6 +320,49 @@ typedef std::function<bool(const double* disp, const pointWeights* single)>
 //  the processors of a decomposed run (an OR), so that all decide alike
 typedef std::function<void(std::vector<char>& occupied)> combineFunction;
 
+//- How mesh points follow the control points
+struct mapping
+{
+    //- false: the paper's barycentric map, d = sum_k l_k d_k. true: the
+    //  rotation-aware map, d = sum_k l_k [d_k + G_k (x - x_k)], with G_k
+    //  the displacement gradient fitted at vertex k (fitGradients) and x,
+    //  x_k the point and the vertex at the graph's build configuration
+    bool rotationAware = false;
+
+    //- Group of each control point (e.g. its patch), for the fit; empty:
+    //  one group
+    std::vector<int> groups;
+};
+
+//- Displacement gradient G_i (dim*dim per graph point, row-major,
+//  G[a][b] = d d_a/d x_b) of every graph point for the control points at
+//  Y, relative to the graph's build configuration X. G_i minimises
+//  sum_j |(d_j - d_i) - G (x_j - x_i)|^2/|x_j - x_i|^2 over the graph
+//  neighbours j of i in i's group (groups[i]; nullptr: one group); the
+//  directions these do not span are completed by the same fit over all
+//  neighbours. Virtual corners take the hull fit's gradient. Exact for an
+//  affine motion, exactly zero for zero motion (fitted from displacement
+//  differences), R - I on a body moving rigidly whose same-group
+//  neighbours span the space
+std::vector<double> fitGradients
+(
+    const graph& g,
+    const double* Y,
+    const int* groups = nullptr
+);
+
+//- The map of m: disp[p] += d(P_p) for every point located in w, P the
+//  points at the graph's build configuration (rotation-aware only)
+void mapIncrement
+(
+    const graph& g,
+    const pointWeights& w,
+    const double* Y,
+    const double* P,
+    double* disp,
+    const mapping& m
+);
+
 //- The optional callbacks of a motion
 struct motionHooks
 {
@@ -329,7 +397,10 @@ std::unique_ptr<graph> buildAndLocate
 //  halving, up to maxLevels. Throws error if the motion cannot be made
 //  valid; disp is then left as it was. In a decomposed run w must hold the
 //  occupancy combined over the processors, and hooks.combineOccupied
-//  combines that of the graphs built here.
+//  combines that of the graphs built here. With m.rotationAware the
+//  gradients are fitted on each graph used, relative to its build
+//  configuration, and hooks.accept gets no single location (the map is
+//  not affine inside an element).
 void move
 (
     const graph& g,
@@ -340,7 +411,8 @@ void move
     double* disp,
     int maxLevels,
     motionStats& stats,
-    const motionHooks& hooks = motionHooks()
+    const motionHooks& hooks = motionHooks(),
+    const mapping& m = mapping()
 );
 
 

@@ -75,6 +75,40 @@ public:
     //- Control points on the hull of the control points
     std::vector<int> hull_;
 
+    //- Graph neighbours, CSR (made on first use)
+    mutable std::vector<int> neighbourStart_;
+    mutable std::vector<int> neighbours_;
+
+    //- Make the graph neighbours from the elements
+    void makeNeighbours(int dim) const
+    {
+        const int nv = dim + 1;
+        const std::size_t nPoints = points_.size()/dim;
+        std::vector<std::vector<int>> nbrs(nPoints);
+        for (std::size_t e = 0; e < elements_.size(); e += nv)
+        {
+            for (int a = 0; a < nv; ++a)
+            {
+                for (int b = 0; b < nv; ++b)
+                {
+                    if (a != b)
+                    {
+                        nbrs[elements_[e + a]].push_back(elements_[e + b]);
+                    }
+                }
+            }
+        }
+        neighbourStart_.assign(1, 0);
+        neighbours_.clear();
+        for (std::vector<int>& nb : nbrs)
+        {
+            std::sort(nb.begin(), nb.end());
+            nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+            neighbours_.insert(neighbours_.end(), nb.begin(), nb.end());
+            neighbourStart_.push_back(int(neighbours_.size()));
+        }
+    }
+
     virtual ~impl() = default;
 
     virtual int dim() const = 0;
@@ -764,7 +798,24 @@ void graph::locate
 }
 
 
-std::vector<double> graph::allPoints(const double* y) const
+const std::vector<int>& graph::neighbourStart() const
+{
+    if (impl_->neighbourStart_.empty())
+    {
+        impl_->makeNeighbours(impl_->dim());
+    }
+    return impl_->neighbourStart_;
+}
+
+
+const std::vector<int>& graph::neighbours() const
+{
+    neighbourStart();
+    return impl_->neighbours_;
+}
+
+
+std::vector<double> graph::allPoints(const double* y, double* gradient) const
 {
     const int dim = impl_->dim();
     const std::size_t n = impl_->nControl_;
@@ -809,6 +860,14 @@ std::vector<double> graph::allPoints(const double* y) const
         if (!solve(dim + 1, A, coeffs[k]))
         {
             throw error("the hull of the control points is degenerate");
+        }
+    }
+
+    if (gradient)
+    {
+        for (int k = 0; k < dim; ++k)
+        {
+            for (int a = 0; a < dim; ++a) gradient[dim*k + a] = coeffs[k][a];
         }
     }
 

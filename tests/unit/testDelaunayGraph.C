@@ -701,6 +701,439 @@ TEST_P(coreTest, randomLargeMotionsNeverTangleSilently)
 }
 
 
+// * * * * * * * * * * * * * Rotation-aware map  * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Groups of controlPoints(): the box 0, the body's halves x < 0 and
+//  x >= 0 the groups 1 and 2 (several groups on one rigid motion)
+std::vector<int> boxBodyGroups(int dim, const field& X)
+{
+    std::vector<int> groups(X.size()/dim, 0);
+    for (std::size_t i = (1 << dim); i < groups.size(); ++i)
+    {
+        groups[i] = X[dim*i] < 0 ? 1 : 2;
+    }
+    return groups;
+}
+
+
+//- A slender body of chord 1 (x from -0.5 to 0.5), thickness 0.06 (y),
+//  3D: span 1 (z), elliptic sections, sharp edges at x = +-0.5 in 2D (a
+//  lens) and along them in 3D, inside a fixed box [-10, 10]^dim sampled on
+//  its faces: the trailing edge's graph elements reach the far field
+field slenderBodyInBox(int dim, std::vector<int>& groups)
+{
+    field x;
+    groups.clear();
+    const int nBox = 4;
+    // Box faces: a coarse lattice on the boundary of [-10, 10]^dim
+    for (int i = 0; i <= nBox; ++i)
+    {
+        for (int j = 0; j <= nBox; ++j)
+        {
+            for (int k = 0; k <= (dim == 3 ? nBox : 0); ++k)
+            {
+                const int ijk[3] = {i, j, k};
+                bool onFace = false;
+                for (int a = 0; a < dim; ++a)
+                {
+                    onFace = onFace || ijk[a] == 0 || ijk[a] == nBox;
+                }
+                if (!onFace) continue;
+                for (int a = 0; a < dim; ++a)
+                {
+                    x.push_back(-10 + 20.0*ijk[a]/nBox);
+                }
+                groups.push_back(0);
+            }
+        }
+    }
+    // Body: a lens y = +-0.03 (1 - (2x)^2) in 2D, times a span in 3D
+    const int nChord = 40, nSpan = dim == 3 ? 6 : 0;
+    for (int s = 0; s <= nSpan; ++s)
+    {
+        for (int i = 0; i <= nChord; ++i)
+        {
+            const double xc = -0.5 + double(i)/nChord;
+            const double t = 0.03*(1 - 4*xc*xc);
+            for (const double sign : {1.0, -1.0})
+            {
+                if (sign < 0 && (i == 0 || i == nChord)) continue;
+                x.push_back(xc);
+                x.push_back(sign*t);
+                if (dim == 3) x.push_back(-0.5 + double(s)/std::max(nSpan, 1));
+                groups.push_back(1);
+            }
+        }
+    }
+    return x;
+}
+
+
+double maxError(const field& P, const field& disp, const field& expected)
+{
+    double err = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        err = std::max(err, std::abs(P[i] + disp[i] - expected[i]));
+    }
+    return err;
+}
+
+} // End anonymous namespace
+
+
+TEST_P(coreTest, rotationAwareAffineMotionsAreExactWithSeveralGroups)
+{
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 200, rng);
+    const field P = meshPoints(dim, 5000, rng);
+    const std::size_t n = P.size()/dim;
+
+    const graph g(dim, X.data(), X.size()/dim);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+
+    mapping m;
+    m.rotationAware = true;
+    m.groups = boxBodyGroups(dim, X);
+
+    double R[3][3];
+    rotation(0.7, R);
+    const double I[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const double S[3][3] = {{1.5, 0, 0}, {0, 0.6, 0}, {0, 0, 1.2}};
+    const double H[3][3] = {{1, 0.4, 0.1}, {0, 1, 0.3}, {0, 0, 1}};
+    const double b[3] = {0.3, -0.2, 0.1};
+    const double zero[3] = {0, 0, 0};
+
+    const struct { const char* name; const double (*A)[3]; const double* b; }
+    motions[] =
+    {
+        {"translation", I, b},
+        {"rotation", R, zero},
+        {"scaling", S, zero},
+        {"shear", H, b},
+    };
+
+    for (const auto& mo : motions)
+    {
+        const field Y = affine(dim, X, mo.A, mo.b);
+        const field expected = affine(dim, P, mo.A, mo.b);
+
+        // Every fitted gradient is the motion's, A - I
+        const std::vector<double> G = fitGradients(g, Y.data(), m.groups.data());
+        double gradErr = 0;
+        for (std::size_t v = 0; v < G.size()/(dim*dim); ++v)
+        {
+            for (int a = 0; a < dim; ++a)
+            {
+                for (int c = 0; c < dim; ++c)
+                {
+                    gradErr = std::max
+                    (
+                        gradErr,
+                        std::abs(G[dim*dim*v + dim*a + c] - mo.A[a][c] + (a == c))
+                    );
+                }
+            }
+        }
+        EXPECT_LT(gradErr, 1e-11) << mo.name << " in " << dim << "D";
+
+        field disp(P.size(), 0.0);
+        motionStats stats;
+        move
+        (
+            g, w, Y.data(), P.data(), n, disp.data(), 6, stats,
+            motionHooks(), m
+        );
+        EXPECT_EQ(stats.nSubSteps, 1) << mo.name;
+        // Domain size 2: 1e-12 relative
+        EXPECT_LT(maxError(P, disp, expected), 2e-12)
+            << mo.name << " in " << dim << "D";
+    }
+}
+
+
+TEST_P(coreTest, rotationAwareZeroMotionIsBitForBit)
+{
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 100, rng);
+    const field P = meshPoints(dim, 2000, rng);
+    const std::size_t n = P.size()/dim;
+
+    const graph g(dim, X.data(), X.size()/dim);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+
+    mapping m;
+    m.rotationAware = true;
+    m.groups = boxBodyGroups(dim, X);
+
+    const std::vector<double> G = fitGradients(g, X.data(), m.groups.data());
+    for (const double Gi : G)
+    {
+        ASSERT_EQ(Gi, 0.0);
+    }
+
+    field disp(P.size(), 0.0);
+    motionStats stats;
+    move
+    (
+        g, w, X.data(), P.data(), n, disp.data(), 6, stats, motionHooks(), m
+    );
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        ASSERT_EQ(P[i] + disp[i], P[i]);
+    }
+}
+
+
+TEST_P(coreTest, rotationAwareMapRotatesPointsBehindASharpEdge)
+{
+    // A slender body pitched 20 degrees in a fixed box: the mesh just
+    // behind its trailing edge must turn with it (local Jacobian of the
+    // map near R); the paper's map translates it (Jacobian near I)
+    const int dim = GetParam();
+    std::vector<int> groups;
+    const field X = slenderBodyInBox(dim, groups);
+    const std::size_t nc = X.size()/dim;
+
+    const double angle = 20*M_PI/180;
+    double R[3][3];
+    rotation(angle, R);
+    const double zero[3] = {0, 0, 0};
+    field Y = affine(dim, X, R, zero);
+    for (std::size_t i = 0; i < nc; ++i)
+    {
+        if (groups[i] == 0)
+        {
+            std::copy(&X[dim*i], &X[dim*i] + dim, &Y[dim*i]);
+        }
+    }
+
+    // Probes at 0.5 % to 2 % of the chord behind the trailing edge, each
+    // with dim neighbours h apart for the Jacobian
+    const double h = 1e-4;
+    field P;
+    int nProbes = 0;
+    for (const double dx : {0.005, 0.01, 0.02})
+    {
+        for (const double dy : {-0.004, 0.0, 0.004})
+        {
+            for (int k = -1; k < dim; ++k)
+            {
+                double p[3] = {0.5 + dx, dy, 0.1};
+                if (k >= 0) p[k] += h;
+                P.insert(P.end(), p, p + dim);
+            }
+            ++nProbes;
+        }
+    }
+    const std::size_t n = P.size()/dim;
+
+    const graph g(dim, X.data(), nc);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+    ASSERT_EQ(g.nInverted(Y.data(), &w), 0u);
+
+    // |J - R| (Frobenius) over |R - I|, the worst probe
+    auto worstJacobianError = [&](const mapping& m)
+    {
+        field disp(P.size(), 0.0);
+        motionStats stats;
+        move
+        (
+            g, w, Y.data(), P.data(), n, disp.data(), 0, stats,
+            motionHooks(), m
+        );
+        double RI = 0;
+        for (int a = 0; a < dim; ++a)
+        {
+            for (int c = 0; c < dim; ++c)
+            {
+                RI += std::pow(R[a][c] - (a == c), 2);
+            }
+        }
+        double worst = 0;
+        for (int pr = 0; pr < nProbes; ++pr)
+        {
+            const std::size_t p0 = (dim + 1)*pr;
+            double err = 0;
+            for (int c = 0; c < dim; ++c)
+            {
+                for (int a = 0; a < dim; ++a)
+                {
+                    const double J =
+                        (a == c)
+                      + (disp[dim*(p0 + 1 + c) + a] - disp[dim*p0 + a])/h;
+                    err += std::pow(J - R[a][c], 2);
+                }
+            }
+            worst = std::max(worst, std::sqrt(err/RI));
+        }
+        return worst;
+    };
+
+    mapping barycentric;
+    mapping rotationAware;
+    rotationAware.rotationAware = true;
+    rotationAware.groups = groups;
+
+    const double errOld = worstJacobianError(barycentric);
+    const double errNew = worstJacobianError(rotationAware);
+    std::printf
+    (
+        "%dD: worst |J - R|/|R - I| behind the trailing edge: barycentric "
+        "%.3f, rotation-aware %.3f\n", dim, errOld, errNew
+    );
+    EXPECT_GT(errOld, 0.5) << "the paper's map should not turn these points";
+    EXPECT_LT(errNew, 0.1);
+}
+
+
+TEST_P(coreTest, rotationAwareSubStepsAreHalvesWithTheGraphRebuiltBetween)
+{
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 60, rng);
+    const field P = meshPoints(dim, 2000, rng);
+    const std::size_t nc = X.size()/dim, n = P.size()/dim;
+    const std::size_t nBox = 1 << dim;
+
+    mapping m;
+    m.rotationAware = true;
+    m.groups = boxBodyGroups(dim, X);
+
+    const graph g(dim, X.data(), nc);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+
+    // The smallest body rotation that needs exactly one halving
+    const double zero[3] = {0, 0, 0};
+    bool found = false;
+    for (int deg = 5; deg <= 90 && !found; deg += 5)
+    {
+        double R[3][3];
+        rotation(deg*M_PI/180, R);
+        field Y = affine(dim, X, R, zero);
+        std::copy(X.begin(), X.begin() + dim*nBox, Y.begin());
+
+        field disp(P.size(), 0.0);
+        motionStats stats;
+        move
+        (
+            g, w, Y.data(), P.data(), n, disp.data(), 8, stats,
+            motionHooks(), m
+        );
+        if (stats.nSubSteps != 2) continue;
+        found = true;
+
+        // By hand, each half with the gradients fitted on its own graph
+        // relative to its build configuration
+        const graph gN(dim, X.data(), nc, Y.data());
+        pointWeights wN;
+        gN.locate(P.data(), n, wN);
+        field M(X.size());
+        for (std::size_t i = 0; i < X.size(); ++i)
+        {
+            M[i] = 0.5*(X[i] + Y[i]);
+        }
+        field byHand(P.size(), 0.0);
+        mapIncrement(gN, wN, M.data(), P.data(), byHand.data(), m);
+
+        field PM(P);
+        for (std::size_t i = 0; i < P.size(); ++i) PM[i] += byHand[i];
+        const graph gM(dim, M.data(), nc, Y.data());
+        pointWeights wM;
+        gM.locate(PM.data(), n, wM);
+        mapIncrement(gM, wM, Y.data(), PM.data(), byHand.data(), m);
+
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            ASSERT_NEAR(disp[i], byHand[i], 1e-14);
+        }
+
+        // Not the barycentric map's result: the fit is in use
+        field bary(P.size(), 0.0);
+        motionStats statsB;
+        move(g, w, Y.data(), P.data(), n, bary.data(), 8, statsB);
+        double diff = 0;
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            diff = std::max(diff, std::abs(bary[i] - disp[i]));
+        }
+        EXPECT_GT(diff, 1e-3);
+    }
+    EXPECT_TRUE(found) << "no rotation up to 90 degrees needs one halving";
+}
+
+
+TEST_P(coreTest, rotationAwareAcceptHookGetsNoSingleLocation)
+{
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 60, rng);
+    const field P = meshPoints(dim, 500, rng);
+    const std::size_t n = P.size()/dim;
+
+    const graph g(dim, X.data(), X.size()/dim);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+
+    double R[3][3];
+    rotation(0.05, R);
+    const double zero[3] = {0, 0, 0};
+    field Y = affine(dim, X, R, zero);
+    std::copy(X.begin(), X.begin() + dim*(1 << dim), Y.begin());
+
+    for (const bool rotationAware : {false, true})
+    {
+        mapping m;
+        m.rotationAware = rotationAware;
+        motionHooks hooks;
+        int nCalls = 0;
+        const pointWeights* got = &w;
+        hooks.accept = [&](const double*, const pointWeights* single)
+        {
+            ++nCalls;
+            got = single;
+            return true;
+        };
+        field disp(P.size(), 0.0);
+        motionStats stats;
+        move(g, w, Y.data(), P.data(), n, disp.data(), 6, stats, hooks, m);
+        ASSERT_EQ(stats.nSubSteps, 1);
+        EXPECT_EQ(nCalls, 1);
+        EXPECT_EQ(got, rotationAware ? nullptr : &w);
+    }
+}
+
+
+TEST_P(coreTest, rotationAwareWrongGroupCountIsAnError)
+{
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 20, rng);
+    const field P = meshPoints(dim, 10, rng);
+    const graph g(dim, X.data(), X.size()/dim);
+    pointWeights w;
+    g.locate(P.data(), P.size()/dim, w);
+    mapping m;
+    m.rotationAware = true;
+    m.groups.assign(3, 0);
+    field disp(P.size(), 0.0);
+    motionStats stats;
+    EXPECT_THROW
+    (
+        move
+        (
+            g, w, X.data(), P.data(), P.size()/dim, disp.data(), 6, stats,
+            motionHooks(), m
+        ),
+        error
+    );
+}
+
+
 INSTANTIATE_TEST_SUITE_P
 (
     dimensions,
