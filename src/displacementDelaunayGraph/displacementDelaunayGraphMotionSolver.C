@@ -67,6 +67,15 @@ Foam::displacementDelaunayGraphMotionSolver::graphUpdateTypeNames
 namespace
 {
 
+// rotationMap (issue 10): the 'mapping' entry
+enum mappingType { BARYCENTRIC, ROTATION_AWARE };
+
+const Foam::Enum<mappingType> mappingTypeNames
+({
+    { mappingType::BARYCENTRIC, "barycentric" },
+    { mappingType::ROTATION_AWARE, "rotationAware" },
+});
+
 //- Seconds with three significant digits, whatever the stream precision
 std::string formatSeconds(double t)
 {
@@ -192,7 +201,7 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
         const wordList valid
         ({
             "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps",
-            "writeGraph", "checkMeshMotion"
+            "writeGraph", "checkMeshMotion", "mapping"
         });
 
         for (const entry& e : dict)
@@ -223,6 +232,11 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
 
     writeGraph_ = dict.getOrDefault<bool>("writeGraph", false);
     checkMeshMotion_ = dict.getOrDefault<bool>("checkMeshMotion", true);
+
+    // rotationMap (issue 10): the map, the groups set in calcControlPoints
+    rotationAware_ =
+        mappingTypeNames.getOrDefault("mapping", dict, BARYCENTRIC)
+     == ROTATION_AWARE;
 
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
 
@@ -470,16 +484,24 @@ void Foam::displacementDelaunayGraphMotionSolver::calcControlPoints()
 
     // Points of the control patches, once each
     boolList isCandidate(p0.size(), false);
+    labelList pointGroup(p0.size(), -1);
     for (const label patchi : controlPatches_.sortedToc())
     {
         for (const label pointi : pbm[patchi].meshPoints())
         {
             isCandidate[pointi] = inLayer[pointi];
+
+            // rotationMap: a point's group is its lowest control patch
+            if (pointGroup[pointi] < 0)
+            {
+                pointGroup[pointi] = patchi;
+            }
         }
     }
 
     DynamicList<label> sources;
     std::vector<double> positions;
+    std::vector<double> groups;
     double x[3];
 
     forAll(isCandidate, pointi)
@@ -489,6 +511,7 @@ void Foam::displacementDelaunayGraphMotionSolver::calcControlPoints()
             sources.append(pointi);
             project(p0[pointi], x);
             positions.insert(positions.end(), x, x + nDim_);
+            groups.push_back(pointGroup[pointi]);
         }
     }
 
@@ -562,6 +585,7 @@ void Foam::displacementDelaunayGraphMotionSolver::calcControlPoints()
             {
                 sources.append(bestPoint);
                 positions.insert(positions.end(), corner, corner + nDim_);
+                groups.push_back(patchi);
             }
         }
     }
@@ -608,6 +632,34 @@ void Foam::displacementDelaunayGraphMotionSolver::calcControlPoints()
     }
     controlGathered_.transfer(unique);
 
+    // rotationMap: the group of a merged control point is the lowest of
+    // those merged, whichever processor sent them
+    {
+        const std::vector<double> allGroups = gatherAll(groups);
+        controlGroups_.assign
+        (
+            controlGathered_.size(), std::numeric_limits<int>::max()
+        );
+        label k = -1;
+        for (const label i : order)
+        {
+            if
+            (
+                k + 1 < controlGathered_.size()
+             && std::equal
+                (
+                    &gathered[nd*i], &gathered[nd*i] + nd,
+                    &gathered[nd*controlGathered_[k + 1]]
+                )
+            )
+            {
+                ++k;
+            }
+            controlGroups_[k] =
+                std::min(controlGroups_[k], int(allGroups[i]));
+        }
+    }
+
     controlPoints0_.resize(nd*controlGathered_.size());
     forAll(controlGathered_, k)
     {
@@ -627,7 +679,13 @@ void Foam::displacementDelaunayGraphMotionSolver::calcControlPoints()
         Info<< ", corners of "
             << flatOutput(wordList(pbm.names(), cornerPatches_.sortedToc()));
     }
-    Info<< ", graphUpdate " << graphUpdateTypeNames[graphUpdate_] << endl;
+    Info<< ", graphUpdate " << graphUpdateTypeNames[graphUpdate_]
+        << ", mapping "
+        << mappingTypeNames
+           [
+               rotationAware_ ? ROTATION_AWARE : BARYCENTRIC
+           ]
+        << endl;
 
     controlReady_ = true;
     clearGraphs();
@@ -856,6 +914,7 @@ displacementDelaunayGraphMotionSolver
     maxSubSteps_(6),
     writeGraph_(false),
     checkMeshMotion_(true),
+    rotationAware_(false),
     nDim_(3),
     e1_(1, 0, 0),
     e2_(0, 1, 0),
@@ -882,6 +941,7 @@ displacementDelaunayGraphMotionSolver
     maxSubSteps_(6),
     writeGraph_(false),
     checkMeshMotion_(true),
+    rotationAware_(false),
     nDim_(3),
     e1_(1, 0, 0),
     e2_(0, 1, 0),
@@ -937,6 +997,14 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     std::vector<double> disp;
 
     delaunayGraph::motionHooks hooks;
+
+    // rotationMap (issue 10): the map
+    delaunayGraph::mapping map;
+    map.rotationAware = rotationAware_;
+    if (rotationAware_)
+    {
+        map.groups = controlGroups_;
+    }
 
     // Decomposed: the elements that hold points on any processor, so that
     // every processor sub-steps alike (and as the serial run)
@@ -1084,7 +1152,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
             delaunayGraph::move
             (
                 *g, *w, Y.data(), P->data(), nMapped, disp.data(),
-                maxSubSteps_, stats, hooks
+                maxSubSteps_, stats, hooks, map
             );
         }
         else
@@ -1120,7 +1188,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
                 delaunayGraph::move
                 (
                     *g, w, Y.data(), P.data(), nMapped, disp.data(),
-                    maxSubSteps_, stats, hooks
+                    maxSubSteps_, stats, hooks, map
                 );
             }
         }

@@ -47,6 +47,16 @@ Description
     only with cornerPointPatches or a restricted patch list) are extrapolated
     linearly from the hull element the walk ends in, and counted in the log.
 
+    With mapping rotationAware each control point carries a displacement
+    gradient fitted to its graph neighbours on the same patch (a rigid
+    body: its rotation; a fixed far field: zero), and a mesh point moves
+    by the barycentric sum of its element's vertex displacements plus
+    their gradients times its offset from each vertex: points behind a
+    sharp trailing edge, whose elements reach the far field, turn with the
+    body instead of translating. Affine motions stay exact and zero motion
+    moves nothing; the map is not affine inside an element, so every cell
+    is checked (delaunayGraph.H).
+
     Decomposed runs gather the control points on every processor (sorted
     and merged by coordinates), so that each builds the same graph as the
     serial run; each processor then locates and maps its own points.
@@ -79,6 +89,10 @@ Usage
 
         // Check the moved mesh's cells; sub-step a motion that inverts any
         checkMeshMotion     true;
+
+        // barycentric: the paper's map; rotationAware: points near a
+        // body turn with it (displacement gradients fitted per patch)
+        mapping             barycentric;
     }
     \endverbatim
 
@@ -93,6 +107,7 @@ Usage
         maxSubSteps        | Maximum halving levels of a step | no  | 6
         writeGraph         | Write the graph (VTK) at write times | no | false
         checkMeshMotion    | Check the moved cells, sub-step if any inverts | no | true
+        mapping            | barycentric or rotationAware   | no  | barycentric
     \endtable
 
     With graphUpdate fixed the graph is built once on points0 and each step
@@ -192,6 +207,13 @@ private:
             //- Check the moved mesh (polyMesh::checkMeshMotion) and sub-step
             //  a motion that would invert cells
             bool checkMeshMotion_;
+
+            //- The map: rotationAware (else barycentric)
+            bool rotationAware_;
+
+            //- The group (lowest patch index) of each graph control point,
+            //  for the rotation-aware gradient fit
+            std::vector<int> controlGroups_;
 
 
         // Geometry
