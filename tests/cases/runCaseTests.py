@@ -32,6 +32,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 TESTS = []
 
+AEROFOIL_GEO = os.path.join(HERE, '..', '..', 'tutorials', 'resources',
+                            'aerofoilGeo.py')
+
 # Set by --sanitize LIBDIR: OpenFOAM's serial applications run with the
 # library built with AddressSanitizer and UndefinedBehaviorSanitizer
 SANITIZE = {}
@@ -181,6 +184,16 @@ def baseCase(name, runDir):
         case = Case(dst)
         if os.path.exists(case.file('system', 'blockMeshDict')):
             case.run('blockMesh')
+        elif os.path.exists(case.file('aerofoil.cfg')):
+            # Multi-element aerofoil with gmsh's boundary-layer field
+            subprocess.check_call(
+                [sys.executable, AEROFOIL_GEO, 'aerofoil.cfg',
+                 '-o', 'aerofoil.geo'], cwd=dst, stdout=subprocess.DEVNULL)
+            subprocess.check_call(['gmsh', '-3', 'aerofoil.geo', '-o',
+                                   'aerofoil.msh'],
+                                  cwd=dst, stdout=subprocess.DEVNULL)
+            case.run('gmshToFoam', 'aerofoil.msh')
+            case.run('changeDictionary')
         else:
             geo = name + '.geo'
             subprocess.check_call(['gmsh', '-3', geo, '-o', name + '.msh'],
@@ -626,6 +639,7 @@ BAD_DICTIONARIES = [
     ('maxSubSteps', 'many', ['maxSubSteps']),
     ('maxSubSteps', '-1', ['maxSubSteps', 'out of range']),
     ('writeGraph', 'sometimes', ['writeGraph']),
+    ('mapping', 'rotating', ['rotating', 'rotationAware', 'barycentric']),
 ]
 
 
@@ -785,6 +799,179 @@ def box2D_tiltedPlane(runDir):
     check(np.all(p1 == p0), 'did not return bit for bit')
     return 'normal %s: in-plane to %.1g, returned bit for bit' \
         % (np.round(n, 3), normalDrift)
+
+
+# ------------------------------------------- rotation-aware map (issue 10)
+
+NUM = r'([-+]?\d[\d.]*(?:[eE][-+]?\d+)?)'
+
+
+def checkMeshAllTimes(case, allGeometry=False):
+    """checkMesh figures of every time, in one run: {time: figures}, with
+    'valid' False where a cell volume or face area is negative or a face
+    wrongly oriented."""
+    text = case.run('checkMesh', '-time', '0:1e9',
+                    *(['-allGeometry'] if allGeometry else []),
+                    log='log.checkMesh.all')
+    out = {}
+    for block in re.split(r'\nTime = ', text)[1:]:
+        t = block.split()[0]
+
+        def fig(pattern):
+            m = re.search(pattern.replace(r'(\S+)', NUM), block)
+            return float(m.group(1)) if m else None
+
+        out[t] = dict(
+            maxNonOrth=fig(r'non-orthogonality Max: (\S+)'),
+            maxSkewness=fig(r'Max skewness = (\S+)'),
+            minDeterminant=fig(r'Minimum determinant = (\S+)')
+            or fig(r'Cell determinant \(wellposedness\) : minimum: (\S+)'),
+            nNegative=int(fig(r'Number of negative volume cells: (\d+)')
+                          or 0),
+            nWrongFaces=int(fig(r'Error in face pyramids: (\d+)') or 0),
+            valid='Number of negative volume cells' not in block
+            and 'negative face area' not in block
+            and 'incorrectly oriented' not in block,
+        )
+    return out
+
+
+def pitchCase(runDir, label, degrees, steps, mapping='rotationAware',
+              solver='displacementDelaunayGraph', check=True):
+    """The two-element aerofoil of the failing class (gmsh boundary layers,
+    fans at the sharp trailing edges) pitched rigidly about the quarter
+    chord by degrees in steps equal time steps, graph fixed. Returns the
+    case and the moveDynamicMesh log (which may have failed)."""
+    case = newCase('aerofoil2D', runDir, label)
+    # Each patch: foamDictionary writes the $pitch macro expanded
+    for patch in ['aerofoil', 'flap']:
+        case.set('0/pointDisplacement', 'boundaryField/%s/angle' % patch,
+                 'table ((0 0) (1 %g))' % degrees)
+    case.set('system/controlDict', 'deltaT', '%.17g' % (1.0/steps))
+    if solver == 'displacementDelaunayGraph':
+        case.set('constant/dynamicMeshDict',
+                 'displacementDelaunayGraphCoeffs/mapping', mapping)
+        if not check:
+            case.set('constant/dynamicMeshDict',
+                     'displacementDelaunayGraphCoeffs/checkMeshMotion',
+                     'false')
+    else:
+        case.write('constant/dynamicMeshDict', """FoamFile
+{ version 2.0; format ascii; class dictionary; object dynamicMeshDict; }
+dynamicFvMesh       dynamicMotionSolverFvMesh;
+motionSolverLibs    (fvMotionSolvers delaunayGraphMotion);
+motionSolver        displacementLaplacian;
+displacementLaplacianCoeffs
+{
+    diffusivity     quadratic inverseDistance (aerofoil flap);
+}
+""")
+    rc = subprocess.call(['moveDynamicMesh'], cwd=case.path,
+                         stdout=open(case.file('log.moveDynamicMesh'), 'w'),
+                         stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+    log = open(case.file('log.moveDynamicMesh')).read()
+    return case, log, rc
+
+
+def pitchStaysValid(runDir, degrees, steps):
+    """Valid at every step (checkMesh), and the last time reached."""
+    case, log, rc = pitchCase(runDir, 'pitch%d' % degrees, degrees, steps)
+    check(rc == 0, 'moveDynamicMesh failed:\n' + log[-2000:])
+    check('mapping rotationAware' in log, 'not the rotation-aware map')
+    q = checkMeshAllTimes(case)
+    check(len(q) == steps + 1, 'checked %d times, expected %d'
+          % (len(q), steps + 1))
+    bad = [t for t, f in q.items() if not f['valid']]
+    check(not bad, 'invalid meshes at times %s' % bad)
+    last = q[case.times()[-1]]
+    return '%+d deg in %d steps: valid at every step, at the end max ' \
+        'non-orth %.1f, max skewness %.2f' \
+        % (degrees, steps, last['maxNonOrth'], last['maxSkewness'])
+
+
+@test
+def aerofoil2D_barycentricMapFailsOnIt(runDir):
+    """The failing class: with the paper's map, 60 degrees in 20 steps
+    stops (cells would invert in any number of sub-steps); without the
+    mesh check it writes inverted cells."""
+    case, log, rc = pitchCase(runDir, 'barycentric', 60, 20,
+                              mapping='barycentric')
+    check(rc != 0 and 'inverts cells of the mesh' in log,
+          'the barycentric map should fail on this mesh:\n' + log[-1500:])
+    reached = case.times()[-1]
+    check(float(reached) < 1, 'reached %s' % reached)
+    case, log, rc = pitchCase(runDir, 'barycentricUnchecked', 60, 20,
+                              mapping='barycentric', check=False)
+    check(rc == 0, 'moveDynamicMesh failed:\n' + log[-1500:])
+    q = checkMeshAllTimes(case)['1']
+    check(not q['valid'], 'the unchecked barycentric map should tangle')
+    return 'barycentric map stops after %.0f deg; unchecked, at 60 deg ' \
+        '%d negative cells, %d wrong faces' \
+        % (60*float(reached), q['nNegative'], q['nWrongFaces'])
+
+
+@test
+def aerofoil2D_rotationAwarePitch30In10Steps(runDir):
+    return pitchStaysValid(runDir, 30, 10) + '; ' \
+        + pitchStaysValid(runDir, -30, 10)
+
+
+@test
+def aerofoil2D_rotationAwarePitch60In20Steps(runDir):
+    return pitchStaysValid(runDir, 60, 20)
+
+
+@test
+def aerofoil2D_rotationAwarePitch90In30Steps(runDir):
+    return pitchStaysValid(runDir, 90, 30)
+
+
+@test
+def aerofoil2D_qualityTable(runDir):
+    """checkMesh figures at 0, 30, 60, 90, 120 degrees (3 degrees a step):
+    both maps (the barycentric one without the mesh check, the paper's
+    method, since with it it stops) and displacementLaplacian; a markdown
+    table in runDir/aerofoil2D-quality.md."""
+    angles = [0, 30, 60, 90, 120]
+    runs = [
+        ('rotation-aware map', dict(mapping='rotationAware')),
+        ('barycentric map (paper, checkMeshMotion false)',
+         dict(mapping='barycentric', check=False)),
+        ('displacementLaplacian', dict(solver='displacementLaplacian')),
+    ]
+    rows = []
+    results = {}
+    for name, kw in runs:
+        case, log, rc = pitchCase(runDir, 'table-' + re.sub(r'\W', '', name),
+                                  120, 40, **kw)
+        q = checkMeshAllTimes(case, allGeometry=True) if case.times() else {}
+        byAngle = {}
+        for t, f in q.items():
+            byAngle[round(120*float(t))] = f
+        results[name] = byAngle
+        for a in angles:
+            f = byAngle.get(a)
+            if f is None:
+                rows.append('| %s | %d | (run stopped) | | | |' % (name, a))
+                continue
+            rows.append('| %s | %d | %.1f | %.2f | %.3g | %s |' % (
+                name, a, f['maxNonOrth'], f['maxSkewness'],
+                f['minDeterminant'] if f['minDeterminant'] is not None
+                else float('nan'),
+                'valid' if f['valid'] else
+                '%d negative cells, %d wrong faces'
+                % (f['nNegative'], f['nWrongFaces'])))
+    table = '| solver | pitch (deg) | max non-orth | max skewness | ' \
+        'min determinant | cells |\n|---|---|---|---|---|---|\n' \
+        + '\n'.join(rows) + '\n'
+    with open(os.path.join(runDir, 'aerofoil2D-quality.md'), 'w') as f:
+        f.write(table)
+    print(table)
+    ra = results['rotation-aware map']
+    for a in [30, 60, 90]:
+        check(a in ra and ra[a]['valid'],
+              'rotation-aware map invalid at %d deg' % a)
+    return 'table in ' + os.path.join(runDir, 'aerofoil2D-quality.md')
 
 
 # -------------------------------------------------------------------- main
