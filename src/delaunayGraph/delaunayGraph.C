@@ -89,7 +89,10 @@ void symmetricEigen(double A[Dim][Dim], double V[Dim][Dim], double l[Dim])
             diag += A[a][a]*A[a][a];
             for (int b = a + 1; b < Dim; ++b) off += A[a][b]*A[a][b];
         }
-        if (off <= 1e-32*diag) break;
+        // Off-diagonal below 1e-15 of the diagonal (squares): converged
+        // (quadratically, a few sweeps; round-off would keep a tighter
+        // bound from ever being met)
+        if (off <= 1e-30*diag) break;
 
         for (int p = 0; p < Dim; ++p)
         {
@@ -235,6 +238,19 @@ void fitGradientsDim
         // span (G_group = G_group P already)
         double Gg[Dim][Dim], Pg[Dim][Dim], Ga[Dim][Dim], Pa[Dim][Dim];
         fitOnSpan<Dim>(Mg, Bg, Gg, Pg);
+
+        // The group spans every direction (a closed body, a box): done
+        double trace = 0;
+        for (int a = 0; a < Dim; ++a) trace += Pg[a][a];
+        if (trace > Dim - 0.5)
+        {
+            for (int a = 0; a < Dim; ++a)
+            {
+                for (int b = 0; b < Dim; ++b) Gi[Dim*a + b] = Gg[a][b];
+            }
+            continue;
+        }
+
         fitOnSpan<Dim>(Ma, Ba, Ga, Pa);
         for (int a = 0; a < Dim; ++a)
         {

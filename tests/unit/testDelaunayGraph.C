@@ -856,6 +856,60 @@ TEST_P(coreTest, rotationAwareAffineMotionsAreExactWithSeveralGroups)
 }
 
 
+TEST_P(coreTest, rotationAwareAffineMotionsAreExactWithAFlatPatch)
+{
+    // A flat plate (a segment in 2D, a square in 3D) as a group of its own:
+    // its same-group neighbours span only its plane, the normal direction
+    // comes from the fit over all neighbours
+    const int dim = GetParam();
+    field X = controlPoints(dim, 0, rng);
+    std::vector<int> groups(X.size()/dim, 0);
+    const int nPlate = 9;
+    for (int i = 0; i < nPlate; ++i)
+    {
+        for (int j = 0; j < (dim == 3 ? nPlate : 1); ++j)
+        {
+            X.push_back(-0.4 + 0.8*i/(nPlate - 1));
+            X.push_back(0.1);
+            if (dim == 3) X.push_back(-0.4 + 0.8*j/(nPlate - 1));
+            groups.push_back(1);
+        }
+    }
+    const field P = meshPoints(dim, 3000, rng);
+    const std::size_t n = P.size()/dim;
+
+    const graph g(dim, X.data(), X.size()/dim);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+
+    mapping m;
+    m.rotationAware = true;
+    m.groups = groups;
+
+    const double H[3][3] = {{1.1, 0.4, 0.1}, {-0.3, 0.9, 0.3}, {0.2, 0, 1}};
+    const double b[3] = {0.3, -0.2, 0.1};
+    const field Y = affine(dim, X, H, b);
+    const field expected = affine(dim, P, H, b);
+
+    // The plate's gradient needs the completion: without it (the group's
+    // fit alone) its normal column would be missing
+    const std::vector<double> G = fitGradients(g, Y.data(), groups.data());
+    const std::size_t plate = X.size()/dim - 1;
+    for (int a = 0; a < dim; ++a)
+    {
+        EXPECT_NEAR(G[dim*dim*plate + dim*a + 1], H[a][1] - (a == 1), 1e-12);
+    }
+
+    field disp(P.size(), 0.0);
+    motionStats stats;
+    move
+    (
+        g, w, Y.data(), P.data(), n, disp.data(), 6, stats, motionHooks(), m
+    );
+    EXPECT_LT(maxError(P, disp, expected), 2e-12);
+}
+
+
 TEST_P(coreTest, rotationAwareZeroMotionIsBitForBit)
 {
     const int dim = GetParam();
