@@ -203,12 +203,34 @@ def baseCase(name, runDir):
     return BASE[name]
 
 
+# The 'mapping' of every new case, if set (the rotation-aware variants)
+MAPPING = {}
+
+
 def newCase(name, runDir, label):
     base = baseCase(name, runDir)
+    if MAPPING:
+        label += '-' + MAPPING['mapping']
     dst = os.path.join(runDir, name + '-' + label)
     shutil.rmtree(dst, ignore_errors=True)
     shutil.copytree(base, dst)
-    return Case(dst)
+    case = Case(dst)
+    if MAPPING:
+        case.set('constant/dynamicMeshDict',
+                 'displacementDelaunayGraphCoeffs/mapping', MAPPING['mapping'])
+    return case
+
+
+def withMapping(mapping, fn):
+    """Test fn again with every case's 'mapping' set"""
+    def variant(runDir):
+        MAPPING['mapping'] = mapping
+        try:
+            return fn(runDir)
+        finally:
+            MAPPING.clear()
+    variant.__name__ = fn.__name__ + '_' + mapping
+    return variant
 
 
 def overlayCase(name, runDir, label, overlay):
@@ -972,6 +994,27 @@ def aerofoil2D_qualityTable(runDir):
         check(a in ra and ra[a]['valid'],
               'rotation-aware map invalid at %d deg' % a)
     return 'table in ' + os.path.join(runDir, 'aerofoil2D-quality.md')
+
+
+# The invariants again with the rotation-aware map: exact return, affine
+# motions exact inside (both graph policies), parallel equal to serial,
+# restart
+for _fn in list(TESTS):
+    if _fn.__name__ in [
+        'box2D_fixedGraphReturnsBitForBit',
+        'sphere3D_fixedGraphReturnsBitForBit',
+        'box2D_affineMotionIsExactInside',
+        'sphere3D_affineMotionIsExactInside',
+        'sphere3D_generalAffineMotionIsExactInside',
+        'box2D_everyStepAffineMotionIsExactInside',
+        'sphere3D_everyStepAffineMotionIsExactInside',
+        'box2D_parallelMatchesSerial',
+        'sphere3D_parallelMatchesSerial',
+        'sphere3D_subSteppedParallelMatchesSerial',
+        'sphere3D_fourProcessorsMatchSerial',
+        'box2D_restartContinuesTheTrajectory',
+    ]:
+        TESTS.append(withMapping('rotationAware', _fn))
 
 
 # -------------------------------------------------------------------- main
