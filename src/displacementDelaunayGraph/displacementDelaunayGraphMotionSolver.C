@@ -109,7 +109,9 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
         Info<< ", corners of "
             << flatOutput(wordList(pbm.names(), cornerPatches_.sortedToc()));
     }
-    Info<< ", graphUpdate " << graphUpdateTypeNames[graphUpdate_] << endl;
+    Info<< ", graphUpdate " << graphUpdateTypeNames[graphUpdate_]
+        << ", mapping " << (rotationAware_ ? "rotationAware" : "barycentric")
+        << endl;
 }
 
 
@@ -305,6 +307,16 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
 
     delaunayGraph::motionStats stats;
     delaunayGraph::motionHooks hooks;
+
+    delaunayGraph::mapping map;
+    map.rotationAware = rotationAware_;
+    if (rotationAware_)
+    {
+        map.groups.assign
+        (
+            controls_->groups().begin(), controls_->groups().end()
+        );
+    }
     if (Pstream::parRun())
     {
         hooks.combineOccupied = combineOverProcessors;
@@ -371,7 +383,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
             (
                 from->graph(), from->weights(), Y.data(),
                 from->points().data(), space_->mappedPoints().size(),
-                disp.data(), maxSubSteps_, stats, hooks
+                disp.data(), maxSubSteps_, stats, hooks, map
             );
         }
         catch (const delaunayGraph::error& err)

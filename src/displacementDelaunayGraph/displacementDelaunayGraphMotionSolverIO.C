@@ -22,6 +22,7 @@ Description
 
 #include "displacementDelaunayGraphMotionSolver.H"
 #include "delaunayGraph.H"
+#include "Enum.H"
 #include "fixedValuePointPatchFields.H"
 #include "calculatedPointPatchFields.H"
 #include "zeroGradientPointPatchFields.H"
@@ -34,6 +35,16 @@ Description
 
 namespace
 {
+
+//- The map
+enum mappingType { BARYCENTRIC, ROTATION_AWARE };
+
+const Foam::Enum<mappingType> mappingTypeNames
+({
+    { mappingType::BARYCENTRIC, "barycentric" },
+    { mappingType::ROTATION_AWARE, "rotationAware" },
+});
+
 
 //- Seconds with three significant digits, whatever the stream precision
 std::string formatSeconds(double t)
@@ -133,7 +144,7 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
         const wordList valid
         ({
             "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps",
-            "writeGraph", "checkMeshMotion"
+            "writeGraph", "checkMeshMotion", "mapping"
         });
 
         for (const entry& e : dict)
@@ -164,6 +175,9 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
 
     writeGraph_ = dict.getOrDefault<bool>("writeGraph", false);
     checkMeshMotion_ = dict.getOrDefault<bool>("checkMeshMotion", true);
+    rotationAware_ =
+        mappingTypeNames.getOrDefault("mapping", dict, BARYCENTRIC)
+     == ROTATION_AWARE;
 
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
 
