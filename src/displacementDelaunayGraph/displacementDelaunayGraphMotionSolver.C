@@ -295,13 +295,14 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     // Displacement at the current configuration, before the update
     const vectorField oldDisp(pointDisplacement_.primitiveField());
 
-    // Prescribed displacement into the control points
+    // The prescribed displacement, once a step: the constraints' evaluation
+    // inserts it (evaluating it here too computed a
+    // sixDoFRigidBodyDisplacement body's forces and motion twice a step)
     pointDisplacement_.boundaryFieldRef().updateCoeffs();
-    pointDisplacement_.correctBoundaryConditions();
 
     // The control points' targets: the prescribed values themselves, not
-    // what OpenFOAM's constraint patches made of them where they meet
-    vectorField prescribed(pointDisplacement_.primitiveField());
+    // what OpenFOAM's constraint patches make of them where they meet
+    vectorField prescribed(oldDisp);
     displacementConstraints::prescribe(pointDisplacement_, prescribed);
     const std::vector<double> Y(controls_->positions(prescribed));
 
