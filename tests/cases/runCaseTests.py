@@ -30,6 +30,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
+sys.path.insert(0, os.path.join(HERE, '..', '..', 'bin'))
+import foamFiles                                    # noqa: E402
+
 TESTS = []
 
 AEROFOIL_GEO = os.path.join(HERE, '..', '..', 'tutorials', 'resources',
@@ -116,14 +119,11 @@ class Case:
 
 
 def readPoints(path):
-    """Points of an ascii pointField file, as written (17 digits: exact)."""
-    text = open(path).read()
-    m = re.search(r'\n(\d+)\s*\n\(', text)
-    check(m is not None, 'no point list in ' + path)
-    n = int(m.group(1))
-    body = text[m.end():]
-    nums = re.findall(r'\(([^()]*)\)', body)[:n]
-    return np.array([[float(v) for v in t.split()] for t in nums])
+    """Points of a pointField file (17 digits or binary: exact)."""
+    try:
+        return foamFiles.readPoints(path)
+    except foamFiles.FoamFileError as e:
+        raise Failure(str(e))
 
 
 def readPatchFaces(case, patch):
@@ -133,10 +133,8 @@ def readPatchFaces(case, patch):
                   boundary)
     check(m is not None, 'patch %s not found' % patch)
     nFaces, start = int(m.group(1)), int(m.group(2))
-    faces = open(case.file('constant', 'polyMesh', 'faces')).read()
-    faces = faces[re.search(r'\n(\d+)\s*\n\(', faces).end():]
-    allFaces = re.findall(r'\d+\(([^()]*)\)', faces)
-    return [[int(v) for v in f.split()] for f in allFaces[start:start + nFaces]]
+    faces = foamFiles.readFaces(case.file('constant', 'polyMesh', 'faces'))
+    return faces[start:start + nFaces]
 
 
 def readPatchPointLabels(case, patch):
