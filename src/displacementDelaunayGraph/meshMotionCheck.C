@@ -16,39 +16,501 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "meshMotionCheck.H"
-#include "pyramidPointFaceRef.H"
-#include "primitiveMeshTools.H"
 #include "syncTools.H"
+
+#include <limits>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::meshMotionCheck::makeCell(const label celli) const
+void Foam::meshMotionCheck::build()
+{
+    const faceList& faces = mesh_.faces();
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
+    const label nFaces = mesh_.nFaces();
+    const label nCells = mesh_.nCells();
+    const label nInternal = mesh_.nInternalFaces();
+
+    facePointStart_.setSize(nFaces + 1);
+    label n = 0;
+    forAll(faces, facei)
+    {
+        facePointStart_[facei] = n;
+        n += faces[facei].size();
+    }
+    facePointStart_[nFaces] = n;
+    facePoints_.setSize(n);
+    forAll(faces, facei)
+    {
+        SubList<label>(facePoints_, faces[facei].size(), facePointStart_[facei])
+            = faces[facei];
+    }
+
+    owner_ = own;
+    neighbour_.setSize(nFaces);
+    neighbour_ = -1;
+    SubList<label>(neighbour_, nInternal) = nei;
+
+    // Cell faces as makeCellCentresAndVols accumulates them: the owned faces
+    // in increasing order, then the neighboured ones
+    cellFaceStart_.setSize(nCells + 1);
+    cellFaceStart_ = 0;
+    for (label facei = 0; facei < nFaces; ++facei)
+    {
+        ++cellFaceStart_[own[facei] + 1];
+    }
+    for (label facei = 0; facei < nInternal; ++facei)
+    {
+        ++cellFaceStart_[nei[facei] + 1];
+    }
+    for (label celli = 0; celli < nCells; ++celli)
+    {
+        cellFaceStart_[celli + 1] += cellFaceStart_[celli];
+    }
+    cellFaces_.setSize(cellFaceStart_[nCells]);
+    labelList fill(SubList<label>(cellFaceStart_, nCells));
+    for (label facei = 0; facei < nFaces; ++facei)
+    {
+        cellFaces_[fill[own[facei]]++] = facei;
+    }
+    for (label facei = 0; facei < nInternal; ++facei)
+    {
+        cellFaces_[fill[nei[facei]]++] = facei;
+    }
+
+    coupled_.setSize(mesh_.nBoundaryFaces());
+    coupled_ = false;
+    DynamicList<label> coupledOwners;
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if (pp.coupled())
+        {
+            forAll(pp, i)
+            {
+                coupled_[pp.start() + i - nInternal] = true;
+                coupledOwners.append(own[pp.start() + i]);
+            }
+        }
+    }
+    anyCoupled_ = coupledOwners.size() > 0;
+    coupledOwners_.transfer(coupledOwners);
+
+    // Tetrahedra: four points, the apex last, ordered so that a positive
+    // determinant is a positive OpenFOAM volume (the first face's normal
+    // points out of its owner)
+    cellTet_.setSize(nCells);
+    cellTet_ = -1;
+    DynamicList<label> tetPoints(4*nCells);
+    for (label celli = 0; celli < nCells; ++celli)
+    {
+        const label s = cellFaceStart_[celli];
+        if (cellFaceStart_[celli + 1] - s != 4)
+        {
+            continue;
+        }
+        bool tet = true;
+        for (label k = s; k < s + 4; ++k)
+        {
+            tet = tet && faces[cellFaces_[k]].size() == 3;
+        }
+        const face& f0 = faces[cellFaces_[s]];
+        const face& f1 = faces[cellFaces_[s + 1]];
+        label apex = -1;
+        for (const label pointi : f1)
+        {
+            if (!f0.found(pointi))
+            {
+                apex = pointi;
+            }
+        }
+        if (!tet || apex < 0)
+        {
+            continue;
+        }
+        cellTet_[celli] = tetPoints.size()/4;
+        if (own[cellFaces_[s]] == celli)
+        {
+            tetPoints.append({f0[0], f0[2], f0[1], apex});
+        }
+        else
+        {
+            tetPoints.append({f0[0], f0[1], f0[2], apex});
+        }
+    }
+    tetPoints_.transfer(tetPoints);
+
+    // Fast: tetrahedra whose internal faces are shared with tetrahedra and
+    // with no coupled face (a boundary face needs only its area and its
+    // owner pyramid)
+    DynamicList<label> fastCells, exactCells;
+    for (label celli = 0; celli < nCells; ++celli)
+    {
+        bool fast = cellTet_[celli] >= 0;
+        const label e = cellFaceStart_[celli + 1];
+        for (label k = cellFaceStart_[celli]; fast && k < e; ++k)
+        {
+            const label facei = cellFaces_[k];
+            fast =
+                facei < nInternal
+              ? cellTet_[own[facei] == celli ? nei[facei] : own[facei]] >= 0
+              : !coupled_[facei - nInternal];
+        }
+        (fast ? fastCells : exactCells).append(celli);
+    }
+    fastCells_.transfer(fastCells);
+    exactCells_.transfer(exactCells);
+
+    faceCentres_.setSize(nFaces, Zero);
+    faceAreas_.setSize(nFaces, Zero);
+    pyrCentres_.setSize(nFaces, Zero);
+    cellCentres_.setSize(nCells, Zero);
+    cellVolumes_.setSize(nCells, Zero);
+    faceMark_.setSize(nFaces, 0);
+    cellMark_.setSize(nCells, 0);
+    mark_ = 0;
+    nExact_ = 0;
+}
+
+
+inline void Foam::meshMotionCheck::makeFace
+(
+    const label facei,
+    const pointField& p
+) const
+{
+    // As primitiveMesh::makeFaceCentresAndAreas, operation for operation;
+    // pyrCentres_ as face::centre, which the face pyramids use
+    const label* f = facePoints_.cdata() + facePointStart_[facei];
+    const label nPoints = facePointStart_[facei + 1] - facePointStart_[facei];
+
+    if (nPoints == 3)
+    {
+        const point& a = p[f[0]];
+        const point& b = p[f[1]];
+        const point& c = p[f[2]];
+        faceCentres_[facei] = (1.0/3.0)*(a + b + c);
+        faceAreas_[facei] = 0.5*((b - a)^(c - a));
+        pyrCentres_[facei] = faceCentres_[facei];
+        return;
+    }
+
+    vector fCentre = p[f[0]];
+    for (label pi = 1; pi < nPoints; ++pi)
+    {
+        fCentre += p[f[pi]];
+    }
+    fCentre /= nPoints;
+
+    vector sumN = Zero;
+    scalar sumA = 0.0;
+    vector sumAc = Zero;
+    scalar sumA2 = 0.0;
+    vector sumAc2 = Zero;
+    for (label pi = 0; pi < nPoints; ++pi)
+    {
+        const point& thisPoint = p[f[pi]];
+        const point& nextPoint = p[f[pi == nPoints - 1 ? 0 : pi + 1]];
+
+        const vector c = thisPoint + nextPoint + fCentre;
+        const vector n = (nextPoint - thisPoint)^(fCentre - thisPoint);
+        const scalar a = mag(n);
+        sumN += n;
+        sumA += a;
+        sumAc += a*c;
+
+        const scalar ta =
+            mag((thisPoint - fCentre)^(nextPoint - fCentre));
+        sumA2 += ta;
+        sumAc2 += ta*c;
+    }
+
+    if (sumA < ROOTVSMALL)
+    {
+        faceCentres_[facei] = fCentre;
+        faceAreas_[facei] = Zero;
+    }
+    else
+    {
+        faceCentres_[facei] = (1.0/3.0)*sumAc/sumA;
+        faceAreas_[facei] = 0.5*sumN;
+    }
+    pyrCentres_[facei] = sumA2 > VSMALL ? sumAc2/(3.0*sumA2) : fCentre;
+}
+
+
+inline void Foam::meshMotionCheck::makeCell(const label celli) const
 {
     // As primitiveMesh::makeCellCentresAndVols
-    const cell& c = mesh_.cells()[celli];
-    const labelList& own = mesh_.faceOwner();
+    const label s = cellFaceStart_[celli];
+    const label e = cellFaceStart_[celli + 1];
 
-    vector cEst(Zero);
-    for (const label facei : c)
+    vector cEst = Zero;
+    for (label k = s; k < e; ++k)
     {
-        cEst += faceCentres_[facei];
+        cEst += faceCentres_[cellFaces_[k]];
     }
-    cEst /= c.size();
+    cEst /= (e - s);
 
-    vector cc(Zero);
-    scalar vol = 0;
-    for (const label facei : c)
+    vector cc = Zero;
+    scalar vol = 0.0;
+    for (label k = s; k < e; ++k)
     {
+        const label facei = cellFaces_[k];
         const vector& fc = faceCentres_[facei];
         const vector& fA = faceAreas_[facei];
         const scalar pyr3Vol =
-            own[facei] == celli ? (fA & (fc - cEst)) : (fA & (cEst - fc));
-        cc += pyr3Vol*((3.0/4.0)*fc + (1.0/4.0)*cEst);
+            owner_[facei] == celli ? (fA & (fc - cEst)) : (fA & (cEst - fc));
+        const vector pc = (3.0/4.0)*fc + (1.0/4.0)*cEst;
+        cc += pyr3Vol*pc;
         vol += pyr3Vol;
     }
 
-    cellCentres_[celli] = mag(vol) > VSMALL ? cc/vol : cEst;
-    cellVolumes_[celli] = vol/3.0;
+    if (mag(vol) > VSMALL)
+    {
+        cc /= vol;
+    }
+    else
+    {
+        cc = cEst;
+    }
+    cellCentres_[celli] = cc;
+    cellVolumes_[celli] = vol*(1.0/3.0);
+}
+
+
+inline bool Foam::meshMotionCheck::fastValid
+(
+    const pointField& p,
+    const label* tet
+)
+{
+    // 6V against the longest edge L: q = 6V/L^3 > 1e-3 and
+    // q^2 > 1e4 eps P/L make every sign of checkMeshMotion's formulae
+    // certain for a tetrahedron (see the class description). NaN fails.
+    const point& a = p[tet[0]];
+    const vector e1 = p[tet[1]] - a;
+    const vector e2 = p[tet[2]] - a;
+    const vector e3 = p[tet[3]] - a;
+    const scalar det = e1 & (e2 ^ e3);
+    if (!(det > 0))
+    {
+        return false;
+    }
+    const scalar L2 = max
+    (
+        max(max(magSqr(e1), magSqr(e2)), max(magSqr(e3), magSqr(e2 - e1))),
+        max(magSqr(e3 - e1), magSqr(e3 - e2))
+    );
+    const scalar L = std::sqrt(L2);
+    const scalar P = cmptMax(cmptMag(a)) + L;
+    return
+        L > 1e-30
+     && det > 1e-3*L2*L
+     && sqr(det) > 1e4*std::numeric_limits<double>::epsilon()*P*sqr(L2)*L;
+}
+
+
+bool Foam::meshMotionCheck::cellInvalid
+(
+    const label celli,
+    const UList<point>& neiCentres
+) const
+{
+    // checkMeshMotion's tests, with its comparisons (a NaN passes as there)
+    if (cellVolumes_[celli] < VSMALL)
+    {
+        return true;
+    }
+
+    const label nInternal = mesh_.nInternalFaces();
+    const point& cc = cellCentres_[celli];
+    for (label k = cellFaceStart_[celli]; k < cellFaceStart_[celli+1]; ++k)
+    {
+        const label facei = cellFaces_[k];
+        const vector& S = faceAreas_[facei];
+        if (mag(S) < VSMALL)
+        {
+            return true;
+        }
+
+        // Face pyramids as primitiveMeshTools::facePyramidVolume:
+        // pyramidPointFaceRef(f, cc).mag() = 1/3 S.(cc - face::centre)
+        const scalar pyr = (1.0/3.0)*(S & (cc - pyrCentres_[facei]));
+        const bool owned = owner_[facei] == celli;
+        if ((owned ? -pyr : pyr) < -SMALL)
+        {
+            return true;
+        }
+
+        // Orthogonality as primitiveMeshTools::faceOrthogonality, owner
+        // to neighbour
+        point neiCc;
+        if (facei < nInternal)
+        {
+            neiCc = cellCentres_[neighbour_[facei]];
+        }
+        else if (coupled_[facei - nInternal])
+        {
+            neiCc = neiCentres[facei - nInternal];
+        }
+        else
+        {
+            continue;
+        }
+        const point& ownCc = cellCentres_[owner_[facei]];
+        const vector d = neiCc - ownCc;
+        const scalar ortho = (d & S)/(mag(d)*mag(S) + ROOTVSMALL);
+        if (ortho <= SMALL)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+bool Foam::meshMotionCheck::check
+(
+    const pointField& newPoints,
+    const bitSet* cells
+) const
+{
+    if (mark_ == labelMax)
+    {
+        faceMark_ = 0;
+        cellMark_ = 0;
+        mark_ = 0;
+    }
+    ++mark_;
+
+    const label nCells = mesh_.nCells();
+    const label nInternal = mesh_.nInternalFaces();
+    const label* tetPoints = tetPoints_.cdata();
+
+    // The cells on the exact path: the fast tetrahedra that fail the
+    // four-point test (in a subset, also those with a neighbour outside
+    // it that fails: their shared face's orthogonality is not implied),
+    // and the others
+    DynamicList<label>& exact = exactList_;
+    exact.clear();
+    for (const label celli : fastCells_)
+    {
+        if (cells && !cells->test(celli))
+        {
+            continue;
+        }
+        bool fast = fastValid(newPoints, tetPoints + 4*cellTet_[celli]);
+        for
+        (
+            label k = cellFaceStart_[celli];
+            fast && cells && k < cellFaceStart_[celli+1];
+            ++k
+        )
+        {
+            const label facei = cellFaces_[k];
+            const label other =
+                owner_[facei] == celli ? neighbour_[facei] : owner_[facei];
+            fast =
+                other < 0
+             || cells->test(other)
+             || fastValid(newPoints, tetPoints + 4*cellTet_[other]);
+        }
+        if (!fast)
+        {
+            exact.append(celli);
+        }
+    }
+    for (const label celli : exactCells_)
+    {
+        if (!cells || cells->test(celli))
+        {
+            exact.append(celli);
+        }
+    }
+    nExact_ = exact.size();
+
+    // Geometry of the exact cells, their face neighbours and the owners of
+    // coupled faces (their centres go to the other side)
+    if (exact.size() == nCells)
+    {
+        for (label facei = 0; facei < mesh_.nFaces(); ++facei)
+        {
+            makeFace(facei, newPoints);
+        }
+        for (label celli = 0; celli < nCells; ++celli)
+        {
+            makeCell(celli);
+        }
+    }
+    else
+    {
+        DynamicList<label>& centred = centredList_;
+        centred.clear();
+        auto addCell = [&](const label celli)
+        {
+            if (cellMark_[celli] != mark_)
+            {
+                cellMark_[celli] = mark_;
+                centred.append(celli);
+            }
+        };
+        for (const label celli : exact)
+        {
+            addCell(celli);
+            for (label k = cellFaceStart_[celli]; k < cellFaceStart_[celli+1]; ++k)
+            {
+                const label facei = cellFaces_[k];
+                if (facei < nInternal)
+                {
+                    addCell
+                    (
+                        owner_[facei] == celli
+                      ? neighbour_[facei]
+                      : owner_[facei]
+                    );
+                }
+            }
+        }
+        for (const label celli : coupledOwners_)
+        {
+            addCell(celli);
+        }
+        for (const label celli : centred)
+        {
+            for (label k = cellFaceStart_[celli]; k < cellFaceStart_[celli+1]; ++k)
+            {
+                const label facei = cellFaces_[k];
+                if (faceMark_[facei] != mark_)
+                {
+                    faceMark_[facei] = mark_;
+                    makeFace(facei, newPoints);
+                }
+            }
+        }
+        for (const label celli : centred)
+        {
+            makeCell(celli);
+        }
+    }
+
+    // Centres across coupled faces; every processor takes part
+    pointField neiCentres;
+    if (anyCoupled_ || Pstream::parRun())
+    {
+        syncTools::swapBoundaryCellPositions(mesh_, cellCentres_, neiCentres);
+    }
+
+    bool bad = false;
+    for (const label celli : exact)
+    {
+        if (cellInvalid(celli, neiCentres))
+        {
+            bad = true;
+            break;
+        }
+    }
+
+    return returnReduce(bad, orOp<bool>());
 }
 
 
@@ -56,11 +518,28 @@ void Foam::meshMotionCheck::makeCell(const label celli) const
 
 Foam::meshMotionCheck::meshMotionCheck(const polyMesh& mesh)
 :
-    mesh_(mesh)
-{}
+    mesh_(mesh),
+    anyCoupled_(false),
+    mark_(0),
+    nExact_(0)
+{
+    build();
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::meshMotionCheck::updateMesh()
+{
+    build();
+}
+
+
+bool Foam::meshMotionCheck::invalid(const pointField& newPoints) const
+{
+    return check(newPoints, nullptr);
+}
+
 
 bool Foam::meshMotionCheck::invalid
 (
@@ -68,135 +547,7 @@ bool Foam::meshMotionCheck::invalid
     const bitSet& cells
 ) const
 {
-    const faceList& faces = mesh_.faces();
-    const cellList& meshCells = mesh_.cells();
-    const labelList& own = mesh_.faceOwner();
-    const labelList& nei = mesh_.faceNeighbour();
-    const label nInternal = mesh_.nInternalFaces();
-
-    faceCentres_.setSize(mesh_.nFaces());
-    faceAreas_.setSize(mesh_.nFaces());
-    cellCentres_.setSize(mesh_.nCells());
-    cellVolumes_.setSize(mesh_.nCells());
-
-    // The cells whose centres the checks need: the checked ones, their
-    // face neighbours and the owners of coupled faces (their centres go to
-    // the other side)
-    bitSet centred(cells);
-    for (const label celli : cells)
-    {
-        for (const label facei : meshCells[celli])
-        {
-            if (facei < nInternal)
-            {
-                centred.set(own[facei]);
-                centred.set(nei[facei]);
-            }
-        }
-    }
-    for (const polyPatch& pp : mesh_.boundaryMesh())
-    {
-        if (pp.coupled())
-        {
-            forAll(pp, i)
-            {
-                centred.set(own[pp.start() + i]);
-            }
-        }
-    }
-
-    bitSet faced(mesh_.nFaces());
-    for (const label celli : centred)
-    {
-        for (const label facei : meshCells[celli])
-        {
-            if (faced.set(facei))
-            {
-                faceCentres_[facei] = faces[facei].centre(newPoints);
-                faceAreas_[facei] = faces[facei].areaNormal(newPoints);
-            }
-        }
-    }
-    for (const label celli : centred)
-    {
-        makeCell(celli);
-    }
-
-    // Centres across coupled faces
-    pointField neiCentres;
-    syncTools::swapBoundaryCellPositions(mesh_, cellCentres_, neiCentres);
-
-    bool bad = false;
-    for (const label celli : cells)
-    {
-        if (cellVolumes_[celli] < VSMALL)
-        {
-            bad = true;
-            break;
-        }
-
-        for (const label facei : meshCells[celli])
-        {
-            const face& f = faces[facei];
-            const vector& S = faceAreas_[facei];
-            if (mag(S) < VSMALL)
-            {
-                bad = true;
-                break;
-            }
-
-            // Face pyramids: as primitiveMeshTools::facePyramidVolume,
-            // checkMeshMotion's -SMALL limit
-            const label o = own[facei];
-            if (-pyramidPointFaceRef(f, cellCentres_[o]).mag(newPoints) < -SMALL)
-            {
-                bad = true;
-                break;
-            }
-
-            point neiCc;
-            if (facei < nInternal)
-            {
-                neiCc = cellCentres_[nei[facei]];
-                if (pyramidPointFaceRef(f, neiCc).mag(newPoints) < -SMALL)
-                {
-                    bad = true;
-                    break;
-                }
-            }
-            else
-            {
-                const label patchi =
-                    mesh_.boundaryMesh().whichPatch(facei);
-                if (!mesh_.boundaryMesh()[patchi].coupled())
-                {
-                    continue;
-                }
-                neiCc = neiCentres[facei - nInternal];
-            }
-
-            // Owner-neighbour vector at 90 degrees or more to the normal
-            if
-            (
-                primitiveMeshTools::faceOrthogonality
-                (
-                    cellCentres_[o],
-                    neiCc,
-                    S
-                ) <= SMALL
-            )
-            {
-                bad = true;
-                break;
-            }
-        }
-        if (bad)
-        {
-            break;
-        }
-    }
-
-    return returnReduce(bad, orOp<bool>());
+    return check(newPoints, &cells);
 }
 
 

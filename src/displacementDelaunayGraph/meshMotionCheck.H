@@ -17,27 +17,49 @@ Class
     Foam::meshMotionCheck
 
 Description
-    polyMesh::checkMeshMotion on some of the cells: whether new points would
-    give one of them a volume or a face area below VSMALL, a face pyramid
-    of negative volume or a face with the owner-neighbour vector at 90
-    degrees or more to its normal (checkMeshMotion's criteria, with the same
-    formulae for the face and cell centres).
+    polyMesh::checkMeshMotion's decision, faster: whether new points would
+    give a cell a volume or a face area below VSMALL, a face pyramid below
+    -SMALL or a face whose owner-neighbour vector is at 90 degrees or more
+    to its normal (orthogonality <= SMALL), with checkMeshMotion's formulae
+    (primitiveMesh::makeFaceCentresAndAreas, makeCellCentresAndVols, in
+    the same order of operations, so the same bits).
 
-    Cells that a graph element moves by one positive affine map need no
-    check: volumes, face areas and pyramids scale by the map's positive
-    determinant, and the owner-neighbour vector of a face between two such
-    cells of one element turns with the face normal. The check then costs
-    what the cells that straddle graph elements cost, a fraction of the
-    mesh. In a decomposed run every processor must call it (coupled faces
-    exchange cell centres).
+    A function of the new points alone, exact for any map: nothing is
+    assumed about how the points got there.
+
+    - The topology is kept in flat arrays, built once: face points, cell
+      faces in makeCellCentresAndVols' order of accumulation, owner and
+      neighbour, and four oriented points per tetrahedron.
+    - Tetrahedra whose face neighbours are all tetrahedra (no coupled face)
+      are decided from their four points alone, without their faces: for
+      a tetrahedron OpenFOAM's cell centre is the vertex centroid, every
+      face pyramid is a quarter of the volume and the owner-neighbour
+      vector of a face between two of them has d.S = 3/4 (V_o + V_n).
+      With q = 6V/L^3 (L the longest edge) above 1e-3 and q^2 above
+      1e4 eps P/L (P the largest coordinate, eps the machine epsilon: the
+      round-off of OpenFOAM's formulae, of order eps P L^2 in a pyramid,
+      cannot change a sign) every criterion holds. Other tetrahedra take
+      the exact path.
+    - The exact path computes face and cell geometry only for the cells
+      that need it (the others and their face neighbours) and tests them
+      with OpenFOAM's formulae; the face centre of a pyramid that is
+      nearly flat is recomputed with face::centre, as checkMeshMotion does.
+
+    In a decomposed run every processor must call it (coupled faces
+    exchange cell centres). After a topology change call updateMesh().
 
 Usage
     \verbatim
-    meshMotionCheck check(mesh);
-    bitSet cells(mesh.nCells());    // the cells to check
+    meshMotionCheck check(mesh);        // flat topology, once
     ...
-    if (check.invalid(newPoints, cells)) ...
+    if (check.invalid(newPoints))       // as mesh.checkMeshMotion(newPoints)
+    {
+        // refuse the motion
+    }
     \endverbatim
+
+    invalid(newPoints, cells) checks the given cells only (their faces,
+    against their neighbours' centres), as the older interface did.
 
 SourceFiles
     meshMotionCheck.C
@@ -66,25 +88,105 @@ class meshMotionCheck
         //- The mesh
         const polyMesh& mesh_;
 
-        //- Face centres and areas, cell centres and volumes: work space,
-        //  filled where needed
+        //- Face points: of face f, facePoints_[facePointStart_[f] ...
+        //  facePointStart_[f+1]-1]
+        labelList facePointStart_;
+        labelList facePoints_;
+
+        //- Cell faces, the faces it owns then those it neighbours, each in
+        //  increasing order (makeCellCentresAndVols' order of accumulation)
+        labelList cellFaceStart_;
+        labelList cellFaces_;
+
+        //- Owner and neighbour (-1 on boundary faces)
+        labelList owner_;
+        labelList neighbour_;
+
+        //- Whether a boundary face is on a coupled patch, per boundary face
+        List<bool> coupled_;
+
+        //- Whether the mesh has coupled faces
+        bool anyCoupled_;
+
+        //- Per cell its index in tetPoints_ (-1: not a tetrahedron)
+        labelList cellTet_;
+
+        //- Four points per tetrahedron, ordered so that a positive
+        //  determinant of (b - a, c - a, d - a) is a positive volume
+        labelList tetPoints_;
+
+        //- Tetrahedra whose faces are all shared with tetrahedra: decided
+        //  from their four points when they pass the test
+        labelList fastCells_;
+
+        //- The other cells: always on the exact path
+        labelList exactCells_;
+
+        //- Owners of coupled faces: their centres go to the other side
+        labelList coupledOwners_;
+
+        //- Work space: face centres and areas (makeFaceCentresAndAreas),
+        //  face centres as face::centre (for the pyramids), cell centres
+        //  and volumes
         mutable vectorField faceCentres_;
         mutable vectorField faceAreas_;
+        mutable vectorField pyrCentres_;
         mutable vectorField cellCentres_;
         mutable scalarField cellVolumes_;
+
+        //- Work space: the call that last computed a face or a cell
+        mutable labelList faceMark_;
+        mutable labelList cellMark_;
+        mutable label mark_;
+
+        //- Work space: the cells on the exact path, the cells whose
+        //  centres they need
+        mutable DynamicList<label> exactList_;
+        mutable DynamicList<label> centredList_;
+
+        //- Cells on the exact path in the last call
+        mutable label nExact_;
 
 
     // Private Member Functions
 
-        //- Centre and volume of celli from its faces' centres and areas
-        void makeCell(const label celli) const;
+        //- Build the flat topology
+        void build();
+
+        //- Geometry of facei as makeFaceCentresAndAreas
+        inline void makeFace(const label facei, const pointField& p) const;
+
+        //- Centre and volume of celli as makeCellCentresAndVols
+        inline void makeCell(const label celli) const;
+
+        //- Whether a fast tetrahedron passes (its points, in order)
+        inline static bool fastValid
+        (
+            const pointField& p,
+            const label* tet
+        );
+
+        //- Whether celli (with the geometry computed) fails a criterion;
+        //  neiCentres across coupled faces
+        bool cellInvalid
+        (
+            const label celli,
+            const UList<point>& neiCentres
+        ) const;
+
+        //- The check of all cells (cells null) or of the given ones
+        bool check
+        (
+            const pointField& newPoints,
+            const bitSet* cells
+        ) const;
 
 
 public:
 
     // Constructors
 
-        //- Construct for a mesh
+        //- Construct for a mesh: the flat topology
         explicit meshMotionCheck(const polyMesh& mesh);
 
         //- No copy construct
@@ -96,9 +198,30 @@ public:
 
     // Member Functions
 
-        //- Whether newPoints make one of the cells invalid, over all
-        //  processors
+        //- The topology changed: build the flat arrays again
+        void updateMesh();
+
+        //- Whether newPoints make the mesh invalid by checkMeshMotion's
+        //  criteria (the decision of mesh.checkMeshMotion(newPoints)), over
+        //  all processors
+        bool invalid(const pointField& newPoints) const;
+
+        //- Whether newPoints make one of the given cells invalid (their
+        //  volumes, faces and pyramids, the orthogonality of their faces),
+        //  over all processors
         bool invalid(const pointField& newPoints, const bitSet& cells) const;
+
+        //- Cells the last call tested on the exact path (this processor)
+        label nExact() const
+        {
+            return nExact_;
+        }
+
+        //- Tetrahedra that may be decided from their four points
+        label nFast() const
+        {
+            return fastCells_.size();
+        }
 };
 
 

@@ -707,20 +707,31 @@ def sphere3D_topologyChangeRebuildsTheGraph(runDir):
     return topologyChange(runDir, 'sphere3D')
 
 
-def meshCheckAgrees(runDir, name):
-    """meshMotionCheck on the cells that hold moved points decides as
-    polyMesh::checkMeshMotion on the whole mesh (tests/apps), over random
-    perturbations from harmless to tangling."""
+def meshCheckAgrees(runDir, name, dual=False):
+    """meshMotionCheck on the whole mesh and on the cells that hold moved
+    points decides as polyMesh::checkMeshMotion on the whole mesh
+    (tests/apps), over random perturbations from harmless to tangling;
+    dual: on the polyhedral dual of the mesh (polyDualMesh)."""
     app = os.path.join(HERE, '..', 'apps', 'Test-meshMotionCheck')
     subprocess.check_call(['wmake', '-s', app], stdout=subprocess.DEVNULL,
                           stderr=subprocess.DEVNULL)
-    case = newCase(name, runDir, 'meshMotionCheck')
+    case = newCase(name, runDir, 'meshMotionCheck' + ('Dual' if dual else ''))
+    if dual:
+        case.run('polyDualMesh', '60', '-overwrite')
+        text = case.run('checkMesh', log='log.checkMesh.dual')
+        check(re.search(r'polyhedra:\s+[1-9]', text) is not None,
+              'polyDualMesh gave no polyhedra')
     log = case.run('Test-meshMotionCheck')
     check('\nOK\n' in log, log[-1500:])
-    m = re.search(r'Agree (\d+), disagree (\d+); (\d+) valid, (\d+) invalid',
+    m = re.search(r'Agree (\d+), disagree (\d+); (\d+) valid, (\d+) invalid'
+                  r'; cells on the exact path (\d+)', log)
+    c = re.search(r'Cells (\d+), tetrahedra decided from their points (\d+)',
                   log)
-    return ('%s perturbations decided alike (%s valid, %s invalid)'
-            % (m.group(1), m.group(3), m.group(4)))
+    return ('%s perturbations decided alike (%s valid, %s invalid); '
+            '%s cells, %s tetrahedra with the four-point test, %s cells a '
+            'perturbation on the exact path'
+            % (m.group(1), m.group(3), m.group(4), c.group(1), c.group(2),
+               m.group(5)))
 
 
 @test
@@ -731,6 +742,18 @@ def box2D_meshCheckAgreesWithCheckMeshMotion(runDir):
 @test
 def sphere3D_meshCheckAgreesWithCheckMeshMotion(runDir):
     return meshCheckAgrees(runDir, 'sphere3D')
+
+
+@test
+def block3D_meshCheckAgreesWithCheckMeshMotion(runDir):
+    """Hexahedra, skewed and graded, with warped faces."""
+    return meshCheckAgrees(runDir, 'block3D')
+
+
+@test
+def block3DDual_meshCheckAgreesWithCheckMeshMotion(runDir):
+    """Polyhedra: the dual of the hexahedral mesh."""
+    return meshCheckAgrees(runDir, 'block3D', dual=True)
 
 
 @test

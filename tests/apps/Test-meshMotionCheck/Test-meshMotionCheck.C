@@ -9,11 +9,13 @@ Application
     Test-meshMotionCheck
 
 Description
-    meshMotionCheck on some cells against polyMesh::checkMeshMotion on the
-    whole mesh: random perturbations of a random third of the points, from
-    harmless to tangling (a fraction of each point's shortest edge), checked
-    on the cells that hold a perturbed point. Both must decide alike every
-    time, and both outcomes must occur. Exits non-zero otherwise.
+    meshMotionCheck against polyMesh::checkMeshMotion: random perturbations
+    of a random third of the points, from harmless to tangling (a fraction
+    of each point's shortest edge), checked on the whole mesh, on all cells
+    as a subset and on the cells that hold a perturbed point. All must
+    decide alike every time, and both outcomes must occur. Exits non-zero
+    otherwise. Prints the cell types and how many cells took the exact
+    path.
 
 \*---------------------------------------------------------------------------*/
 
@@ -40,9 +42,16 @@ int main(int argc, char *argv[])
     }
 
     const meshMotionCheck check(mesh);
+    Info<< "Cells " << mesh.nCells() << ", tetrahedra decided from their "
+        << "points " << check.nFast() << endl;
     Random rnd(1234);
     label nAgree = 0, nValid = 0, nInvalid = 0, nDisagree = 0;
-    for (const scalar amplitude : {0.05, 0.2, 0.4, 0.6, 0.8, 1.0, 1.5})
+    label nExact = 0;
+    for
+    (
+        const scalar amplitude
+      : {0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.5}
+    )
     {
         for (label trial = 0; trial < 8; ++trial)
         {
@@ -73,7 +82,9 @@ int main(int argc, char *argv[])
             const bool whole = mesh.checkMeshMotion(p, false);
             const bool some = check.invalid(p, cells);
             const bool all = check.invalid(p, bitSet(mesh.nCells(), true));
-            if (whole == some && whole == all)
+            const bool mine = check.invalid(p);
+            nExact += check.nExact();
+            if (whole == some && whole == all && whole == mine)
             {
                 ++nAgree;
             }
@@ -83,14 +94,17 @@ int main(int argc, char *argv[])
                 Info<< "Disagree at amplitude " << amplitude << " trial "
                     << trial << ": checkMeshMotion " << whole
                     << ", meshMotionCheck on the moved cells " << some
-                    << ", on all " << all << endl;
+                    << ", on all " << all << ", on the mesh " << mine
+                    << endl;
             }
             (whole ? nInvalid : nValid) += 1;
         }
     }
 
     Info<< "Agree " << nAgree << ", disagree " << nDisagree << "; "
-        << nValid << " valid, " << nInvalid << " invalid" << endl;
+        << nValid << " valid, " << nInvalid << " invalid; cells on the "
+        << "exact path " << nExact/max(nAgree + nDisagree, 1)
+        << " a perturbation" << endl;
 
     if (nDisagree || !nValid || !nInvalid)
     {
