@@ -17,6 +17,7 @@ License
 
 #include "meshMotionCheck.H"
 #include "syncTools.H"
+#include "pyramidPointFaceRef.H"
 
 #include <limits>
 
@@ -162,7 +163,7 @@ void Foam::meshMotionCheck::build()
 
     faceCentres_.setSize(nFaces, Zero);
     faceAreas_.setSize(nFaces, Zero);
-    pyrCentres_.setSize(nFaces, Zero);
+    centreError_.setSize(nFaces, Zero);
     cellCentres_.setSize(nCells, Zero);
     cellVolumes_.setSize(nCells, Zero);
     faceMark_.setSize(nFaces, 0);
@@ -179,7 +180,8 @@ inline void Foam::meshMotionCheck::makeFace
 ) const
 {
     // As primitiveMesh::makeFaceCentresAndAreas, operation for operation;
-    // pyrCentres_ as face::centre, which the face pyramids use
+    // and a bound on the distance to face::centre, which the pyramids use
+    // (the same bits for a triangle)
     const label* f = facePoints_.cdata() + facePointStart_[facei];
     const label nPoints = facePointStart_[facei + 1] - facePointStart_[facei];
 
@@ -190,7 +192,7 @@ inline void Foam::meshMotionCheck::makeFace
         const point& c = p[f[2]];
         faceCentres_[facei] = (1.0/3.0)*(a + b + c);
         faceAreas_[facei] = 0.5*((b - a)^(c - a));
-        pyrCentres_[facei] = faceCentres_[facei];
+        centreError_[facei] = 0;
         return;
     }
 
@@ -204,37 +206,44 @@ inline void Foam::meshMotionCheck::makeFace
     vector sumN = Zero;
     scalar sumA = 0.0;
     vector sumAc = Zero;
-    scalar sumA2 = 0.0;
-    vector sumAc2 = Zero;
+    scalar maxEdge2 = 0.0;
     for (label pi = 0; pi < nPoints; ++pi)
     {
         const point& thisPoint = p[f[pi]];
         const point& nextPoint = p[f[pi == nPoints - 1 ? 0 : pi + 1]];
 
         const vector c = thisPoint + nextPoint + fCentre;
-        const vector n = (nextPoint - thisPoint)^(fCentre - thisPoint);
+        const vector edge = nextPoint - thisPoint;
+        const vector n = edge^(fCentre - thisPoint);
         const scalar a = mag(n);
         sumN += n;
         sumA += a;
         sumAc += a*c;
-
-        const scalar ta =
-            mag((thisPoint - fCentre)^(nextPoint - fCentre));
-        sumA2 += ta;
-        sumAc2 += ta*c;
+        maxEdge2 = max(maxEdge2, magSqr(edge));
     }
 
     if (sumA < ROOTVSMALL)
     {
         faceCentres_[facei] = fCentre;
         faceAreas_[facei] = Zero;
+        centreError_[facei] = GREAT;
     }
     else
     {
         faceCentres_[facei] = (1.0/3.0)*sumAc/sumA;
         faceAreas_[facei] = 0.5*sumN;
+
+        // How far face::centre (the pyramids' face centre, its triangle
+        // areas from other differences) can be from this one: the two
+        // twice-areas of a triangle differ by at most 20 eps D^2 (D the
+        // face's diameter), which moves the weighted centre by at most
+        // 40 n eps D^3/sumA; the sums' round-off adds 4 n eps P. Twice that.
+        const scalar D = 0.5*nPoints*std::sqrt(maxEdge2);
+        const scalar P = cmptMax(cmptMag(fCentre)) + D;
+        centreError_[facei] =
+            std::numeric_limits<double>::epsilon()*nPoints
+           *(100*D*D*D/sumA + 20*P);
     }
-    pyrCentres_[facei] = sumA2 > VSMALL ? sumAc2/(3.0*sumA2) : fCentre;
 }
 
 
@@ -313,37 +322,54 @@ inline bool Foam::meshMotionCheck::fastValid
 bool Foam::meshMotionCheck::cellInvalid
 (
     const label celli,
+    const pointField& p,
     const UList<point>& neiCentres
 ) const
 {
-    // checkMeshMotion's tests, with its comparisons (a NaN passes as there)
+    // checkMeshMotion's tests and comparisons (a NaN passes as there); a
+    // square root only where the square cannot decide
     if (cellVolumes_[celli] < VSMALL)
     {
         return true;
     }
 
+    const scalar eps = std::numeric_limits<double>::epsilon();
     const label nInternal = mesh_.nInternalFaces();
     const point& cc = cellCentres_[celli];
-    for (label k = cellFaceStart_[celli]; k < cellFaceStart_[celli+1]; ++k)
+    const label e = cellFaceStart_[celli + 1];
+    for (label k = cellFaceStart_[celli]; k < e; ++k)
     {
         const label facei = cellFaces_[k];
         const vector& S = faceAreas_[facei];
-        if (mag(S) < VSMALL)
+        const scalar magSqrS = magSqr(S);
+        if (!(magSqrS > 1e-200) && mag(S) < VSMALL)
         {
             return true;
         }
 
         // Face pyramids as primitiveMeshTools::facePyramidVolume:
-        // pyramidPointFaceRef(f, cc).mag() = 1/3 S.(cc - face::centre)
-        const scalar pyr = (1.0/3.0)*(S & (cc - pyrCentres_[facei]));
+        // pyramidPointFaceRef(f, cc).mag() = 1/3 S.(cc - face::centre),
+        // from faceCentres_ unless face::centre could decide otherwise
         const bool owned = owner_[facei] == celli;
+        const vector h = cc - faceCentres_[facei];
+        scalar pyr = (1.0/3.0)*(S & h);
+        const scalar dc = centreError_[facei];
+        if (dc > 0)
+        {
+            const scalar tol =
+                (1.0/3.0)*(dc + 32*eps*cmptMax(cmptMag(h)));
+            if (!(sqr(pyr + (owned ? -SMALL : SMALL)) > sqr(tol)*magSqrS))
+            {
+                pyr = pyramidPointFaceRef(mesh_.faces()[facei], cc).mag(p);
+            }
+        }
         if ((owned ? -pyr : pyr) < -SMALL)
         {
             return true;
         }
 
         // Orthogonality as primitiveMeshTools::faceOrthogonality, owner
-        // to neighbour
+        // to neighbour: (d.S)/(|d||S| + ROOTVSMALL) <= SMALL fails
         point neiCc;
         if (facei < nInternal)
         {
@@ -359,7 +385,17 @@ bool Foam::meshMotionCheck::cellInvalid
         }
         const point& ownCc = cellCentres_[owner_[facei]];
         const vector d = neiCc - ownCc;
-        const scalar ortho = (d & S)/(mag(d)*mag(S) + ROOTVSMALL);
+        const scalar dS = d & S;
+        if
+        (
+            dS > 1e-14*ROOTVSMALL
+         && sqr(dS) > 1e-28*magSqr(d)*magSqrS
+        )
+        {
+            // ortho > 1e-14/2: clear
+            continue;
+        }
+        const scalar ortho = dS/(mag(d)*mag(S) + ROOTVSMALL);
         if (ortho <= SMALL)
         {
             return true;
@@ -503,7 +539,7 @@ bool Foam::meshMotionCheck::check
     bool bad = false;
     for (const label celli : exact)
     {
-        if (cellInvalid(celli, neiCentres))
+        if (cellInvalid(celli, newPoints, neiCentres))
         {
             bad = true;
             break;

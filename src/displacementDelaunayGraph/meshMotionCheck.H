@@ -126,11 +126,11 @@ class meshMotionCheck
         labelList coupledOwners_;
 
         //- Work space: face centres and areas (makeFaceCentresAndAreas),
-        //  face centres as face::centre (for the pyramids), cell centres
-        //  and volumes
+        //  a bound on the distance from face::centre (0 on triangles),
+        //  cell centres and volumes
         mutable vectorField faceCentres_;
         mutable vectorField faceAreas_;
-        mutable vectorField pyrCentres_;
+        mutable scalarField centreError_;
         mutable vectorField cellCentres_;
         mutable scalarField cellVolumes_;
 
@@ -171,6 +171,7 @@ class meshMotionCheck
         bool cellInvalid
         (
             const label celli,
+            const pointField& p,
             const UList<point>& neiCentres
         ) const;
 
