@@ -1162,6 +1162,7 @@ void Foam::displacementDelaunayGraphMotionSolver::updateMesh
     // Point labels and points0 changed: no stale indices
     controlReady_ = false;
     clearGraphs();
+    motionCheck_.updateMesh();
 }
 
 

@@ -23,8 +23,14 @@ License
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::meshMotionCheck::build()
+void Foam::meshMotionCheck::build() const
 {
+    if (built_)
+    {
+        return;
+    }
+    built_ = true;
+
     const faceList& faces = mesh_.faces();
     const labelList& own = mesh_.faceOwner();
     const labelList& nei = mesh_.faceNeighbour();
@@ -168,6 +174,7 @@ void Foam::meshMotionCheck::build()
     cellVolumes_.setSize(nCells, Zero);
     faceMark_.setSize(nFaces, 0);
     cellMark_.setSize(nCells, 0);
+    exactMark_.setSize(nCells, 0);
     mark_ = 0;
     nExact_ = 0;
 }
@@ -373,6 +380,11 @@ bool Foam::meshMotionCheck::cellInvalid
         point neiCc;
         if (facei < nInternal)
         {
+            // Once per face: from its owner if both are tested here
+            if (!owned && exactMark_[owner_[facei]] == mark_)
+            {
+                continue;
+            }
             neiCc = cellCentres_[neighbour_[facei]];
         }
         else if (coupled_[facei - nInternal])
@@ -411,10 +423,13 @@ bool Foam::meshMotionCheck::check
     const bitSet* cells
 ) const
 {
+    build();
+
     if (mark_ == labelMax)
     {
         faceMark_ = 0;
         cellMark_ = 0;
+        exactMark_ = 0;
         mark_ = 0;
     }
     ++mark_;
@@ -464,6 +479,10 @@ bool Foam::meshMotionCheck::check
         }
     }
     nExact_ = exact.size();
+    for (const label celli : exact)
+    {
+        exactMark_[celli] = mark_;
+    }
 
     // Geometry of the exact cells, their face neighbours and the owners of
     // coupled faces (their centres go to the other side)
@@ -555,19 +574,18 @@ bool Foam::meshMotionCheck::check
 Foam::meshMotionCheck::meshMotionCheck(const polyMesh& mesh)
 :
     mesh_(mesh),
+    built_(false),
     anyCoupled_(false),
     mark_(0),
     nExact_(0)
-{
-    build();
-}
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::meshMotionCheck::updateMesh()
 {
-    build();
+    built_ = false;
 }
 
 

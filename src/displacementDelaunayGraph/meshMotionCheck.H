@@ -88,42 +88,46 @@ class meshMotionCheck
         //- The mesh
         const polyMesh& mesh_;
 
+        //- Whether the flat topology is built (at the first check, after
+        //  updateMesh)
+        mutable bool built_;
+
         //- Face points: of face f, facePoints_[facePointStart_[f] ...
         //  facePointStart_[f+1]-1]
-        labelList facePointStart_;
-        labelList facePoints_;
+        mutable labelList facePointStart_;
+        mutable labelList facePoints_;
 
         //- Cell faces, the faces it owns then those it neighbours, each in
         //  increasing order (makeCellCentresAndVols' order of accumulation)
-        labelList cellFaceStart_;
-        labelList cellFaces_;
+        mutable labelList cellFaceStart_;
+        mutable labelList cellFaces_;
 
         //- Owner and neighbour (-1 on boundary faces)
-        labelList owner_;
-        labelList neighbour_;
+        mutable labelList owner_;
+        mutable labelList neighbour_;
 
         //- Whether a boundary face is on a coupled patch, per boundary face
-        List<bool> coupled_;
+        mutable List<bool> coupled_;
 
         //- Whether the mesh has coupled faces
-        bool anyCoupled_;
+        mutable bool anyCoupled_;
 
         //- Per cell its index in tetPoints_ (-1: not a tetrahedron)
-        labelList cellTet_;
+        mutable labelList cellTet_;
 
         //- Four points per tetrahedron, ordered so that a positive
         //  determinant of (b - a, c - a, d - a) is a positive volume
-        labelList tetPoints_;
+        mutable labelList tetPoints_;
 
         //- Tetrahedra whose faces are all shared with tetrahedra: decided
         //  from their four points when they pass the test
-        labelList fastCells_;
+        mutable labelList fastCells_;
 
         //- The other cells: always on the exact path
-        labelList exactCells_;
+        mutable labelList exactCells_;
 
         //- Owners of coupled faces: their centres go to the other side
-        labelList coupledOwners_;
+        mutable labelList coupledOwners_;
 
         //- Work space: face centres and areas (makeFaceCentresAndAreas),
         //  a bound on the distance from face::centre (0 on triangles),
@@ -134,9 +138,11 @@ class meshMotionCheck
         mutable vectorField cellCentres_;
         mutable scalarField cellVolumes_;
 
-        //- Work space: the call that last computed a face or a cell
+        //- Work space: the call that last computed a face or a cell, or
+        //  tested a cell on the exact path
         mutable labelList faceMark_;
         mutable labelList cellMark_;
+        mutable labelList exactMark_;
         mutable label mark_;
 
         //- Work space: the cells on the exact path, the cells whose
@@ -151,7 +157,7 @@ class meshMotionCheck
     // Private Member Functions
 
         //- Build the flat topology
-        void build();
+        void build() const;
 
         //- Geometry of facei as makeFaceCentresAndAreas
         inline void makeFace(const label facei, const pointField& p) const;
@@ -187,7 +193,8 @@ public:
 
     // Constructors
 
-        //- Construct for a mesh: the flat topology
+        //- Construct for a mesh (the flat topology is built at the first
+        //  check)
         explicit meshMotionCheck(const polyMesh& mesh);
 
         //- No copy construct
@@ -199,7 +206,8 @@ public:
 
     // Member Functions
 
-        //- The topology changed: build the flat arrays again
+        //- The topology changed (points, faces or cells renumbered, added
+        //  or removed): the flat arrays are built again at the next check
         void updateMesh();
 
         //- Whether newPoints make the mesh invalid by checkMeshMotion's
@@ -221,6 +229,7 @@ public:
         //- Tetrahedra that may be decided from their four points
         label nFast() const
         {
+            build();
             return fastCells_.size();
         }
 };
