@@ -707,21 +707,34 @@ def sphere3D_topologyChangeRebuildsTheGraph(runDir):
     return topologyChange(runDir, 'sphere3D')
 
 
-def meshCheckAgrees(runDir, name, dual=False):
+def meshCheckAgrees(runDir, name, dual=False, nProcs=1):
     """meshMotionCheck on the whole mesh and on the cells that hold moved
     points decides as polyMesh::checkMeshMotion on the whole mesh
     (tests/apps), over random perturbations from harmless to tangling;
-    dual: on the polyhedral dual of the mesh (polyDualMesh)."""
+    dual: on the polyhedral dual of the mesh (polyDualMesh); nProcs > 1:
+    decomposed (coupled faces; each processor perturbs its own copy of a
+    shared point, which both checks see alike)."""
     app = os.path.join(HERE, '..', 'apps', 'Test-meshMotionCheck')
     subprocess.check_call(['wmake', '-s', app], stdout=subprocess.DEVNULL,
                           stderr=subprocess.DEVNULL)
-    case = newCase(name, runDir, 'meshMotionCheck' + ('Dual' if dual else ''))
+    case = newCase(name, runDir, 'meshMotionCheck' + ('Dual' if dual else '')
+                   + ('Par' if nProcs > 1 else ''))
     if dual:
         case.run('polyDualMesh', '60', '-overwrite')
         text = case.run('checkMesh', log='log.checkMesh.dual')
         check(re.search(r'polyhedra:\s+[1-9]', text) is not None,
               'polyDualMesh gave no polyhedra')
-    log = case.run('Test-meshMotionCheck')
+    if nProcs > 1:
+        case.write('system/decomposeParDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object decomposeParDict;
+}
+numberOfSubdomains %d;
+method simple;
+coeffs { n (%d 1 1); }
+""" % (nProcs, nProcs))
+        case.run('decomposePar')
+    log = case.run('Test-meshMotionCheck', np_=nProcs)
     check('\nOK\n' in log, log[-1500:])
     m = re.search(r'Agree (\d+), disagree (\d+); (\d+) valid, (\d+) invalid'
                   r'; cells on the exact path (\d+)', log)
@@ -754,6 +767,18 @@ def block3D_meshCheckAgreesWithCheckMeshMotion(runDir):
 def block3DDual_meshCheckAgreesWithCheckMeshMotion(runDir):
     """Polyhedra: the dual of the hexahedral mesh."""
     return meshCheckAgrees(runDir, 'block3D', dual=True)
+
+
+@test
+def sphere3D_meshCheckAgreesWithCheckMeshMotionParallel(runDir):
+    """On 2 processors: coupled faces, centres exchanged."""
+    return meshCheckAgrees(runDir, 'sphere3D', nProcs=2)
+
+
+@test
+def block3DDual_meshCheckAgreesWithCheckMeshMotionParallel(runDir):
+    """Polyhedra on 2 processors."""
+    return meshCheckAgrees(runDir, 'block3D', dual=True, nProcs=2)
 
 
 @test
