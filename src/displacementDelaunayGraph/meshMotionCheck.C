@@ -512,7 +512,8 @@ bool Foam::meshMotionCheck::check
         for (const label celli : exact)
         {
             addCell(celli);
-            for (label k = cellFaceStart_[celli]; k < cellFaceStart_[celli+1]; ++k)
+            const label e = cellFaceStart_[celli + 1];
+            for (label k = cellFaceStart_[celli]; k < e; ++k)
             {
                 const label facei = cellFaces_[k];
                 if (facei < nInternal)
@@ -532,7 +533,8 @@ bool Foam::meshMotionCheck::check
         }
         for (const label celli : centred)
         {
-            for (label k = cellFaceStart_[celli]; k < cellFaceStart_[celli+1]; ++k)
+            const label e = cellFaceStart_[celli + 1];
+            for (label k = cellFaceStart_[celli]; k < e; ++k)
             {
                 const label facei = cellFaces_[k];
                 if (faceMark_[facei] != mark_)

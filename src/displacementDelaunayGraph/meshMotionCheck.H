@@ -42,8 +42,11 @@ Description
       the exact path.
     - The exact path computes face and cell geometry only for the cells
       that need it (the others and their face neighbours) and tests them
-      with OpenFOAM's formulae; the face centre of a pyramid that is
-      nearly flat is recomputed with face::centre, as checkMeshMotion does.
+      with OpenFOAM's formulae. Square roots only where the squares cannot
+      decide (face areas, orthogonality); a face pyramid from the face
+      centre unless face::centre (which checkMeshMotion's pyramids use and
+      which differs in the last bits) is near enough, by a bound on their
+      distance, to change its sign: then with face::centre.
 
     In a decomposed run every processor must call it (coupled faces
     exchange cell centres). After a topology change call updateMesh().
