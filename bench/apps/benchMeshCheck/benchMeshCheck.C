@@ -87,14 +87,16 @@ int main(int argc, char *argv[])
 
     const label repeat = args.getOrDefault<label>("repeat", 5);
 
-    auto t0 = std::chrono::steady_clock::now();
+    // The flat topology is built at the first use
     const meshMotionCheck check(mesh);
+    auto t0 = std::chrono::steady_clock::now();
+    const label nFast = check.nFast();
     const double tBuild = std::chrono::duration<double>
     (
         std::chrono::steady_clock::now() - t0
     ).count();
     Info<< "benchMeshCheck: cells " << mesh.nCells() << ", tetrahedra decided"
-        << " from their points " << check.nFast() << ", topology "
+        << " from their points " << nFast << ", topology "
         << tBuild << " s" << endl;
 
     autoPtr<motionSolver> motionPtr = motionSolver::New(mesh);
