@@ -206,10 +206,10 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
 
     const pointField newPoints(points0() + D);
 
-    // One map of one valid graph: a cell inside one element moves by one
-    // positive affine map, unless the constraints moved one of its points.
-    // OpenFOAM's whole-mesh check is the faster where many cells need one
-    // (a graph as fine as the mesh)
+    // One map of one valid graph (barycentric): a cell inside one element
+    // moves by one positive affine map, unless the constraints moved one of
+    // its points. The whole mesh's check is the faster where many cells
+    // need one (a graph as fine as the mesh)
     if (single)
     {
         bitSet cells(from.straddlingCells(mesh()));
@@ -232,7 +232,7 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
         }
     }
 
-    return !mesh().checkMeshMotion(newPoints, false);
+    return !motionCheck_->invalid(newPoints);
 }
 
 
@@ -429,6 +429,7 @@ void Foam::displacementDelaunayGraphMotionSolver::updateMesh
 
     // Point labels and points0 changed: no stale indices
     controls_.reset();
+    motionCheck_.reset();
     clearGraphs();
 }
 

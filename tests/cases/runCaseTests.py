@@ -747,20 +747,44 @@ def sphere3D_topologyChangeRebuildsTheGraph(runDir):
     return topologyChange(runDir, 'sphere3D')
 
 
-def meshCheckAgrees(runDir, name):
-    """meshMotionCheck on the cells that hold moved points decides as
-    polyMesh::checkMeshMotion on the whole mesh (tests/apps), over random
-    perturbations from harmless to tangling."""
+def meshCheckAgrees(runDir, name, dual=False, nProcs=1):
+    """meshMotionCheck on the whole mesh and on the cells that hold moved
+    points decides as polyMesh::checkMeshMotion on the whole mesh
+    (tests/apps), over random perturbations from harmless to tangling;
+    dual: on the polyhedral dual of the mesh (polyDualMesh); nProcs > 1:
+    decomposed (coupled faces; each processor perturbs its own copy of a
+    shared point, which both checks see alike)."""
     app = os.path.join(HERE, '..', 'apps', 'Test-meshMotionCheck')
     subprocess.check_call(['wmake', '-s', app], stdout=subprocess.DEVNULL,
                           stderr=subprocess.DEVNULL)
-    case = newCase(name, runDir, 'meshMotionCheck')
-    log = case.run('Test-meshMotionCheck')
+    case = newCase(name, runDir, 'meshMotionCheck' + ('Dual' if dual else '')
+                   + ('Par' if nProcs > 1 else ''))
+    if dual:
+        case.run('polyDualMesh', '60', '-overwrite')
+        text = case.run('checkMesh', log='log.checkMesh.dual')
+        check(re.search(r'polyhedra:\s+[1-9]', text) is not None,
+              'polyDualMesh gave no polyhedra')
+    if nProcs > 1:
+        case.write('system/decomposeParDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object decomposeParDict;
+}
+numberOfSubdomains %d;
+method simple;
+coeffs { n (%d 1 1); }
+""" % (nProcs, nProcs))
+        case.run('decomposePar')
+    log = case.run('Test-meshMotionCheck', np_=nProcs)
     check('\nOK\n' in log, log[-1500:])
-    m = re.search(r'Agree (\d+), disagree (\d+); (\d+) valid, (\d+) invalid',
+    m = re.search(r'Agree (\d+), disagree (\d+); (\d+) valid, (\d+) invalid'
+                  r'; cells on the exact path (\d+)', log)
+    c = re.search(r'Cells (\d+), tetrahedra decided from their points (\d+)',
                   log)
-    return ('%s perturbations decided alike (%s valid, %s invalid)'
-            % (m.group(1), m.group(3), m.group(4)))
+    return ('%s perturbations decided alike (%s valid, %s invalid); '
+            '%s cells, %s tetrahedra with the four-point test, %s cells a '
+            'perturbation on the exact path'
+            % (m.group(1), m.group(3), m.group(4), c.group(1), c.group(2),
+               m.group(5)))
 
 
 @test
@@ -771,6 +795,30 @@ def box2D_meshCheckAgreesWithCheckMeshMotion(runDir):
 @test
 def sphere3D_meshCheckAgreesWithCheckMeshMotion(runDir):
     return meshCheckAgrees(runDir, 'sphere3D')
+
+
+@test
+def block3D_meshCheckAgreesWithCheckMeshMotion(runDir):
+    """Hexahedra, skewed and graded, with warped faces."""
+    return meshCheckAgrees(runDir, 'block3D')
+
+
+@test
+def block3DDual_meshCheckAgreesWithCheckMeshMotion(runDir):
+    """Polyhedra: the dual of the hexahedral mesh."""
+    return meshCheckAgrees(runDir, 'block3D', dual=True)
+
+
+@test
+def sphere3D_meshCheckAgreesWithCheckMeshMotionParallel(runDir):
+    """On 2 processors: coupled faces, centres exchanged."""
+    return meshCheckAgrees(runDir, 'sphere3D', nProcs=2)
+
+
+@test
+def block3DDual_meshCheckAgreesWithCheckMeshMotionParallel(runDir):
+    """Polyhedra on 2 processors."""
+    return meshCheckAgrees(runDir, 'block3D', dual=True, nProcs=2)
 
 
 @test
