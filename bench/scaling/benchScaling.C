@@ -48,9 +48,9 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "delaunayGraph.H"
+#include "stopwatch.H"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -65,14 +65,6 @@ using namespace delaunayGraph;
 namespace
 {
 
-typedef std::chrono::steady_clock clock;
-
-double since(const clock::time_point& t0)
-{
-    return std::chrono::duration<double>(clock::now() - t0).count();
-}
-
-
 //- STREAM triad a = b + s c, best of nRep: bytes moved per second (24 per
 //  element, STREAM's count, no write-allocate)
 double triadBandwidth(const std::size_t n, const int nRep)
@@ -82,7 +74,7 @@ double triadBandwidth(const std::size_t n, const int nRep)
     double best = 1e30;
     for (int rep = 0; rep < nRep; ++rep)
     {
-        const auto t0 = clock::now();
+        const stopwatch watch;
         double* __restrict__ pa = a.data();
         const double* __restrict__ pb = b.data();
         const double* __restrict__ pc = c.data();
@@ -90,7 +82,7 @@ double triadBandwidth(const std::size_t n, const int nRep)
         {
             pa[i] = pb[i] + s*pc[i];
         }
-        best = std::min(best, since(t0));
+        best = std::min(best, watch.seconds());
     }
     // Keep the result alive
     if (a[n/2] != 7.0)
@@ -221,26 +213,26 @@ timings run(const oGrid& grid, const int nRep)
     std::vector<double> disp(dim*n);
     for (int rep = 0; rep < nRep; ++rep)
     {
-        auto t0 = clock::now();
+        stopwatch watch;
         const graph g(dim, grid.control.data(), nc);
-        t.build = std::min(t.build, since(t0));
+        t.build = std::min(t.build, watch.seconds());
 
         pointWeights w;
-        t0 = clock::now();
+        watch.restart();
         g.locate(grid.points.data(), n, w);
-        t.locate = std::min(t.locate, since(t0));
+        t.locate = std::min(t.locate, watch.seconds());
 
-        t0 = clock::now();
+        watch.restart();
         t.nInverted = g.nInverted(grid.moved.data(), &w);
-        t.check = std::min(t.check, since(t0));
+        t.check = std::min(t.check, watch.seconds());
 
         // The map of one step, hot (as every step after the first)
         for (int k = 0; k < 3; ++k)
         {
             std::fill(disp.begin(), disp.end(), 0.0);
-            t0 = clock::now();
+            watch.restart();
             mapIncrement(g, w, grid.moved.data(), disp.data());
-            t.map = std::min(t.map, since(t0));
+            t.map = std::min(t.map, watch.seconds());
         }
 
         t.nElements = g.nElements();

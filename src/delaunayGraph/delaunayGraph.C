@@ -20,9 +20,9 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "delaunayGraph.H"
+#include "stopwatch.H"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -31,14 +31,6 @@ namespace delaunayGraph
 
 namespace
 {
-
-typedef std::chrono::steady_clock clock;
-
-double seconds(clock::time_point since)
-{
-    return std::chrono::duration<double>(clock::now() - since).count();
-}
-
 
 template<int Dim>
 void mapIncrementDim
@@ -340,13 +332,13 @@ void moveLevel
     stats.nOutside = std::max(stats.nOutside, w.nOutside);
 
     // Moved graph valid: map and done
-    auto t0 = clock::now();
+    stopwatch watch;
     const std::size_t nBad = g.nInverted(Y, &w);
-    stats.mapTime += seconds(t0);
+    stats.mapTime += watch.seconds();
 
     if (nBad == 0 && level >= forcedLevels)
     {
-        t0 = clock::now();
+        watch.restart();
         if (m.rotationAware)
         {
             mapIncrement(g, w, Y, P, disp, m);
@@ -355,7 +347,7 @@ void moveLevel
         {
             mapIncrement(g, w, Y, disp);
         }
-        stats.mapTime += seconds(t0);
+        stats.mapTime += watch.seconds();
         ++stats.nSubSteps;
         return;
     }
@@ -450,19 +442,19 @@ std::unique_ptr<graph> buildAndLocate
     const combineFunction& combine
 )
 {
-    auto t0 = clock::now();
+    stopwatch watch;
     std::unique_ptr<graph> g(new graph(dim, X, nc, target));
-    stats.buildTime += seconds(t0);
+    stats.buildTime += watch.seconds();
     ++stats.nGraphBuilds;
 
-    t0 = clock::now();
+    watch.restart();
     g->locate(P, n, w);
     if (combine)
     {
         combine(w.occupied);
     }
 
-    stats.locateTime += seconds(t0);
+    stats.locateTime += watch.seconds();
 
     return g;
 }
@@ -610,10 +602,10 @@ void move
             !m.rotationAware
          && stats.nGraphBuilds == nBuilds && stats.nSubSteps == nSubSteps + 1;
 
-        const auto t0 = clock::now();
+        const stopwatch watch;
         const bool accepted =
             !hooks.accept || hooks.accept(result.data(), single ? &w : nullptr);
-        stats.checkTime += seconds(t0);
+        stats.checkTime += watch.seconds();
 
         if (accepted)
         {

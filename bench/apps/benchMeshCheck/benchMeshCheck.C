@@ -32,9 +32,9 @@ Usage
 #include "fvCFD.H"
 #include "motionSolver.H"
 #include "meshMotionCheck.H"
+#include "clockTime.H"
 
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <vector>
 
@@ -56,15 +56,9 @@ double timed(const label repeat, const std::function<bool()>& f, bool& result)
     std::vector<double> t;
     for (label i = 0; i < repeat; ++i)
     {
-        const auto t0 = std::chrono::steady_clock::now();
+        const clockTime watch;
         result = f();
-        t.push_back
-        (
-            std::chrono::duration<double>
-            (
-                std::chrono::steady_clock::now() - t0
-            ).count()
-        );
+        t.push_back(watch.elapsedTime());
     }
     return median(t);
 }
@@ -89,12 +83,9 @@ int main(int argc, char *argv[])
 
     // The flat topology is built at the first use
     const meshMotionCheck check(mesh);
-    auto t0 = std::chrono::steady_clock::now();
+    const clockTime watch;
     const label nFast = check.nFast();
-    const double tBuild = std::chrono::duration<double>
-    (
-        std::chrono::steady_clock::now() - t0
-    ).count();
+    const double tBuild = watch.elapsedTime();
     Info<< "benchMeshCheck: cells " << mesh.nCells() << ", tetrahedra decided"
         << " from their points " << nFast << ", topology "
         << tBuild << " s" << endl;

@@ -43,8 +43,8 @@ Usage
 
 #include "fvCFD.H"
 #include "motionSolver.H"
+#include "clockTime.H"
 
-#include <chrono>
 #include <fstream>
 #include <string>
 
@@ -68,13 +68,6 @@ double statusMB(const std::string& key)
     return 0;
 }
 
-double secondsSince(const std::chrono::steady_clock::time_point& t0)
-{
-    return std::chrono::duration<double>
-    (
-        std::chrono::steady_clock::now() - t0
-    ).count();
-}
 
 void report(const char* key, const double value, const char* unit)
 {
@@ -109,13 +102,14 @@ int main(int argc, char *argv[])
     {
         Info<< "Time = " << runTime.timeName() << endl;
 
-        auto t0 = std::chrono::steady_clock::now();
+        const clockTime watch;
         tmp<pointField> newPoints(motionPtr->newPoints());
-        const double tSolver = returnReduce(secondsSince(t0), maxOp<scalar>());
+        const double tSolver =
+            returnReduce(watch.timeIncrement(), maxOp<scalar>());
 
-        t0 = std::chrono::steady_clock::now();
         mesh.movePoints(newPoints);
-        const double tMove = returnReduce(secondsSince(t0), maxOp<scalar>());
+        const double tMove =
+            returnReduce(watch.timeIncrement(), maxOp<scalar>());
 
         if (nSteps == 0)
         {

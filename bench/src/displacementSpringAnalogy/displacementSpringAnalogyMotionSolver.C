@@ -22,9 +22,9 @@ License
 #include "pointMesh.H"
 #include "slipPointPatchField.H"
 #include "mapPolyMesh.H"
+#include "clockTime.H"
 
 #include <algorithm>
-#include <chrono>
 #include <utility>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -371,7 +371,7 @@ Foam::displacementSpringAnalogyMotionSolver::curPoints() const
 
 void Foam::displacementSpringAnalogyMotionSolver::solve()
 {
-    const auto start = std::chrono::steady_clock::now();
+    const clockTime watch;
 
     if (!addressingReady_)
     {
@@ -514,10 +514,7 @@ void Foam::displacementSpringAnalogyMotionSolver::solve()
 
     stepIncrement_ += pd - oldDisp;
 
-    const scalar seconds = std::chrono::duration<double>
-    (
-        std::chrono::steady_clock::now() - start
-    ).count();
+    const scalar seconds = watch.elapsedTime();
 
     Info<< typeName << ": " << nIter << " iteration(s), residual "
         << residual << ", max boundary increment " << maxBoundary
