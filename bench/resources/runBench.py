@@ -37,6 +37,8 @@ project = os.path.abspath(os.path.join(here, '..', '..'))
 qualityTable = importlib.machinery.SourceFileLoader(
     'meshQualityTable', os.path.join(project, 'bin', 'meshQualityTable')
 ).load_module()
+sys.path.insert(0, os.path.join(project, 'bin'))
+from foamFiles import readPoints                    # noqa: E402
 
 STEPS = 20              # of 1 deg
 ROOT_Z = 0.5            # the wing's root: the body's radius
@@ -446,26 +448,9 @@ def parallelRuns(out, results, np):
 def pointsDifference(serialCase, parallelCase):
     """Largest coordinate difference of the final points"""
     import numpy
-    pts = [loadPoints(os.path.join(case, str(STEPS), 'polyMesh', 'points'))
+    pts = [readPoints(os.path.join(case, str(STEPS), 'polyMesh', 'points'))
            for case in (serialCase, parallelCase)]
     return float(numpy.max(numpy.abs(pts[0] - pts[1])))
-
-
-def loadPoints(path):
-    """An OpenFOAM points file, ascii or binary (double, 32-bit labels)"""
-    import numpy
-    data = open(path, 'rb').read()
-    header = data[:data.index(b'}') + 1].decode('latin-1')
-    body = data[data.index(b'}') + 1:]
-    m = re.search(rb'\s*(?://[^\n]*\n\s*)*(\d+)\s*\(', body)
-    n = int(m.group(1))
-    start = m.end()
-    if 'binary' in header:
-        arr = numpy.frombuffer(body[start:start + 24*n], dtype='<f8')
-    else:
-        nums = re.findall(rb'[-+0-9.eE]+', body[start:])
-        arr = numpy.array([float(x) for x in nums[:3*n]])
-    return arr.reshape(n, 3)
 
 
 def scaling(out, small, bandwidthOut):
