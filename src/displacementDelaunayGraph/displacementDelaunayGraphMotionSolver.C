@@ -17,6 +17,7 @@ License
 
 #include "displacementDelaunayGraphMotionSolver.H"
 #include "delaunayGraph.H"
+#include "foamCompat.H"
 #include "addToRunTimeSelectionTable.H"
 #include "fixedValuePointPatchFields.H"
 #include "pointConstraints.H"
@@ -92,8 +93,7 @@ std::vector<double> gatherAll(const std::vector<double>& local)
     mine.setSize(label(local.size()));
     std::copy(local.begin(), local.end(), mine.begin());
 
-    Pstream::gatherList(all);
-    Pstream::scatterList(all);
+    foamCompat::allGatherList(all);
 
     std::vector<double> result;
     for (const scalarList& l : all)
@@ -310,7 +310,7 @@ void Foam::displacementDelaunayGraphMotionSolver::calcGeometry()
         normal_ = twoDPointCorrector::New(mesh()).planeNormal();
 
         // Same plane on every processor, to the bit
-        Pstream::scatter(normal_);
+        foamCompat::broadcast(normal_);
 
         scalar worst = 1;
         for (const polyPatch& pp : pbm)
@@ -946,8 +946,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
         {
             boolList any(label(occupied.size()));
             std::copy(occupied.begin(), occupied.end(), any.begin());
-            Pstream::listCombineGather(any, orEqOp<bool>());
-            Pstream::listCombineScatter(any);
+            foamCompat::listCombineAllGather(any, orEqOp<bool>());
             std::copy(any.begin(), any.end(), occupied.begin());
         };
     }
@@ -993,7 +992,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
             if
             (
                 !cells
-             || returnReduce(cells->count(), sumOp<label>())
+             || returnReduce(label(cells->count()), sumOp<label>())
               > returnReduce(mesh().nCells(), sumOp<label>())/3
             )
             {
