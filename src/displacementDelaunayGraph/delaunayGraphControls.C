@@ -40,8 +40,7 @@ std::vector<double> gatherAll(const std::vector<double>& local)
     mine.setSize(label(local.size()));
     std::copy(local.begin(), local.end(), mine.begin());
 
-    Pstream::gatherList(all);
-    foamCompat::scatterList(all);
+    foamCompat::allGatherList(all);
 
     std::vector<double> result;
     for (const scalarList& l : all)

@@ -19,6 +19,7 @@ License
 #include "emptyPolyPatch.H"
 #include "twoDPointCorrector.H"
 #include "SubField.H"
+#include "foamCompat.H"
 
 // * * * * * * * * * * * * * * * Local Constants * * * * * * * * * * * * * * //
 
@@ -54,7 +55,7 @@ void Foam::delaunayGraphSpace::calcPlane()
     normal_ = twoDPointCorrector::New(mesh_).planeNormal();
 
     // Same plane on every processor, to the bit
-    Pstream::scatter(normal_);
+    foamCompat::broadcast(normal_);
 
     scalar worst = 1;
     for (const polyPatch& pp : pbm)

@@ -71,7 +71,7 @@ void combineOverProcessors(std::vector<char>& occupied)
 
     boolList any(label(occupied.size()));
     std::copy(occupied.begin(), occupied.end(), any.begin());
-    foamCompat::listCombineAll(any, orEqOp<bool>());
+    foamCompat::listCombineAllGather(any, orEqOp<bool>());
     std::copy(any.begin(), any.end(), occupied.begin());
 }
 

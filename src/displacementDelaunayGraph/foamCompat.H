@@ -17,11 +17,27 @@ Namespace
     Foam::foamCompat
 
 Description
-    The parallel communication the library uses, in one place for every
-    OpenFOAM version it builds against: ESI's v2206 brought
-    Pstream::broadcast, allGatherList and listCombineReduce, and v2406
-    deprecated the scatter calls they replace. ESI sets OPENFOAM to its API
-    number (wmake/rules/General/general); v1912 gives 1912.
+    The few calls whose spelling differs between the OpenFOAM versions we
+    build against (ESI v1912 and v2306 ... v2506, told apart by wmake's
+    -DOPENFOAM=<api>), so that the rest of the sources is one text.
+
+    From v2206 on Pstream has broadcast, allGatherList and
+    listCombineAllGather; v2406 deprecates scatter and listCombineScatter,
+    v2506 scatterList, which are all v1912 has. Every helper does the same
+    communication either way: the master's value (or the combined list)
+    ends up on every processor.
+
+Usage
+    \verbatim
+    #include "foamCompat.H"
+
+    foamCompat::broadcast(normal_);                  // master's value
+    foamCompat::allGatherList(perProcessor);         // every slot filled
+    foamCompat::listCombineAllGather(any, orEqOp<bool>());
+    \endverbatim
+
+SourceFiles
+    (inline only)
 
 \*---------------------------------------------------------------------------*/
 
@@ -37,11 +53,12 @@ namespace Foam
 namespace foamCompat
 {
 
-//- The master's value on every processor
+//- The master's value on every processor (Pstream::broadcast from v2206,
+//  Pstream::scatter before)
 template<class T>
 inline void broadcast(T& value)
 {
-    #if defined(OPENFOAM) && (OPENFOAM >= 2206)
+    #if OPENFOAM >= 2206
     Pstream::broadcast(value);
     #else
     Pstream::scatter(value);
@@ -49,29 +66,34 @@ inline void broadcast(T& value)
 }
 
 
-//- After Pstream::gatherList: every processor's entry on every processor
+//- Each processor's slot (values[myProcNo]) on every processor
 template<class T>
-inline void scatterList(List<T>& values)
+inline void allGatherList(List<T>& values)
 {
-    #if defined(OPENFOAM) && (OPENFOAM >= 2206)
-    Pstream::broadcast(values);
+    #if OPENFOAM >= 2206
+    Pstream::allGatherList(values);
     #else
+    Pstream::gatherList(values);
     Pstream::scatterList(values);
     #endif
 }
 
 
-//- The list combined element by element over all processors, everywhere
+//- The element-wise combination (cop) of every processor's list on every
+//  processor
 template<class T, class CombineOp>
-inline void listCombineAll(List<T>& values, const CombineOp& cop)
+inline void listCombineAllGather(List<T>& values, const CombineOp& cop)
 {
-    #if defined(OPENFOAM) && (OPENFOAM >= 2206)
-    Pstream::listCombineReduce(values, cop);
+    #if OPENFOAM >= 2206
+    Pstream::listCombineAllGather(values, cop);
     #else
     Pstream::listCombineGather(values, cop);
     Pstream::listCombineScatter(values);
     #endif
 }
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace foamCompat
 } // End namespace Foam
