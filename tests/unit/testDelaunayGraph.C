@@ -112,6 +112,31 @@ void rotation(double a, double A[3][3])
 }
 
 
+//- An affine motion x -> A x + b, named
+struct affineMotion
+{
+    const char* name;
+    double A[3][3];
+    double b[3];
+};
+
+
+//- The affine motions the maps must reproduce exactly: a translation, a
+//  rotation, a stretch and a shear with a translation
+std::vector<affineMotion> affineMotions()
+{
+    std::vector<affineMotion> motions
+    ({
+        {"translation", {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {0.3, -0.2, 0.1}},
+        {"rotation", {}, {0, 0, 0}},
+        {"scaling", {{1.5, 0, 0}, {0, 0.6, 0}, {0, 0, 1.2}}, {0, 0, 0}},
+        {"shear", {{1, 0.4, 0.1}, {0, 1, 0.3}, {0, 0, 1}}, {0.3, -0.2, 0.1}},
+    });
+    rotation(0.7, motions[1].A);
+    return motions;
+}
+
+
 class coreTest
 :
     public ::testing::TestWithParam<int>
@@ -176,24 +201,7 @@ TEST_P(coreTest, affineMotionsAreReproducedExactly)
     pointWeights w;
     g.locate(P.data(), n, w);
 
-    double R[3][3];
-    rotation(0.7, R);
-    const double I[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    const double S[3][3] = {{1.5, 0, 0}, {0, 0.6, 0}, {0, 0, 1.2}};
-    const double H[3][3] = {{1, 0.4, 0.1}, {0, 1, 0.3}, {0, 0, 1}};
-    const double b[3] = {0.3, -0.2, 0.1};
-    const double zero[3] = {0, 0, 0};
-
-    const struct { const char* name; const double (*A)[3]; const double* b; }
-    motions[] =
-    {
-        {"translation", I, b},
-        {"rotation", R, zero},
-        {"scaling", S, zero},
-        {"shear", H, b},
-    };
-
-    for (const auto& m : motions)
+    for (const affineMotion& m : affineMotions())
     {
         const field Y = affine(dim, X, m.A, m.b);
         const field expected = affine(dim, P, m.A, m.b);
@@ -821,24 +829,7 @@ TEST_P(coreTest, rotationAwareAffineMotionsAreExactWithSeveralGroups)
     m.rotationAware = true;
     m.groups = boxBodyGroups(dim, X);
 
-    double R[3][3];
-    rotation(0.7, R);
-    const double I[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    const double S[3][3] = {{1.5, 0, 0}, {0, 0.6, 0}, {0, 0, 1.2}};
-    const double H[3][3] = {{1, 0.4, 0.1}, {0, 1, 0.3}, {0, 0, 1}};
-    const double b[3] = {0.3, -0.2, 0.1};
-    const double zero[3] = {0, 0, 0};
-
-    const struct { const char* name; const double (*A)[3]; const double* b; }
-    motions[] =
-    {
-        {"translation", I, b},
-        {"rotation", R, zero},
-        {"scaling", S, zero},
-        {"shear", H, b},
-    };
-
-    for (const auto& mo : motions)
+    for (const affineMotion& mo : affineMotions())
     {
         const field Y = affine(dim, X, mo.A, mo.b);
         const field expected = affine(dim, P, mo.A, mo.b);
