@@ -130,13 +130,22 @@ public:
 namespace
 {
 
-//- Elements flatter than this (measure over longest edge^dim) are flat to
-//  round-off: four coplanar, cocircular points of a structured face whose
-//  sign is noise. At a target they count as inverted only below minus this.
+// The flatness of an element is its measure over its longest edge^dim
+// (signedFlatness): a triangle of height h over its longest edge L has
+// h/(2L), a tetrahedron of thickness h over a base of diameter L (a
+// sliver) about h/(6L) to h/(12L). A flatness tolerance t thus means a
+// thickness of 2t L in 2D and 6t to 12t L in 3D: the same shape within a
+// factor of a few, which the tolerances below leave decades to spare.
+
+//- Elements flatter than this are flat to round-off (a thickness of about
+//  1e-10 of their size, where double coordinates carry 1e-16): four
+//  coplanar, cocircular points of a structured face whose sign is noise.
+//  At a target they count as inverted only below minus this.
 constexpr double flatTolerance = 1e-10;
 
-//- Elements thinner than this (slivers) invert under the slightest
-//  motion: a point located in one goes to a neighbour (leaveSliver)
+//- Elements thinner than this (slivers: a thickness of about 1e-5 of
+//  their size) invert under the slightest motion: a point located in one
+//  goes to a neighbour (leaveSliver)
 constexpr double thinTolerance = 1e-5;
 
 //- How far (barycentric) outside a sliver's neighbour a point of the
