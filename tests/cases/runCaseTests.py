@@ -1260,6 +1260,118 @@ def aerofoil2D_rotationAwarePitch90In30Steps(runDir):
     return pitchStaysValid(runDir, 90, 30)
 
 
+def pitchConditions(degrees):
+    """Conditions of OpenFOAM's own (name: the entries of the pitch
+    macro of aerofoil2D's pointDisplacement) that pitch the elements
+    rigidly about the quarter chord, nose up, by degrees at t = 1."""
+    omega = math.radians(degrees)
+    return {
+        'angularOscillatingDisplacement': """
+        type            angularOscillatingDisplacement;
+        axis            (0 0 -1);
+        origin          (0.25 0 0);
+        angle0          0;
+        amplitude       %.17g;
+        omega           %.17g;
+        value           uniform (0 0 0);""" % (omega, 0.5*math.pi),
+        'solidBodyMotionDisplacement': """
+        type            solidBodyMotionDisplacement;
+        solidBodyMotionFunction rotatingMotion;
+        origin          (0.25 0 0);
+        axis            (0 0 -1);
+        omega           %.17g;
+        value           uniform (0 0 0);""" % omega,
+        'timeVaryingMappedFixedValue': """
+        type            timeVaryingMappedFixedValue;
+        mapMethod       nearest;
+        offset          (0 0 0);
+        value           uniform (0 0 0);""",
+    }
+
+
+def writePitchBoundaryData(case, patches, degrees, steps):
+    """timeVaryingMappedFixedValue's data: the patch points and their
+    displacement, pitched by degrees t, at every step time t, in
+    constant/boundaryData/<patch>/<time>/pointDisplacement."""
+    omega = math.radians(degrees)
+    p0 = case.points()
+    for patch in patches:
+        labels = readPatchPointLabels(case, patch)
+        data = case.file('constant', 'boundaryData', patch)
+        os.makedirs(data, exist_ok=True)
+        with open(os.path.join(data, 'points'), 'w') as f:
+            f.write('%d\n(\n' % len(labels))
+            f.writelines('(%.17g %.17g %.17g)\n' % tuple(x)
+                         for x in p0[labels])
+            f.write(')\n')
+        for i in range(steps + 1):
+            t = float(i)/steps
+            R = rotationMatrix((0, 0, -1), omega*t)
+            rel = p0[labels] - np.array([0.25, 0, 0])
+            d = rel @ R.T - rel
+            tdir = os.path.join(data, '%g' % t)
+            os.makedirs(tdir, exist_ok=True)
+            with open(os.path.join(tdir, 'pointDisplacement'), 'w') as f:
+                f.write('%d\n(\n' % len(labels))
+                f.writelines('(%.17g %.17g %.17g)\n' % tuple(x) for x in d)
+                f.write(')\n')
+
+
+@test
+def aerofoil2D_rotationAwareWithOpenFOAMConditions(runDir):
+    """The rotation-aware map sees the boundary's motion, not the condition
+    that prescribes it: the aerofoil pitched 30 degrees in 10 steps by
+    OpenFOAM's angularOscillatingDisplacement, solidBodyMotionDisplacement
+    (rotatingMotion) and timeVaryingMappedFixedValue, in place of our
+    affineMotionDisplacement. Each valid at every step (checkMesh), its
+    body points where the rotation puts them, and its final mesh the
+    affine condition's to round-off (a fixed graph maps from points0)."""
+    degrees, steps = 30, 10
+    ref, log, rc = pitchCase(runDir, 'conditions-affine', degrees, steps)
+    check(rc == 0, 'moveDynamicMesh failed:\n' + log[-2000:])
+    pRef = ref.points('1')
+    p0 = ref.points()
+    chord = np.ptp(p0[:, 0])
+    body = np.concatenate([readPatchPointLabels(ref, 'aerofoil'),
+                           readPatchPointLabels(ref, 'flap')])
+    R = rotationMatrix((0, 0, -1), math.radians(degrees))
+    origin = np.array([0.25, 0, 0])
+    expected = (p0[body] - origin) @ R.T + origin
+    err = np.abs(pRef[body] - expected).max()
+    check(err < 1e-12*chord, 'affine condition off the rotation by %g' % err)
+
+    out = []
+    for name, entry in pitchConditions(degrees).items():
+        case = newCase('aerofoil2D', runDir, 'conditions-' + name)
+        writePitchBoundaryData(case, ['aerofoil', 'flap'], degrees, steps)
+        text = open(case.file('0', 'pointDisplacement')).read()
+        text = re.sub(r'pitch\s*\{[^}]*\}', 'pitch\n{' + entry + '\n}',
+                      text, count=1)
+        case.write('0/pointDisplacement', text)
+        case.set('system/controlDict', 'deltaT', '%.17g' % (1.0/steps))
+        case.set('constant/dynamicMeshDict', 'motionSolverLibs',
+                 '(delaunayGraphMotion fvMotionSolvers)')
+        case.set('constant/dynamicMeshDict',
+                 'displacementDelaunayGraphCoeffs/mapping', 'rotationAware')
+        log = case.run('moveDynamicMesh')
+        check('mapping rotationAware' in log, 'not the rotation-aware map')
+        q = checkMeshAllTimes(case)
+        check(len(q) == steps + 1, '%s: checked %d times, expected %d'
+              % (name, len(q), steps + 1))
+        bad = [t for t, f in q.items() if not f['valid']]
+        check(not bad, '%s: invalid meshes at times %s' % (name, bad))
+        p1 = case.points('1')
+        errBody = np.abs(p1[body] - expected).max()
+        check(errBody < 1e-9*chord, '%s: body points %g off the rotation'
+              % (name, errBody))
+        diff = np.abs(p1 - pRef).max()
+        check(diff < 1e-9*chord, '%s: final mesh %g from the affine '
+              'condition\'s' % (name, diff))
+        out.append('%s %.1e' % (name, diff/chord))
+    return 'valid at every step, final mesh equal to the affine ' \
+        'condition\'s to (of the chord): ' + ', '.join(out)
+
+
 @test
 def aerofoil2D_qualityTable(runDir):
     """checkMesh figures at 0, 30, 60, 90, 120 degrees (3 degrees a step):
