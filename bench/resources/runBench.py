@@ -50,6 +50,13 @@ SOLVERS = [
      'graphUpdate fixed;', ['delaunayGraphMotion'], True),
     ('delaunayGraph everyStep', 'displacementDelaunayGraph',
      'graphUpdate everyStep;', ['delaunayGraphMotion'], True),
+    # The rotation-aware map (issue: its cost beside the barycentric one's)
+    ('delaunayGraph fixed, rotation-aware', 'displacementDelaunayGraph',
+     'graphUpdate fixed; mapping rotationAware;', ['delaunayGraphMotion'],
+     False),
+    ('delaunayGraph everyStep, rotation-aware', 'displacementDelaunayGraph',
+     'graphUpdate everyStep; mapping rotationAware;',
+     ['delaunayGraphMotion'], False),
     # The paper's method as it is: no check of the moved mesh (the graph
     # is still checked and sub-stepped)
     ('delaunayGraph fixed, no mesh check', 'displacementDelaunayGraph',
