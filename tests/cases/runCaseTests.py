@@ -1372,6 +1372,112 @@ def aerofoil2D_rotationAwareWithOpenFOAMConditions(runDir):
         'condition\'s to (of the chord): ' + ', '.join(out)
 
 
+def wingBase(runDir):
+    """The flexibleWing tutorial's mesh, made once as its Allrun -test makes
+    it: a NACA 0012 wing (sharp trailing edge) of span 8 chords, root on a
+    symmetry plane, snappyHexMesh with 3 prism layers on the wing."""
+    if 'wing3D' not in BASE:
+        src = os.path.join(HERE, '..', '..', 'tutorials', 'flexibleWing')
+        dst = os.path.join(runDir, 'base-wing3D')
+        shutil.rmtree(dst, ignore_errors=True)
+        shutil.copytree(src, dst)
+        case = Case(dst)
+        shutil.rmtree(case.file('0'), ignore_errors=True)
+        shutil.copytree(case.file('0.orig'), case.file('0'))
+        os.makedirs(case.file('constant', 'triSurface'), exist_ok=True)
+        subprocess.check_call(
+            [sys.executable, os.path.join(os.path.dirname(AEROFOIL_GEO),
+                                          'wingStl.py'),
+             '-span', '8', '-o', 'constant/triSurface/wing.stl'],
+            cwd=dst, stdout=subprocess.DEVNULL)
+        case.run('surfaceFeatureExtract')
+        for name, old, new in [
+                ('blockMeshDict', '(16 28 32)', '(8 14 16)'),
+                ('snappyHexMeshDict', 'level       (3 3);',
+                 'level       (2 2);')]:
+            text = open(case.file('system', name)).read()
+            check(old in text, 'flexibleWing %s: no %s' % (name, old))
+            case.write('system/' + name, text.replace(old, new))
+        case.run('blockMesh')
+        case.run('snappyHexMesh', '-overwrite')
+        for f in os.listdir(case.file('constant', 'polyMesh')):
+            if 'Level' in f or f in ['refinementHistory', 'surfaceIndex']:
+                os.remove(case.file('constant', 'polyMesh', f))
+        BASE['wing3D'] = dst
+    return BASE['wing3D']
+
+
+@test
+def wing3D_rotationAwarePitch30In15Steps(runDir):
+    """A 3D wing with a sharp trailing edge and prism layers (the
+    flexibleWing tutorial's snappyHexMesh mesh, coarse), pitched rigidly
+    30 degrees about its quarter-chord line in 15 steps, the root sliding
+    on its symmetry plane, graph fixed: valid at every step (checkMesh),
+    the wing where the rotation puts it. The paper's map on the same
+    motion is reported beside it."""
+    base = wingBase(runDir)
+    out = []
+    for mapping in ['rotationAware', 'barycentric']:
+        dst = os.path.join(runDir, 'wing3D-pitch30-' + mapping)
+        shutil.rmtree(dst, ignore_errors=True)
+        shutil.copytree(base, dst)
+        case = Case(dst)
+        text = open(case.file('0', 'pointDisplacement')).read()
+        text = re.sub(r'wing\s*\{.*?\n    \}', """wing
+    {
+        type            affineMotionDisplacement;
+        origin          (0.25 0 0);
+        axis            (0 0 -1);
+        angle           table ((0 0) (1 30));
+        value           uniform (0 0 0);
+    }""", text, count=1, flags=re.S)
+        check('affineMotionDisplacement' in text, 'wing entry not replaced')
+        case.write('0/pointDisplacement', text)
+        for entry, value in [('deltaT', '%.17g' % (1.0/15)),
+                             ('endTime', '1'), ('writeInterval', '1'),
+                             ('writeControl', 'timeStep'),
+                             ('writeFormat', 'ascii'),
+                             ('writePrecision', '17')]:
+            case.set('system/controlDict', entry, value)
+        case.set('constant/dynamicMeshDict',
+                 'displacementDelaunayGraphCoeffs/mapping', mapping)
+        case.set('constant/dynamicMeshDict',
+                 'displacementDelaunayGraphCoeffs/writeGraph', 'false')
+        rc = subprocess.call(['moveDynamicMesh'], cwd=dst,
+                             stdout=open(case.file('log.moveDynamicMesh'),
+                                         'w'),
+                             stderr=subprocess.STDOUT,
+                             stdin=subprocess.DEVNULL)
+        log = open(case.file('log.moveDynamicMesh')).read()
+        q = checkMeshAllTimes(case, allGeometry=True)
+        reached = case.times()[-1]
+        last = q[reached]
+        if mapping == 'barycentric':
+            out.append('barycentric: %s, at %.0f deg max non-orth %.1f, '
+                       'min determinant %.3g'
+                       % ('valid at every step' if rc == 0 else
+                          'stops after %s' % reached,
+                          30*float(reached), last['maxNonOrth'],
+                          last['minDeterminant']))
+            continue
+        check(rc == 0, 'moveDynamicMesh failed:\n' + log[-2000:])
+        check('mapping rotationAware' in log, 'not the rotation-aware map')
+        check(len(q) == 16, 'checked %d times, expected 16' % len(q))
+        bad = [t for t, f in q.items() if not f['valid']]
+        check(not bad, 'invalid meshes at times %s' % bad)
+        p0, p1 = case.points(), case.points(reached)
+        wing = readPatchPointLabels(case, 'wing')
+        R = rotationMatrix((0, 0, -1), math.radians(30))
+        o = np.array([0.25, 0, 0])
+        err = np.abs(p1[wing] - ((p0[wing] - o) @ R.T + o)).max()
+        check(err < 1e-12*8, 'wing points %g off the rotation' % err)
+        out.append('rotation-aware: valid at every step, at 30 deg max '
+                   'non-orth %.1f (%.1f at 0), min determinant %.3g (%.3g)'
+                   % (last['maxNonOrth'], q['0']['maxNonOrth'],
+                      last['minDeterminant'], q['0']['minDeterminant']))
+    return '; '.join(out)
+
+
 @test
 def aerofoil2D_qualityTable(runDir):
     """checkMesh figures at 0, 30, 60, 90, 120 degrees (3 degrees a step):
