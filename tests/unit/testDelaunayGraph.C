@@ -922,6 +922,96 @@ TEST_P(coreTest, rotationAwareAffineMotionsAreExactWithAFlatPatch)
 }
 
 
+TEST_P(coreTest, rotationAwareCompletesAnOpenPatchRigidly)
+{
+    // A flat plate (a segment in 2D, a square in 3D) of its own group in a
+    // fixed box: the motion is not one affine map, so the plate's normal
+    // direction takes the rotation its own motion implies, not the fit over
+    // all neighbours (which would see the compression against the box).
+    // Translated: no gradient, the barycentric map. Turned rigidly about
+    // its centre: R - I.
+    const int dim = GetParam();
+    field X = controlPoints(dim, 0, rng);
+    std::vector<int> groups(X.size()/dim, 0);
+    const int nPlate = 9;
+    for (int i = 0; i < nPlate; ++i)
+    {
+        for (int j = 0; j < (dim == 3 ? nPlate : 1); ++j)
+        {
+            X.push_back(-0.4 + 0.8*i/(nPlate - 1));
+            X.push_back(0.1);
+            if (dim == 3) X.push_back(-0.4 + 0.8*j/(nPlate - 1));
+            groups.push_back(1);
+        }
+    }
+    const std::size_t nc = X.size()/dim, first = (1u << dim);
+    const field P = meshPoints(dim, 3000, rng);
+    const std::size_t n = P.size()/dim;
+
+    const graph g(dim, X.data(), nc);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+
+    const double c = std::cos(0.3), s = std::sin(0.3);
+    const double R[3][3] = {{c, -s, 0}, {s, c, 0}, {0, 0, 1}};
+    for (const bool turn : {false, true})
+    {
+        field Y(X);
+        for (std::size_t i = first; i < nc; ++i)
+        {
+            const double x = X[dim*i], y = X[dim*i + 1] - 0.1;
+            Y[dim*i] = turn ? R[0][0]*x + R[0][1]*y : x + 0.05;
+            Y[dim*i + 1] = 0.1 + (turn ? R[1][0]*x + R[1][1]*y : 0.02);
+        }
+
+        const std::vector<double> G =
+            fitGradients(g, Y.data(), groups.data());
+        double err = 0;
+        for (std::size_t i = first; i < nc; ++i)
+        {
+            for (int a = 0; a < dim; ++a)
+            {
+                for (int b = 0; b < dim; ++b)
+                {
+                    const double expected =
+                        turn ? R[a][b] - (a == b) : 0;
+                    err = std::max
+                    (
+                        err, std::abs(G[dim*dim*i + dim*a + b] - expected)
+                    );
+                }
+            }
+        }
+        EXPECT_LT(err, 1e-12) << (turn ? "turned" : "translated");
+
+        if (!turn)
+        {
+            mapping m;
+            m.rotationAware = true;
+            m.groups = groups;
+            field dispR(P.size(), 0.0), dispB(P.size(), 0.0);
+            motionStats stats;
+            move
+            (
+                g, w, Y.data(), P.data(), n, dispR.data(), 6, stats,
+                motionHooks(), m
+            );
+            move
+            (
+                g, w, Y.data(), P.data(), n, dispB.data(), 6, stats,
+                motionHooks(), mapping()
+            );
+            double diff = 0;
+            for (std::size_t i = 0; i < P.size(); ++i)
+            {
+                diff = std::max(diff, std::abs(dispR[i] - dispB[i]));
+            }
+            EXPECT_LT(diff, 1e-12);
+        }
+    }
+}
+
+
 TEST_P(coreTest, rotationAwareZeroMotionIsBitForBit)
 {
     const int dim = GetParam();
