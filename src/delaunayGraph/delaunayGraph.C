@@ -175,139 +175,6 @@ void fitOnSpan
 }
 
 
-//- The fit over all neighbours completes a vertex's gradient off its
-//  patch's span where their motion is one affine map (the residual of the
-//  fit, relative, below about this): otherwise the rigid completion does
-constexpr double affineTolerance = 1e-8;
-
-
-//- The rigid completion of a gradient Gg known on the span of the
-//  projector P (of rank Dim - 1 or, in 3D, 1): C = (R - I)(I - P), R the
-//  rotation that takes the span's directions where I + Gg takes them (the
-//  normal to the image of the span, or the shortest rotation of a line).
-//  A rigid motion gives its rotation; a translation or a motion along the
-//  patch gives zero. False where the image degenerates.
-template<int Dim>
-bool rigidCompletion
-(
-    const double Gg[Dim][Dim],
-    const double P[Dim][Dim],
-    double C[Dim][Dim]
-)
-{
-    double A[Dim][Dim], V[Dim][Dim], l[Dim];
-    std::copy(&P[0][0], &P[0][0] + Dim*Dim, &A[0][0]);
-    symmetricEigen<Dim>(A, V, l);
-    int span[Dim], off[Dim], nSpan = 0, nOff = 0;
-    for (int e = 0; e < Dim; ++e)
-    {
-        if (l[e] > 0.5) span[nSpan++] = e; else off[nOff++] = e;
-    }
-    auto image = [&](const int e, double* a)    // (I + Gg) V_e
-    {
-        for (int k = 0; k < Dim; ++k)
-        {
-            a[k] = V[k][e];
-            for (int j = 0; j < Dim; ++j) a[k] += Gg[k][j]*V[j][e];
-        }
-    };
-    for (int a = 0; a < Dim; ++a)
-    {
-        for (int b = 0; b < Dim; ++b) C[a][b] = 0;
-    }
-
-    if (nSpan == Dim - 1)
-    {
-        // The normal n goes to the unit normal m of the span's image,
-        // oriented as n is to the span
-        double n[3] = {}, m[3] = {}, t[3][3] = {};
-        for (int k = 0; k < Dim; ++k) n[k] = V[k][off[0]];
-        if constexpr (Dim == 2)
-        {
-            image(span[0], t[0]);
-            const double s = n[1]*V[0][span[0]] - n[0]*V[1][span[0]];
-            m[0] = -t[0][1]; m[1] = t[0][0];
-            for (int k = 0; k < 2; ++k) m[k] *= (s < 0 ? -1 : 1);
-        }
-        else
-        {
-            image(span[0], t[0]);
-            image(span[1], t[1]);
-            const double e0[3] = {V[0][span[0]], V[1][span[0]], V[2][span[0]]};
-            const double e1[3] = {V[0][span[1]], V[1][span[1]], V[2][span[1]]};
-            const double c[3] =
-            {
-                e0[1]*e1[2] - e0[2]*e1[1],
-                e0[2]*e1[0] - e0[0]*e1[2],
-                e0[0]*e1[1] - e0[1]*e1[0]
-            };
-            const double s = n[0]*c[0] + n[1]*c[1] + n[2]*c[2];
-            m[0] = t[0][1]*t[1][2] - t[0][2]*t[1][1];
-            m[1] = t[0][2]*t[1][0] - t[0][0]*t[1][2];
-            m[2] = t[0][0]*t[1][1] - t[0][1]*t[1][0];
-            for (int k = 0; k < 3; ++k) m[k] *= (s < 0 ? -1 : 1);
-        }
-        double mm = 0;
-        for (int k = 0; k < Dim; ++k) mm += m[k]*m[k];
-        if (!(mm > 0)) return false;
-        const double inv = 1/std::sqrt(mm);
-        for (int a = 0; a < Dim; ++a)
-        {
-            for (int b = 0; b < Dim; ++b) C[a][b] = (m[a]*inv - n[a])*n[b];
-        }
-        return true;
-    }
-
-    if constexpr (Dim == 3)
-    {
-        if (nSpan != 1) return false;
-
-        // A line: the shortest rotation taking it to its image
-        double t[3], a[3];
-        for (int k = 0; k < 3; ++k) t[k] = V[k][span[0]];
-        image(span[0], a);
-        const double aa = a[0]*a[0] + a[1]*a[1] + a[2]*a[2];
-        if (!(aa > 0)) return false;
-        for (int k = 0; k < 3; ++k) a[k] /= std::sqrt(aa);
-        const double v[3] =
-        {
-            t[1]*a[2] - t[2]*a[1], t[2]*a[0] - t[0]*a[2], t[0]*a[1] - t[1]*a[0]
-        };
-        const double c = t[0]*a[0] + t[1]*a[1] + t[2]*a[2];
-        if (!(c > -0.5)) return false;
-        const double K[3][3] =
-            {{0, -v[2], v[1]}, {v[2], 0, -v[0]}, {-v[1], v[0], 0}};
-        double RmI[3][3];
-        for (int i = 0; i < 3; ++i)
-        {
-            for (int j = 0; j < 3; ++j)
-            {
-                double KK = 0;
-                for (int k = 0; k < 3; ++k) KK += K[i][k]*K[k][j];
-                RmI[i][j] = K[i][j] + KK/(1 + c);
-            }
-        }
-        for (int i = 0; i < 3; ++i)
-        {
-            for (int j = 0; j < 3; ++j)
-            {
-                double sum = 0;
-                for (int q = 0; q < nOff; ++q)
-                {
-                    for (int k = 0; k < 3; ++k)
-                    {
-                        sum += RmI[i][k]*V[k][off[q]]*V[j][off[q]];
-                    }
-                }
-                C[i][j] = sum;
-            }
-        }
-        return true;
-    }
-    return false;
-}
-
-
 template<int Dim>
 void fitGradientsDim
 (
@@ -385,48 +252,13 @@ void fitGradientsDim
         }
 
         fitOnSpan<Dim>(Ma, Ba, Ga, Pa);
-
-        // Off the span: the fit over all neighbours where their motion is
-        // one affine map (then an affine motion stays exact), else the
-        // rigid completion of the patch's own motion, blended smoothly by
-        // the fit's relative residual. A body moving by a translation next
-        // to a fixed one gets no gradient from the compression between
-        // them; a rigid body its rotation.
-        double res = 0, norm = 0;
-        for (int n = start[i]; n < start[i + 1]; ++n)
-        {
-            const std::size_t j = nbrs[n];
-            double dx[Dim], dd[Dim], l2 = 0;
-            for (int k = 0; k < Dim; ++k)
-            {
-                dx[k] = x[Dim*j + k] - x[Dim*i + k];
-                dd[k] =
-                    (y[Dim*j + k] - x[Dim*j + k])
-                  - (y[Dim*i + k] - x[Dim*i + k]);
-                l2 += dx[k]*dx[k];
-            }
-            if (!(l2 > 0)) continue;
-            for (int a = 0; a < Dim; ++a)
-            {
-                double r = dd[a];
-                for (int b = 0; b < Dim; ++b) r -= Ga[a][b]*dx[b];
-                res += r*r/l2;
-                norm += dd[a]*dd[a]/l2;
-            }
-        }
-        double C[Dim][Dim] = {};
-        const bool rigid =
-            norm > 0 && rigidCompletion<Dim>(Gg, Pg, C);
-        const double alpha =
-            rigid ? std::exp(-res/(affineTolerance*norm)) : 1;
         for (int a = 0; a < Dim; ++a)
         {
             for (int b = 0; b < Dim; ++b)
             {
-                double sum = Ga[a][b];
+                double sum = Gg[a][b] + Ga[a][b];
                 for (int k = 0; k < Dim; ++k) sum -= Ga[a][k]*Pg[k][b];
-                Gi[Dim*a + b] =
-                    Gg[a][b] + alpha*sum + (rigid ? (1 - alpha)*C[a][b] : 0);
+                Gi[Dim*a + b] = sum;
             }
         }
     }
@@ -668,14 +500,8 @@ std::vector<double> fitGradients
 )
 {
     const int dim = g.dim();
-    // The virtual corners take the hull fit's gradient where the hull
-    // moves affinely (an affine motion stays exact), fading to none where
-    // it deforms (a body moving inside a box): a fit of a motion that is
-    // not affine is a gradient of nothing
-    double hullGradient[9], hullResidual = 0;
-    const std::vector<double> y(g.allPoints(Y, hullGradient, &hullResidual));
-    const double hullAlpha = std::exp(-hullResidual/affineTolerance);
-    for (int k = 0; k < dim*dim; ++k) hullGradient[k] *= hullAlpha;
+    double hullGradient[9];
+    const std::vector<double> y(g.allPoints(Y, hullGradient));
     std::vector<double> grad(dim*dim*(y.size()/dim));
     if (dim == 2)
     {

@@ -226,14 +226,11 @@ public:
         //- Positions of all graph points with the control points at y:
         //  y, then the virtual corners moved with the hull's affine fit.
         //  With gradient (dim*dim, row-major): that fit's displacement
-        //  gradient; with residual: the fit's squared residual over the
-        //  hull relative to the displacement's variance there (0 for an
-        //  affine motion, and where the hull does not deform)
+        //  gradient
         std::vector<double> allPoints
         (
             const double* y,
-            double* gradient = nullptr,
-            double* residual = nullptr
+            double* gradient = nullptr
         ) const;
 
         //- Graph neighbours of every graph point (control points, then
@@ -344,16 +341,12 @@ struct mapping
 //  G[a][b] = d d_a/d x_b) of every graph point for the control points at
 //  Y, relative to the graph's build configuration X. G_i minimises
 //  sum_j |(d_j - d_i) - G (x_j - x_i)|^2/|x_j - x_i|^2 over the graph
-//  neighbours j of i in i's group (groups[i]; nullptr: one group). The
-//  directions these do not span (an open or flat patch) are completed by
-//  the same fit over all neighbours where their motion is one affine map,
-//  else by the rotation that the group's own motion implies (its normal
-//  to the normal of its image), blended by exp(-r/1e-8), r the relative
-//  residual of the fit over all neighbours. Virtual corners take the hull
-//  fit's gradient, faded by the hull fit's relative residual alike. Exact
-//  for an affine motion, exactly zero for zero motion (fitted from
-//  displacement differences), R - I on a body moving rigidly, zero on a
-//  patch that translates next to a fixed one
+//  neighbours j of i in i's group (groups[i]; nullptr: one group); the
+//  directions these do not span are completed by the same fit over all
+//  neighbours. Virtual corners take the hull fit's gradient. Exact for an
+//  affine motion, exactly zero for zero motion (fitted from displacement
+//  differences), R - I on a body moving rigidly whose same-group
+//  neighbours span the space
 std::vector<double> fitGradients
 (
     const graph& g,

@@ -835,12 +835,7 @@ const std::vector<int>& graph::neighbours() const
 }
 
 
-std::vector<double> graph::allPoints
-(
-    const double* y,
-    double* gradient,
-    double* residual
-) const
+std::vector<double> graph::allPoints(const double* y, double* gradient) const
 {
     const int dim = impl_->dim();
     const std::size_t n = impl_->nControl_;
@@ -894,33 +889,6 @@ std::vector<double> graph::allPoints
         {
             for (int a = 0; a < dim; ++a) gradient[dim*k + a] = coeffs[k][a];
         }
-    }
-    if (residual)
-    {
-        double mean[3] = {0, 0, 0};
-        for (const int i : h)
-        {
-            for (int k = 0; k < dim; ++k)
-            {
-                mean[k] += (y[dim*i + k] - x[dim*i + k])/h.size();
-            }
-        }
-        double res = 0, var = 0;
-        for (const int i : h)
-        {
-            for (int k = 0; k < dim; ++k)
-            {
-                const double d = y[dim*i + k] - x[dim*i + k];
-                double fit = coeffs[k][dim];
-                for (int a = 0; a < dim; ++a)
-                {
-                    fit += coeffs[k][a]*(x[dim*i + a] - c[a]);
-                }
-                res += (d - fit)*(d - fit);
-                var += (d - mean[k])*(d - mean[k]);
-            }
-        }
-        *residual = var > 0 ? res/var : 0;
     }
 
     for (std::size_t v = n; v < x.size()/dim; ++v)
