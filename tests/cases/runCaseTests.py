@@ -512,7 +512,9 @@ coeffs { n (%d 1 1); }
     parts.set('system/controlDict', 'startFrom', 'latestTime')
     parts.set('system/controlDict', 'endTime', '1')
     log = parts.run('moveDynamicMesh', np_=nProcs, log='log.second')
-    check('Create mesh for time = 0.5' in log, 'did not restart from 0.5')
+    # v1912: 'Create mesh for time', v2412: 'Create dynamic mesh for time'
+    check(re.search(r'Create (dynamic )?mesh for time = 0\.5\b', log),
+          'did not restart from 0.5')
     if nProcs > 1:
         parts.run('reconstructPar')
     worst = 0
