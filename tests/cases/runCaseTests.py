@@ -1295,28 +1295,26 @@ def writePitchBoundaryData(case, patches, degrees, steps):
     """timeVaryingMappedFixedValue's data: the patch points and their
     displacement, pitched by degrees t, at every step time t, in
     constant/boundaryData/<patch>/<time>/pointDisplacement."""
+    def writeList(path, vectors):
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, 'w') as f:
+            f.write('%d\n(\n' % len(vectors))
+            f.writelines('(%.17g %.17g %.17g)\n' % tuple(x)
+                         for x in vectors)
+            f.write(')\n')
+
     omega = math.radians(degrees)
     p0 = case.points()
     for patch in patches:
         labels = readPatchPointLabels(case, patch)
         data = case.file('constant', 'boundaryData', patch)
-        os.makedirs(data, exist_ok=True)
-        with open(os.path.join(data, 'points'), 'w') as f:
-            f.write('%d\n(\n' % len(labels))
-            f.writelines('(%.17g %.17g %.17g)\n' % tuple(x)
-                         for x in p0[labels])
-            f.write(')\n')
+        writeList(os.path.join(data, 'points'), p0[labels])
+        rel = p0[labels] - np.array([0.25, 0, 0])
         for i in range(steps + 1):
             t = float(i)/steps
             R = rotationMatrix((0, 0, -1), omega*t)
-            rel = p0[labels] - np.array([0.25, 0, 0])
-            d = rel @ R.T - rel
-            tdir = os.path.join(data, '%g' % t)
-            os.makedirs(tdir, exist_ok=True)
-            with open(os.path.join(tdir, 'pointDisplacement'), 'w') as f:
-                f.write('%d\n(\n' % len(labels))
-                f.writelines('(%.17g %.17g %.17g)\n' % tuple(x) for x in d)
-                f.write(')\n')
+            writeList(os.path.join(data, '%g' % t, 'pointDisplacement'),
+                      rel @ R.T - rel)
 
 
 @test
