@@ -15,9 +15,11 @@ License
 
 Description
     CGAL side of delaunayGraph::graph: Delaunay_triangulation_2 and
-    Delaunay_triangulation_3 (Fast_location) with the control-point index as
-    vertex info and the element index as cell info; walk location with a hint
-    over spatially sorted queries; exact orientation checks.
+    Delaunay_triangulation_3 with the control-point index as vertex info and
+    the element index as cell info; walk location with a hint over spatially
+    sorted queries; exact orientation checks. No location hierarchy
+    (Fast_location): a hinted locate bypasses it, and it cost a fifth of the
+    build.
 
     The only translation unit that includes CGAL. No OpenFOAM headers here.
 
@@ -329,8 +331,7 @@ struct cgal3
     typedef CGAL::Delaunay_triangulation_cell_base_3<Kernel> Dcb;
     typedef CGAL::Triangulation_cell_base_with_info_3<int, Kernel, Dcb> Cb;
     typedef CGAL::Triangulation_data_structure_3<Vb, Cb> Tds;
-    typedef CGAL::Delaunay_triangulation_3<Kernel, Tds, CGAL::Fast_location>
-        Triangulation;
+    typedef CGAL::Delaunay_triangulation_3<Kernel, Tds> Triangulation;
     typedef Kernel::Point_3 Point;
     typedef Triangulation::Cell_handle Cell;
     typedef CGAL::Spatial_sort_traits_adapter_3
