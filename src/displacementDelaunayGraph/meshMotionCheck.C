@@ -19,9 +19,29 @@ License
 #include "syncTools.H"
 #include "pyramidPointFaceRef.H"
 
+#include <cstdlib>
 #include <limits>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+int Foam::meshMotionCheck::threads()
+{
+    #ifdef _OPENMP
+    // A decomposed run has a processor a core: one thread each, unless
+    // OMP_NUM_THREADS asks for more
+    if (Pstream::parRun() && !std::getenv("OMP_NUM_THREADS"))
+    {
+        return 1;
+    }
+    return omp_get_max_threads();
+    #else
+    return 1;
+    #endif
+}
+
 
 void Foam::meshMotionCheck::build() const
 {
@@ -37,21 +57,6 @@ void Foam::meshMotionCheck::build() const
     const label nFaces = mesh_.nFaces();
     const label nCells = mesh_.nCells();
     const label nInternal = mesh_.nInternalFaces();
-
-    facePointStart_.setSize(nFaces + 1);
-    label n = 0;
-    forAll(faces, facei)
-    {
-        facePointStart_[facei] = n;
-        n += faces[facei].size();
-    }
-    facePointStart_[nFaces] = n;
-    facePoints_.setSize(n);
-    forAll(faces, facei)
-    {
-        SubList<label>(facePoints_, faces[facei].size(), facePointStart_[facei])
-            = faces[facei];
-    }
 
     owner_ = own;
     neighbour_.setSize(nFaces);
@@ -167,6 +172,49 @@ void Foam::meshMotionCheck::build() const
     fastCells_.transfer(fastCells);
     exactCells_.transfer(exactCells);
 
+    // The exact path's arrays when first needed: a mesh of tetrahedra may
+    // never need them
+    facePointStart_.clear();
+    facePoints_.clear();
+    faceCentres_.clear();
+    faceAreas_.clear();
+    centreError_.clear();
+    cellCentres_.clear();
+    cellVolumes_.clear();
+    faceMark_.clear();
+    cellMark_.clear();
+    exactMark_.clear();
+    mark_ = 0;
+    nExact_ = 0;
+}
+
+
+void Foam::meshMotionCheck::buildExact() const
+{
+    if (facePointStart_.size())
+    {
+        return;
+    }
+
+    const faceList& faces = mesh_.faces();
+    const label nFaces = mesh_.nFaces();
+    const label nCells = mesh_.nCells();
+
+    facePointStart_.setSize(nFaces + 1);
+    label n = 0;
+    forAll(faces, facei)
+    {
+        facePointStart_[facei] = n;
+        n += faces[facei].size();
+    }
+    facePointStart_[nFaces] = n;
+    facePoints_.setSize(n);
+    forAll(faces, facei)
+    {
+        SubList<label>(facePoints_, faces[facei].size(), facePointStart_[facei])
+            = faces[facei];
+    }
+
     faceCentres_.setSize(nFaces, Zero);
     faceAreas_.setSize(nFaces, Zero);
     centreError_.setSize(nFaces, Zero);
@@ -176,7 +224,19 @@ void Foam::meshMotionCheck::build() const
     cellMark_.setSize(nCells, 0);
     exactMark_.setSize(nCells, 0);
     mark_ = 0;
-    nExact_ = 0;
+}
+
+
+void Foam::meshMotionCheck::nextMark() const
+{
+    if (mark_ == labelMax)
+    {
+        faceMark_ = 0;
+        cellMark_ = 0;
+        exactMark_ = 0;
+        mark_ = 0;
+    }
+    ++mark_;
 }
 
 
@@ -213,7 +273,7 @@ inline void Foam::meshMotionCheck::makeFace
     vector sumN = Zero;
     scalar sumA = 0.0;
     vector sumAc = Zero;
-    scalar maxEdge2 = 0.0;
+    scalar maxEdge1 = 0.0;
     for (label pi = 0; pi < nPoints; ++pi)
     {
         const point& thisPoint = p[f[pi]];
@@ -226,7 +286,7 @@ inline void Foam::meshMotionCheck::makeFace
         sumN += n;
         sumA += a;
         sumAc += a*c;
-        maxEdge2 = max(maxEdge2, magSqr(edge));
+        maxEdge1 = max(maxEdge1, cmptSum(cmptMag(edge)));
     }
 
     if (sumA < ROOTVSMALL)
@@ -242,10 +302,11 @@ inline void Foam::meshMotionCheck::makeFace
 
         // How far face::centre (the pyramids' face centre, its triangle
         // areas from other differences) can be from this one: the two
-        // twice-areas of a triangle differ by at most 20 eps D^2 (D the
-        // face's diameter), which moves the weighted centre by at most
+        // twice-areas of a triangle differ by at most 20 eps D^2 (D at least
+        // the face's diameter: half the points times the longest edge's
+        // 1-norm), which moves the weighted centre by at most
         // 40 n eps D^3/sumA; the sums' round-off adds 4 n eps P. Twice that.
-        const scalar D = 0.5*nPoints*std::sqrt(maxEdge2);
+        const scalar D = 0.5*nPoints*maxEdge1;
         const scalar P = cmptMax(cmptMag(fCentre)) + D;
         centreError_[facei] =
             std::numeric_limits<double>::epsilon()*nPoints
@@ -425,15 +486,6 @@ bool Foam::meshMotionCheck::check
 {
     build();
 
-    if (mark_ == labelMax)
-    {
-        faceMark_ = 0;
-        cellMark_ = 0;
-        exactMark_ = 0;
-        mark_ = 0;
-    }
-    ++mark_;
-
     const label nCells = mesh_.nCells();
     const label nInternal = mesh_.nInternalFaces();
     const label* tetPoints = tetPoints_.cdata();
@@ -444,8 +496,15 @@ bool Foam::meshMotionCheck::check
     // and the others
     DynamicList<label>& exact = exactList_;
     exact.clear();
-    for (const label celli : fastCells_)
+    const int nThreads = nThreads_;
+    const label nFast = fastCells_.size();
+    #pragma omp parallel num_threads(nThreads)
     {
+    DynamicList<label> failed;
+    #pragma omp for schedule(static) nowait
+    for (label fasti = 0; fasti < nFast; ++fasti)
+    {
+        const label celli = fastCells_[fasti];
         if (cells && !cells->test(celli))
         {
             continue;
@@ -468,8 +527,11 @@ bool Foam::meshMotionCheck::check
         }
         if (!fast)
         {
-            exact.append(celli);
+            failed.append(celli);
         }
+    }
+    #pragma omp critical(meshMotionCheckFailed)
+    exact.append(failed);
     }
     for (const label celli : exactCells_)
     {
@@ -479,6 +541,15 @@ bool Foam::meshMotionCheck::check
         }
     }
     nExact_ = exact.size();
+
+    // Every processor takes part in the exchange of centres below
+    if (exact.empty() && !anyCoupled_ && !Pstream::parRun())
+    {
+        return false;
+    }
+    buildExact();
+    nextMark();
+
     for (const label celli : exact)
     {
         exactMark_[celli] = mark_;
@@ -488,10 +559,13 @@ bool Foam::meshMotionCheck::check
     // coupled faces (their centres go to the other side)
     if (exact.size() == nCells)
     {
-        for (label facei = 0; facei < mesh_.nFaces(); ++facei)
+        const label nFaces = mesh_.nFaces();
+        #pragma omp parallel for num_threads(nThreads) schedule(static)
+        for (label facei = 0; facei < nFaces; ++facei)
         {
             makeFace(facei, newPoints);
         }
+        #pragma omp parallel for num_threads(nThreads) schedule(static)
         for (label celli = 0; celli < nCells; ++celli)
         {
             makeCell(celli);
@@ -531,6 +605,8 @@ bool Foam::meshMotionCheck::check
         {
             addCell(celli);
         }
+        DynamicList<label>& faceList = faceList_;
+        faceList.clear();
         for (const label celli : centred)
         {
             const label e = cellFaceStart_[celli + 1];
@@ -540,13 +616,21 @@ bool Foam::meshMotionCheck::check
                 if (faceMark_[facei] != mark_)
                 {
                     faceMark_[facei] = mark_;
-                    makeFace(facei, newPoints);
+                    faceList.append(facei);
                 }
             }
         }
-        for (const label celli : centred)
+        const label nf = faceList.size();
+        #pragma omp parallel for num_threads(nThreads) schedule(static)
+        for (label i = 0; i < nf; ++i)
         {
-            makeCell(celli);
+            makeFace(faceList[i], newPoints);
+        }
+        const label nc = centred.size();
+        #pragma omp parallel for num_threads(nThreads) schedule(static)
+        for (label i = 0; i < nc; ++i)
+        {
+            makeCell(centred[i]);
         }
     }
 
@@ -557,13 +641,19 @@ bool Foam::meshMotionCheck::check
         syncTools::swapBoundaryCellPositions(mesh_, cellCentres_, neiCentres);
     }
 
+    // Any failing cell decides; the others stop at their next cell
     bool bad = false;
-    for (const label celli : exact)
+    const label ne = exact.size();
+    #pragma omp parallel for num_threads(nThreads) schedule(static)
+    for (label i = 0; i < ne; ++i)
     {
-        if (cellInvalid(celli, newPoints, neiCentres))
+        bool stop;
+        #pragma omp atomic read
+        stop = bad;
+        if (!stop && cellInvalid(exact[i], newPoints, neiCentres))
         {
+            #pragma omp atomic write
             bad = true;
-            break;
         }
     }
 
@@ -576,6 +666,7 @@ bool Foam::meshMotionCheck::check
 Foam::meshMotionCheck::meshMotionCheck(const polyMesh& mesh)
 :
     mesh_(mesh),
+    nThreads_(threads()),
     built_(false),
     anyCoupled_(false),
     mark_(0),

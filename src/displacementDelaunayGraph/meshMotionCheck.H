@@ -48,6 +48,11 @@ Description
       which differs in the last bits) is near enough, by a bound on their
       distance, to change its sign: then with face::centre.
 
+    The loops run on OpenMP threads (OMP_NUM_THREADS; one thread in a
+    decomposed run unless it is set); the decision does not depend on them.
+    The exact path's arrays are allocated when it is first needed: a mesh
+    of tetrahedra that pass the four-point test never needs them.
+
     In a decomposed run every processor must call it (coupled faces
     exchange cell centres). After a topology change call updateMesh().
 
@@ -91,12 +96,17 @@ class meshMotionCheck
         //- The mesh
         const polyMesh& mesh_;
 
+        //- OpenMP threads of the loops (1 in a decomposed run unless
+        //  OMP_NUM_THREADS is set)
+        const int nThreads_;
+
         //- Whether the flat topology is built (at the first check, after
         //  updateMesh)
         mutable bool built_;
 
         //- Face points: of face f, facePoints_[facePointStart_[f] ...
-        //  facePointStart_[f+1]-1]
+        //  facePointStart_[f+1]-1] (with the work space, at the first
+        //  check that needs the exact path)
         mutable labelList facePointStart_;
         mutable labelList facePoints_;
 
@@ -153,14 +163,26 @@ class meshMotionCheck
         mutable DynamicList<label> exactList_;
         mutable DynamicList<label> centredList_;
 
+        //- Work space: the faces whose geometry the exact path needs
+        mutable DynamicList<label> faceList_;
+
         //- Cells on the exact path in the last call
         mutable label nExact_;
 
 
     // Private Member Functions
 
+        //- The threads to use
+        static int threads();
+
         //- Build the flat topology
         void build() const;
+
+        //- Build the exact path's face points and work space
+        void buildExact() const;
+
+        //- Start a new call's marks
+        void nextMark() const;
 
         //- Geometry of facei as makeFaceCentresAndAreas
         inline void makeFace(const label facei, const pointField& p) const;
