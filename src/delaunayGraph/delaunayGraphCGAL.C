@@ -42,6 +42,8 @@ Description
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <limits>
 #include <numeric>
@@ -302,6 +304,11 @@ struct cgal2
         return dt.locate(p, lt, li, hint);
     }
 
+    static Cell incident(const Triangulation::Vertex_handle& v)
+    {
+        return v->face();
+    }
+
     static void hull(const Triangulation& dt, std::vector<int>& h)
     {
         auto vc = dt.incident_vertices(dt.infinite_vertex()), done(vc);
@@ -357,6 +364,11 @@ struct cgal3
         return dt.locate(p, lt, li, lj, hint);
     }
 
+    static Cell incident(const Triangulation::Vertex_handle& v)
+    {
+        return v->cell();
+    }
+
     static void hull(const Triangulation& dt, std::vector<int>& h)
     {
         std::vector<Triangulation::Vertex_handle> vs;
@@ -399,11 +411,50 @@ class graphDim
 
     static constexpr int nv = Dim + 1;
 
+    typedef typename Triangulation::Vertex_handle Vertex;
+
     Triangulation dt_;
+
+    //- The vertex of each control point, and a hash table of their
+    //  coordinates (open addressing, -1 empty): a query at a control point
+    //  (every boundary point of the mesh) takes an element of its vertex
+    //  instead of a walk
+    std::vector<Vertex> vertices_;
+    std::vector<int> table_;
+    std::size_t tableMask_ = 0;
 
     const double* x(int i) const
     {
         return &points_[Dim*i];
+    }
+
+    static std::size_t hashPoint(const double* q)
+    {
+        std::uint64_t h = 0;
+        for (int k = 0; k < Dim; ++k)
+        {
+            // -0 and +0 alike
+            const double c = q[k] + 0.0;
+            std::uint64_t b;
+            std::memcpy(&b, &c, sizeof b);
+            h = (h ^ b)*0x9E3779B97F4A7C15ull;
+            h ^= h >> 29;
+        }
+        return std::size_t(h);
+    }
+
+    //- The control point at exactly q, or -1
+    int controlAt(const double* q) const
+    {
+        std::size_t s = hashPoint(q) & tableMask_;
+        for (;; s = (s + 1) & tableMask_)
+        {
+            const int i = table_[s];
+            if (i < 0 || std::equal(x(i), x(i) + Dim, q))
+            {
+                return i;
+            }
+        }
     }
 
 public:
@@ -497,6 +548,29 @@ public:
             thin_.push_back(f < thinTolerance);
             flat_.push_back(f < flatTolerance);
         }
+
+        vertices_.resize(n);
+        std::size_t tableSize = 1;
+        while (tableSize < 2*n)
+        {
+            tableSize <<= 1;
+        }
+        table_.assign(tableSize, -1);
+        tableMask_ = tableSize - 1;
+        for (const Vertex v : dt_.finite_vertex_handles())
+        {
+            const int i = v->info();
+            if (i < int(n))
+            {
+                vertices_[i] = v;
+                std::size_t s = hashPoint(x(i)) & tableMask_;
+                while (table_[s] >= 0)
+                {
+                    s = (s + 1) & tableMask_;
+                }
+                table_[s] = i;
+            }
+        }
     }
 
     int dim() const
@@ -589,7 +663,16 @@ public:
         Cell hint;
         for (const std::size_t i : order)
         {
-            Cell c = Cgal::locate(dt_, pts[i], hint);
+            const int control = controlAt(&q[Dim*i]);
+            Cell c;
+            if (control >= 0)
+            {
+                c = Cgal::incident(vertices_[control]);
+            }
+            if (c == Cell() || dt_.is_infinite(c))
+            {
+                c = Cgal::locate(dt_, pts[i], hint);
+            }
             hint = c;
 
             if (dt_.is_infinite(c))
