@@ -50,6 +50,11 @@ SOLVERS = [
      'graphUpdate fixed;', ['delaunayGraphMotion'], True),
     ('delaunayGraph everyStep', 'displacementDelaunayGraph',
      'graphUpdate everyStep;', ['delaunayGraphMotion'], True),
+    # A fixed graph kept where it inverts if the moved mesh is valid
+    ('delaunayGraph fixed, graphInversion meshDecides',
+     'displacementDelaunayGraph',
+     'graphUpdate fixed; graphInversion meshDecides;',
+     ['delaunayGraphMotion'], False),
     # The rotation-aware map (issue: its cost beside the barycentric one's)
     ('delaunayGraph fixed, rotation-aware', 'displacementDelaunayGraph',
      'graphUpdate fixed; mapping rotationAware;', ['delaunayGraphMotion'],

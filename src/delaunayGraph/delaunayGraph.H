@@ -284,6 +284,10 @@ struct motionStats
     //- Points mapped with virtual corners, largest over the graphs used
     std::size_t nOutside = 0;
 
+    //- Graph elements inverted in a motion accepted because the moved mesh
+    //  is valid (the caller's decision; 0 otherwise)
+    std::size_t nInvertedAccepted = 0;
+
     //- Seconds spent building graphs, locating points, mapping (with the
     //  graph's orientation checks) and in the accept hook (the mesh check)
     double buildTime = 0;

@@ -21,6 +21,7 @@ Description
 
 #include "displacementDelaunayGraphMotionSolver.H"
 #include "delaunayGraph.H"
+#include "stopwatch.H"
 #include "addToRunTimeSelectionTable.H"
 #include "foamCompat.H"
 #include "mapPolyMesh.H"
@@ -123,10 +124,8 @@ void Foam::displacementDelaunayGraphMotionSolver::clearGraphs()
 
 
 const Foam::locatedDelaunayGraph&
-Foam::displacementDelaunayGraphMotionSolver::fixedGraph
+Foam::displacementDelaunayGraphMotionSolver::graph0
 (
-    const std::vector<double>& Y,
-    const vectorField& oldDisp,
     delaunayGraph::motionStats& stats,
     const delaunayGraph::combineFunction& combine
 )
@@ -147,6 +146,71 @@ Foam::displacementDelaunayGraphMotionSolver::fixedGraph
             writeGraphVTK(graph0_->graph(), controls_->points0(), start);
         }
     }
+    return *graph0_;
+}
+
+
+const Foam::locatedDelaunayGraph*
+Foam::displacementDelaunayGraphMotionSolver::meshDecides
+(
+    const std::vector<double>& Y,
+    delaunayGraph::motionStats& stats,
+    const delaunayGraph::mapping& map,
+    const delaunayGraph::combineFunction& combine
+)
+{
+    // The graph fixedGraph would start from, if it is valid at Y: the
+    // usual step. Else that graph's map, if the moved mesh is valid: the
+    // graph on points0, or the one rebuilt since. The inverted elements
+    // that hold points are the same on every processor (the occupancy is
+    // combined)
+    delaunayGraph::stopwatch watch;
+    const locatedDelaunayGraph* g = &graph0(stats, combine);
+    std::size_t nInverted = g->graph().nInverted(Y.data(), &g->weights());
+    if (nInverted && rebuilt_)
+    {
+        g = rebuilt_.get();
+        nInverted = g->graph().nInverted(Y.data(), &g->weights());
+    }
+    stats.mapTime += watch.seconds();
+    if (nInverted == 0)
+    {
+        return nullptr;
+    }
+
+    std::vector<double> disp(g->disp());
+    watch.restart();
+    delaunayGraph::mapIncrement
+    (
+        g->graph(), g->weights(), Y.data(), g->points().data(), disp.data(),
+        map
+    );
+    stats.mapTime += watch.seconds();
+
+    watch.restart();
+    const bool accepted = accept(disp.data(), nullptr, *g);
+    stats.checkTime += watch.seconds();
+    if (!accepted)
+    {
+        ++stats.nRejected;
+        return nullptr;
+    }
+    ++stats.nSubSteps;
+    stats.nInvertedAccepted = nInverted;
+    return g;
+}
+
+
+const Foam::locatedDelaunayGraph&
+Foam::displacementDelaunayGraphMotionSolver::fixedGraph
+(
+    const std::vector<double>& Y,
+    const vectorField& oldDisp,
+    delaunayGraph::motionStats& stats,
+    const delaunayGraph::combineFunction& combine
+)
+{
+    graph0(stats, combine);
 
     // The graph on points0 while it stays valid, and at points0 itself
     // (where it then sub-steps)
@@ -212,13 +276,36 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
     // need one (a graph as fine as the mesh)
     if (single)
     {
+        // And the cells of the points the constraints moved (from the
+        // faces: no pointCells addressing)
         bitSet cells(from.straddlingCells(mesh()));
-        const labelListList& pointCells = mesh().pointCells();
+        bitSet moved(D.size());
         forAll(D, pointi)
         {
             if (D[pointi] != mapped[pointi])
             {
-                cells.set(pointCells[pointi]);
+                moved.set(pointi);
+            }
+        }
+        if (moved.any())
+        {
+            const faceList& faces = mesh().faces();
+            const labelList& own = mesh().faceOwner();
+            const labelList& nei = mesh().faceNeighbour();
+            forAll(faces, facei)
+            {
+                for (const label pointi : faces[facei])
+                {
+                    if (moved.test(pointi))
+                    {
+                        cells.set(own[facei]);
+                        if (facei < nei.size())
+                        {
+                            cells.set(nei[facei]);
+                        }
+                        break;
+                    }
+                }
             }
         }
 
@@ -331,6 +418,19 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
 
     if (graphUpdate_ == FIXED)
     {
+        const locatedDelaunayGraph* decided =
+            meshDecides_
+          ? meshDecides(Y, stats, map, hooks.combineOccupied)
+          : nullptr;
+        if (decided)
+        {
+            if (writeGraph_ && time().writeTime())
+            {
+                writeGraphVTK(decided->graph(), Y, time().timeName());
+            }
+            writeLog(stats, decided);
+            return;
+        }
         from = &fixedGraph(Y, oldDisp, stats, hooks.combineOccupied);
         if (writeGraph_ && time().writeTime())
         {

@@ -46,6 +46,16 @@ const Foam::Enum<mappingType> mappingTypeNames
 });
 
 
+//- What a fixed graph whose elements would invert does
+enum graphInversionType { SUB_STEP, MESH_DECIDES };
+
+const Foam::Enum<graphInversionType> graphInversionTypeNames
+({
+    { graphInversionType::SUB_STEP, "subStep" },
+    { graphInversionType::MESH_DECIDES, "meshDecides" },
+});
+
+
 //- Seconds with three significant digits, whatever the stream precision
 std::string formatSeconds(double t)
 {
@@ -144,7 +154,7 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
         const wordList valid
         ({
             "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps",
-            "writeGraph", "checkMeshMotion", "mapping"
+            "writeGraph", "checkMeshMotion", "mapping", "graphInversion"
         });
 
         for (const entry& e : dict)
@@ -178,6 +188,22 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     rotationAware_ =
         mappingTypeNames.getOrDefault("mapping", dict, BARYCENTRIC)
      == ROTATION_AWARE;
+
+    // The mesh may decide only where the check guarantees it: graphUpdate
+    // fixed with checkMeshMotion. Not the default: the cells beside an
+    // inverted element keep their orientation but lose quality
+    const bool canDecide = graphUpdate_ == FIXED && checkMeshMotion_;
+    meshDecides_ =
+        graphInversionTypeNames.getOrDefault("graphInversion", dict, SUB_STEP)
+     == MESH_DECIDES;
+    if (meshDecides_ && !canDecide)
+    {
+        FatalIOErrorInFunction(dict)
+            << "graphInversion meshDecides in " << dict.name() << " needs "
+            << "graphUpdate fixed and checkMeshMotion true (the mesh check "
+            << "is then the guarantee): set those, or graphInversion "
+            << "subStep." << exit(FatalIOError);
+    }
 
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
 
@@ -344,6 +370,11 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
     else
     {
         Info<< controls_->size() << " control points";
+    }
+    if (stats.nInvertedAccepted)
+    {
+        Info<< ", " << label(stats.nInvertedAccepted)
+            << " element(s) inverted, the mesh valid";
     }
     Info<< ", " << stats.nSubSteps << " sub-step(s)"
         << " (" << stats.nGraphBuilds << " build(s), "

@@ -65,20 +65,47 @@ const Foam::bitSet& Foam::locatedDelaunayGraph::straddlingCells
 {
     if (!straddling_)
     {
+        // A cell is inside one element if every point of every face is:
+        // from the faces alone (no cellPoints, pointCells: their addressing
+        // costs more than this whole pass and stays in memory)
         const labelList& pointToMapped = space_.pointToMapped();
-        const labelListList& cellPoints = mesh.cellPoints();
+        const faceList& faces = mesh.faces();
+        const labelList& own = mesh.faceOwner();
+        const labelList& nei = mesh.faceNeighbour();
+
+        // Per cell: -2 none yet, -1 straddling, else its element
+        labelList cellElement(mesh.nCells(), -2);
+        auto add = [&](const label celli, const label e)
+        {
+            label& ce = cellElement[celli];
+            ce = (ce == -2 || ce == e) ? e : -1;
+        };
+        forAll(faces, facei)
+        {
+            const face& f = faces[facei];
+            label e = weights_.elements[pointToMapped[f[0]]];
+            if (e < 0 || !weights_.occupied[e])
+            {
+                e = -1;
+            }
+            for (label k = 1; e >= 0 && k < f.size(); ++k)
+            {
+                if (weights_.elements[pointToMapped[f[k]]] != e)
+                {
+                    e = -1;
+                }
+            }
+            add(own[facei], e);
+            if (facei < nei.size())
+            {
+                add(nei[facei], e);
+            }
+        }
 
         straddling_.reset(new bitSet(mesh.nCells()));
-        forAll(cellPoints, celli)
+        forAll(cellElement, celli)
         {
-            const labelList& cp = cellPoints[celli];
-            const int e = weights_.elements[pointToMapped[cp[0]]];
-            bool inOne = e >= 0 && weights_.occupied[e];
-            for (label k = 1; inOne && k < cp.size(); ++k)
-            {
-                inOne = weights_.elements[pointToMapped[cp[k]]] == e;
-            }
-            if (!inOne)
+            if (cellElement[celli] < 0)
             {
                 straddling_->set(celli);
             }

@@ -474,6 +474,90 @@ def sphere3D_subSteppedParallelMatchesSerial(runDir):
 """)
 
 
+def graphBuilds(log):
+    return sum(int(n) for n in re.findall(r'\((\d+) build\(s\)', log))
+
+
+@test
+def sphere3D_graphInversionMeshDecides(runDir):
+    """graphInversion meshDecides: the body turned 40 deg and back in 24
+    steps, graph fixed. Where the graph on points0 inverts, its map is
+    kept if the moved mesh passes the check: fewer graphs than subStep,
+    every mesh valid, back at zero bit for bit, 2 processors as serial."""
+    turn = """    {
+        type            affineMotionDisplacement;
+        origin          (0 0 0);
+        axis            (0.3 0.4 1);
+        angle           table ((0 0) (0.5 40) (1 0));
+        value           uniform (0 0 0);
+    }
+"""
+    cases = {}
+    for policy in ['subStep', 'meshDecides', 'meshDecidesPar']:
+        case = newCase('sphere3D', runDir, 'graphInversion-' + policy)
+        case.set('system/controlDict', 'deltaT', '%.17g' % (1/24))
+        case.set('system/controlDict', 'writeInterval', '4')
+        pd = open(case.file('0', 'pointDisplacement')).read()
+        pd = re.sub(r'(\n    (body|sphere)\n)    \{.*?\n    \}\n',
+                    r'\1' + turn, pd, flags=re.S)
+        case.write('0/pointDisplacement', pd)
+        case.set('constant/dynamicMeshDict',
+                 'displacementDelaunayGraphCoeffs/graphInversion',
+                 policy.replace('Par', ''))
+        cases[policy] = case
+
+    logs = {p: cases[p].run('moveDynamicMesh')
+            for p in ['subStep', 'meshDecides']}
+    par = cases['meshDecidesPar']
+    par.write('system/decomposeParDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object decomposeParDict;
+}
+numberOfSubdomains 2;
+method simple;
+coeffs { n (2 1 1); }
+""")
+    par.run('decomposePar')
+    logs['meshDecidesPar'] = par.run('moveDynamicMesh', np_=2)
+    par.run('reconstructPar')
+
+    nKept = len(re.findall(r'element\(s\) inverted, the mesh valid',
+                           logs['meshDecides']))
+    check(nKept > 0, 'the graph never inverted: the test shows nothing')
+    check('element(s) inverted' not in logs['subStep'],
+          'subStep kept an inverted graph')
+    builds = {p: graphBuilds(logs[p]) for p in logs}
+    check(builds['meshDecides'] < builds['subStep'],
+          'meshDecides built %(meshDecides)d graphs, subStep %(subStep)d'
+          % builds)
+    check(stepLines(logs['meshDecidesPar']) and
+          [l.split(';')[0] for l in stepLines(logs['meshDecidesPar'])]
+          == [l.split(';')[0] for l in stepLines(logs['meshDecides'])],
+          'parallel decided unlike serial')
+
+    quality = {}
+    for p in ['subStep', 'meshDecides']:
+        figs = checkMeshAllTimes(cases[p])
+        check(len(figs) >= 6 and all(f['valid'] for f in figs.values()),
+              '%s: an invalid mesh among %s' % (p, sorted(figs)))
+        quality[p] = max(f['maxNonOrth'] for f in figs.values())
+
+    p0 = cases['meshDecides'].points()
+    p1 = cases['meshDecides'].points('1')
+    nDiff = int(np.sum(np.any(p1 != p0, axis=1)))
+    check(nDiff == 0, '%d points not back at zero bit for bit' % nDiff)
+    worst = 0
+    for t in cases['meshDecides'].times()[1:]:
+        ps, pp = cases['meshDecides'].points(t), par.points(t)
+        worst = max(worst, np.abs(ps - pp).max())
+    check(worst == 0, 'parallel differs from serial by %.3g' % worst)
+    return ('%d steps kept an inverted graph; graphs built %d (subStep %d); '
+            'max non-orth %.1f (subStep %.1f); back bit for bit; 2 '
+            'processors equal serial'
+            % (nKept, builds['meshDecides'], builds['subStep'],
+               quality['meshDecides'], quality['subStep']))
+
+
 @test
 def sphere3D_threeProcessorsMatchSerial(runDir):
     return parallelMatchesSerial(runDir, 'sphere3D', 'simple',
@@ -667,6 +751,7 @@ BAD_DICTIONARIES = [
     ('maxSubSteps', '-1', ['maxSubSteps', 'out of range']),
     ('writeGraph', 'sometimes', ['writeGraph']),
     ('mapping', 'rotating', ['rotating', 'rotationAware', 'barycentric']),
+    ('graphInversion', 'sometimes', ['sometimes', 'subStep', 'meshDecides']),
 ]
 
 
@@ -696,8 +781,18 @@ def box2D_dictionaryErrorsNameTheEntry(runDir):
     log = case.run('moveDynamicMesh', fail=True)
     check("Control patch 'farField' has pointDisplacement condition 'slip'"
           in log, log[-1500:])
-    return '%d bad entries and a non-prescribing condition named' \
-        % len(BAD_DICTIONARIES)
+
+    # The mesh may decide only where the mesh is checked
+    case = newCase('box2D', runDir, 'badGraphInversion')
+    for entry, value in [('graphInversion', 'meshDecides'),
+                         ('checkMeshMotion', 'false')]:
+        case.set('constant/dynamicMeshDict',
+                 'displacementDelaunayGraphCoeffs/' + entry, value)
+    log = case.run('moveDynamicMesh', fail=True)
+    check('FOAM FATAL IO ERROR' in log and 'graphInversion meshDecides'
+          in log and 'checkMeshMotion true' in log, log[-1500:])
+    return '%d bad entries, a bad combination and a non-prescribing ' \
+        'condition named' % len(BAD_DICTIONARIES)
 
 
 @test
