@@ -259,6 +259,22 @@ def failure(text):
     return 'failed at step %d: %s' % (at, why)
 
 
+def benchCase(case, steps):
+    """benchMotionSolver on case: its figures, and the quality of the last
+    step's mesh or why it failed"""
+    log = os.path.join(case, 'log.benchMotionSolver')
+    text = run(['benchMotionSolver', '-case', case], log, check=False)
+    if text is None:
+        # A solver that fails (a tangled mesh: floating-point exception or
+        # a FatalError) is a result, not the benchmark's failure
+        r = parseBench(open(log).read())
+        r['failed'] = failure(open(log).read())
+    else:
+        r = parseBench(text)
+        r['quality'] = qualityTable.figures(case, str(steps))
+    return r
+
+
 def fmt(x, digits=3):
     if x is None or (isinstance(x, float) and math.isnan(x)):
         return '-'
@@ -315,18 +331,9 @@ def table1(out, mesh, np, small):
         case = os.path.join(out, 'cases', caseName(label))
         makeCase(mesh, case, solver, coeffs, libs, np)
         print('runBench: %s (serial)' % label, flush=True)
-        log = os.path.join(case, 'log.benchMotionSolver')
-        text = run(['benchMotionSolver', '-case', case], log, check=False)
-        if text is None:
-            # A solver that fails (a tangled mesh: floating-point exception
-            # or a FatalError) is a result, not the benchmark's failure
-            text = open(log).read()
-            r = parseBench(text)
-            r['failed'] = failure(text)
+        r = benchCase(case, STEPS)
+        if 'failed' in r:
             print('runBench: %s failed: %s' % (label, r['failed']))
-        else:
-            r = parseBench(text)
-            r['quality'] = qualityTable.figures(case, str(STEPS))
         r['case'] = case
         results[label] = r
     original = qualityTable.figures(mesh, '0')
@@ -595,6 +602,107 @@ def pictures(out, mesh, results):
             + '\n')
 
 
+SNAKE_SOLVERS = [
+    # label, motionSolver, coefficients (None: the tutorial's dictionary)
+    ('delaunayGraph fixed', 'displacementDelaunayGraph', 'graphUpdate fixed;'),
+    ('delaunayGraph fixed, graphInversion meshDecides',
+     'displacementDelaunayGraph',
+     'graphUpdate fixed; graphInversion meshDecides;'),
+    ("displacementSBRStress (the tutorial's)", None, None),
+    ('displacementLaplacian', 'displacementLaplacian',
+     'diffusivity quadratic inverseDistance (minZ);'),
+]
+
+SNAKE_DICT = '''
+dynamicFvMesh       dynamicMotionSolverFvMesh;
+motionSolverLibs    (fvMotionSolvers delaunayGraphMotion);
+motionSolver        %s;
+%sCoeffs { %s }
+'''
+
+
+def snakeRiverCanyon(out, small):
+    """OpenFOAM's SnakeRiverCanyon (copied from $FOAM_TUTORIALS at run
+    time): the canyon floor projected onto the terrain by
+    surfaceDisplacement, each motion solver timed by benchMotionSolver."""
+    src = os.path.join(os.environ.get('FOAM_TUTORIALS', ''), 'mesh',
+                       'moveDynamicMesh', 'SnakeRiverCanyon')
+    title = "## OpenFOAM's SnakeRiverCanyon\n\n"
+    if not os.path.isdir(src):
+        return title + "Not run: no %s (OpenFOAM's tutorials).\n" % src, []
+    steps = 5 if small else 25
+    base = os.path.join(out, 'cases', 'snake', 'mesh')
+    if os.path.exists(base):
+        shutil.rmtree(base)
+    shutil.copytree(src, base)
+    for entry, value in [('endTime', str(steps)),
+                         ('writeInterval', str(steps)),
+                         ('writeFormat', 'ascii'), ('functions', '{}'),
+                         ('libs', '(delaunayGraphMotion)')]:
+        run(['foamDictionary', '-entry', entry, '-set', value,
+             'system/controlDict'], os.path.join(base, 'log.foamDictionary'),
+            cwd=base)
+    run(['blockMesh'], os.path.join(base, 'log.blockMesh'), cwd=base)
+    run(['checkMesh'], os.path.join(base, 'log.checkMesh'), cwd=base)
+    cells, points, _ = meshSize(base)
+
+    results = {}
+    for label, solver, coeffs in SNAKE_SOLVERS:
+        case = os.path.join(out, 'cases', 'snake', caseName(label))
+        if os.path.exists(case):
+            shutil.rmtree(case)
+        shutil.copytree(base, case, symlinks=True)
+        if solver:
+            write(os.path.join(case, 'constant', 'dynamicMeshDict'),
+                  HEADER % ('dictionary', 'dynamicMeshDict')
+                  + SNAKE_DICT % (solver, solver, coeffs))
+        print('runBench: SnakeRiverCanyon, %s' % label, flush=True)
+        results[label] = benchCase(case, steps)
+    original = qualityTable.figures(base, '0')
+
+    ref = results["displacementSBRStress (the tutorial's)"]
+    refStep = (ref['solverTotal']/ref['steps']
+               if 'failed' not in ref else float('nan'))
+    rows = ['| motion solver | solver, %d steps (s) | mean step (s) | x '
+            'faster than SBRStress (mean) | median step (s) | first step '
+            '(s) | peak memory (MB) | max non-orth (deg) | max skewness | '
+            'negative volumes | build / locate / map / check (s) |' % steps,
+            '|---|---|---|---|---|---|---|---|---|---|---|',
+            '| (original mesh) | | | | | | | %.1f | %s | %d | |'
+            % (original['nonOrth'], fmt(original['skew']),
+               original['negative'])]
+    bad = []
+    for label, r in results.items():
+        ours = label.startswith('delaunayGraph')
+        if 'failed' in r:
+            rows.append('| %s | %s | | | | | | | | | |'
+                        % (label, r['failed']))
+            if ours:
+                bad.append('SnakeRiverCanyon %s: %s' % (label, r['failed']))
+            continue
+        n = r['steps']
+        q = r['quality']
+        sp = r['split']
+        rows.append('| %s | %s | %s | %s | %s | %s | %.0f | %.1f | %s | %d '
+                    '| %s |'
+                    % (label, fmt(r['solverTotal']), fmt(r['solverTotal']/n),
+                       fmt(refStep/(r['solverTotal']/n)), fmt(r['median']),
+                       fmt(r['solverFirst']), r['peakRSS'], q['nonOrth'],
+                       fmt(q['skew']), q['negative'],
+                       ' / '.join(fmt(sp[k]) for k in
+                                  ['build', 'locate', 'map', 'mesh check'])
+                       if ours else ''))
+        if ours and (q['negative'] or q['wrong']):
+            bad.append('SnakeRiverCanyon %s: invalid mesh' % label)
+    text = (title + "The tutorial's mesh (%d hexahedra, %d points) and "
+            'boundary motion: the floor (minZ) projected onto the terrain '
+            'surface by surfaceDisplacement, the sides fixedNormalSlip; %d '
+            "steps, each solver timed by benchMotionSolver (the motion "
+            "solver's own work). Ours with the default settings.\n\n"
+            % (cells, points, steps) + '\n'.join(rows) + '\n')
+    return text, bad
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[1])
     ap.add_argument('-out', required=True)
@@ -624,6 +732,11 @@ def main():
     write(os.path.join(out, 'parallel.md'), par)
     text += par + '\n'
     bad += badPar
+
+    snake, badSnake = snakeRiverCanyon(out, args.small)
+    write(os.path.join(out, 'snakeRiverCanyon.md'), snake)
+    text += snake + '\n'
+    bad += badSnake
 
     if not args.noScaling:
         sc = scaling(out, args.small, None)
