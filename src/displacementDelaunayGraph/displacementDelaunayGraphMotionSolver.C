@@ -164,8 +164,8 @@ Foam::displacementDelaunayGraphMotionSolver::meshDecides
     // graph on points0, or the one rebuilt since. The inverted elements
     // that hold points are the same on every processor (the occupancy is
     // combined)
-    delaunayGraph::stopwatch watch;
     const locatedDelaunayGraph* g = &graph0(stats, combine);
+    delaunayGraph::stopwatch watch;
     std::size_t nInverted = g->graph().nInverted(Y.data(), &g->weights());
     if (nInverted && rebuilt_)
     {
@@ -276,8 +276,7 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
     // need one (a graph as fine as the mesh)
     if (single)
     {
-        // And the cells of the points the constraints moved (from the
-        // faces: no pointCells addressing)
+        // And the cells of the points the constraints moved
         bitSet cells(from.straddlingCells(mesh()));
         bitSet moved(D.size());
         forAll(D, pointi)
@@ -289,24 +288,7 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
         }
         if (moved.any())
         {
-            const faceList& faces = mesh().faces();
-            const labelList& own = mesh().faceOwner();
-            const labelList& nei = mesh().faceNeighbour();
-            forAll(faces, facei)
-            {
-                for (const label pointi : faces[facei])
-                {
-                    if (moved.test(pointi))
-                    {
-                        cells.set(own[facei]);
-                        if (facei < nei.size())
-                        {
-                            cells.set(nei[facei]);
-                        }
-                        break;
-                    }
-                }
-            }
+            motionCheck_->addPointCells(moved, cells);
         }
 
         if

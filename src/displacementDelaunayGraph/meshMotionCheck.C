@@ -679,6 +679,107 @@ Foam::meshMotionCheck::meshMotionCheck(const polyMesh& mesh)
 void Foam::meshMotionCheck::updateMesh()
 {
     built_ = false;
+    boundaryPoint_.clear();
+}
+
+
+void Foam::meshMotionCheck::addPointCells
+(
+    const bitSet& points,
+    bitSet& cells
+) const
+{
+    const faceList& faces = mesh_.faces();
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
+    const label nInternal = mesh_.nInternalFaces();
+
+    if (boundaryPoint_.empty())
+    {
+        // Boundary points numbered, then their cells from every face they
+        // are on (a cell's points are its faces' points), each cell once
+        boundaryPoint_.setSize(mesh_.nPoints(), -1);
+        label n = 0;
+        for (label facei = nInternal; facei < faces.size(); ++facei)
+        {
+            for (const label pointi : faces[facei])
+            {
+                if (boundaryPoint_[pointi] < 0)
+                {
+                    boundaryPoint_[pointi] = n++;
+                }
+            }
+        }
+        List<DynamicList<label>> pc(n);
+        forAll(faces, facei)
+        {
+            for (const label pointi : faces[facei])
+            {
+                const label i = boundaryPoint_[pointi];
+                if (i >= 0)
+                {
+                    pc[i].append(own[facei]);
+                    if (facei < nInternal)
+                    {
+                        pc[i].append(nei[facei]);
+                    }
+                }
+            }
+        }
+        boundaryPointStart_.setSize(n + 1);
+        boundaryPointStart_[0] = 0;
+        DynamicList<label> all;
+        forAll(pc, i)
+        {
+            labelList c(pc[i]);
+            Foam::sort(c);
+            label prev = -1;
+            for (const label celli : c)
+            {
+                if (celli != prev)
+                {
+                    all.append(celli);
+                    prev = celli;
+                }
+            }
+            boundaryPointStart_[i + 1] = all.size();
+        }
+        boundaryPointCells_.transfer(all);
+    }
+
+    bool internal = false;
+    for (const label pointi : points)
+    {
+        const label i = boundaryPoint_[pointi];
+        if (i < 0)
+        {
+            internal = true;
+            continue;
+        }
+        for (label k = boundaryPointStart_[i]; k < boundaryPointStart_[i+1]; ++k)
+        {
+            cells.set(boundaryPointCells_[k]);
+        }
+    }
+
+    if (internal)
+    {
+        forAll(faces, facei)
+        {
+            for (const label pointi : faces[facei])
+            {
+                if (boundaryPoint_[pointi] < 0 && points.test(pointi))
+                {
+                    cells.set(own[facei]);
+                    if (facei < nInternal)
+                    {
+                        cells.set(nei[facei]);
+                    }
+                    break;
+                }
+            }
+        }
+    }
 }
 
 

@@ -169,6 +169,13 @@ class meshMotionCheck
         //- Cells on the exact path in the last call
         mutable label nExact_;
 
+        //- The cells of each boundary point (made at the first
+        //  addPointCells): of boundary point i (boundaryPoint_, -1 for an
+        //  internal point) boundaryPointCells_[start_[i] ... start_[i+1]-1]
+        mutable labelList boundaryPoint_;
+        mutable labelList boundaryPointStart_;
+        mutable labelList boundaryPointCells_;
+
 
     // Private Member Functions
 
@@ -244,6 +251,11 @@ public:
         //  volumes, faces and pyramids, the orthogonality of their faces),
         //  over all processors
         bool invalid(const pointField& newPoints, const bitSet& cells) const;
+
+        //- Set in cells the cells of the given points (the constraints
+        //  move boundary points: their cells are kept, other points' are
+        //  found from the faces)
+        void addPointCells(const bitSet& points, bitSet& cells) const;
 
         //- Cells the last call tested on the exact path (this processor)
         label nExact() const
