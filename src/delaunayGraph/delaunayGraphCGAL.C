@@ -35,10 +35,6 @@ Description
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
-#include <CGAL/hilbert_sort.h>
-#include <CGAL/Spatial_sort_traits_adapter_2.h>
-#include <CGAL/Spatial_sort_traits_adapter_3.h>
-#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <cmath>
@@ -281,11 +277,6 @@ struct cgal2
     typedef CGAL::Delaunay_triangulation_2<Kernel, Tds> Triangulation;
     typedef Kernel::Point_2 Point;
     typedef Triangulation::Face_handle Cell;
-    typedef CGAL::Spatial_sort_traits_adapter_2
-    <
-        Kernel,
-        CGAL::Pointer_property_map<Point>::type
-    > SortTraits;
 
     static Point point(const double* x)
     {
@@ -341,11 +332,6 @@ struct cgal3
     typedef CGAL::Delaunay_triangulation_3<Kernel, Tds> Triangulation;
     typedef Kernel::Point_3 Point;
     typedef Triangulation::Cell_handle Cell;
-    typedef CGAL::Spatial_sort_traits_adapter_3
-    <
-        Kernel,
-        CGAL::Pointer_property_map<Point>::type
-    > SortTraits;
 
     static Point point(const double* x)
     {
@@ -394,6 +380,102 @@ struct cgal3
         weights3(p, v, e);
     }
 };
+
+
+//- Spread the low 21 bits of x to every third bit (3D Morton code)
+inline std::uint64_t spreadBits3(std::uint64_t x)
+{
+    x &= 0x1fffffull;
+    x = (x | x << 32) & 0x1f00000000ffffull;
+    x = (x | x << 16) & 0x1f0000ff0000ffull;
+    x = (x | x << 8) & 0x100f00f00f00f00full;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+    x = (x | x << 2) & 0x1249249249249249ull;
+    return x;
+}
+
+
+//- Spread the low 32 bits of x to every second bit (2D Morton code)
+inline std::uint64_t spreadBits2(std::uint64_t x)
+{
+    x &= 0xffffffffull;
+    x = (x | x << 16) & 0x0000ffff0000ffffull;
+    x = (x | x << 8) & 0x00ff00ff00ff00ffull;
+    x = (x | x << 4) & 0x0f0f0f0f0f0f0f0full;
+    x = (x | x << 2) & 0x3333333333333333ull;
+    x = (x | x << 1) & 0x5555555555555555ull;
+    return x;
+}
+
+
+//- The n points q (Dim coordinates each) in the order of a Morton
+//  (Z-order) curve on their bounding box: the keys radix-sorted, 16 bits
+//  a pass. CGAL's hilbert_sort (indirect nth_element) was 40 % of a
+//  locate of millions of points; the walks are as short
+template<int Dim>
+std::vector<std::uint32_t> mortonOrder(const double* q, const std::size_t n)
+{
+    constexpr int bits = Dim == 3 ? 21 : 32;
+    const double maxQ = double((std::uint64_t(1) << bits) - 1);
+    double lo[Dim], scale[Dim];
+    for (int k = 0; k < Dim; ++k)
+    {
+        double a = std::numeric_limits<double>::max(), b = -a;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            a = std::min(a, q[Dim*i + k]);
+            b = std::max(b, q[Dim*i + k]);
+        }
+        lo[k] = a;
+        scale[k] = b > a ? maxQ/(b - a) : 0;
+    }
+
+    std::vector<std::uint64_t> key(n), keyTmp(n);
+    std::vector<std::uint32_t> order(n), orderTmp(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::uint64_t code = 0;
+        for (int k = 0; k < Dim; ++k)
+        {
+            double c = (q[Dim*i + k] - lo[k])*scale[k];
+            c = c >= 0 ? std::min(c, maxQ) : 0;     // NaN too
+            const std::uint64_t u = std::uint64_t(c);
+            code |= (Dim == 3 ? spreadBits3(u) : spreadBits2(u)) << k;
+        }
+        key[i] = code;
+        order[i] = std::uint32_t(i);
+    }
+
+    std::vector<std::size_t> count(1 << 16);
+    for (int shift = 0; shift < 64; shift += 16)
+    {
+        std::fill(count.begin(), count.end(), 0);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            ++count[(key[i] >> shift) & 0xffff];
+        }
+        if (n && count[(key[0] >> shift) & 0xffff] == n)
+        {
+            continue;   // one digit: the pass changes nothing
+        }
+        std::size_t sum = 0;
+        for (std::size_t& c : count)
+        {
+            const std::size_t ci = c;
+            c = sum;
+            sum += ci;
+        }
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const std::size_t d = count[(key[i] >> shift) & 0xffff]++;
+            keyTmp[d] = key[i];
+            orderTmp[d] = order[i];
+        }
+        key.swap(keyTmp);
+        order.swap(orderTmp);
+    }
+    return order;
+}
 
 
 /*---------------------------------------------------------------------------*\
@@ -641,24 +723,9 @@ public:
         w.occupied.assign(flat_.size(), 0);
         w.nOutside = 0;
 
-        std::vector<Point> pts;
-        pts.reserve(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            pts.push_back(Cgal::point(&q[Dim*i]));
-        }
-
-        // Walk over the queries in spatial-sort order, each walk starting
+        // Walk over the queries in spatial order, each walk starting
         // from the previous point's element
-        std::vector<std::size_t> order(n);
-        std::iota(order.begin(), order.end(), 0);
-        CGAL::hilbert_sort
-        (
-            order.begin(),
-            order.end(),
-            typename Cgal::SortTraits(CGAL::make_property_map(pts)),
-            CGAL::Hilbert_sort_middle_policy()
-        );
+        const std::vector<std::uint32_t> order(mortonOrder<Dim>(q, n));
 
         Cell hint;
         for (const std::size_t i : order)
@@ -671,7 +738,7 @@ public:
             }
             if (c == Cell() || dt_.is_infinite(c))
             {
-                c = Cgal::locate(dt_, pts[i], hint);
+                c = Cgal::locate(dt_, Cgal::point(&q[Dim*i]), hint);
             }
             hint = c;
 
