@@ -382,28 +382,31 @@ struct cgal3
 };
 
 
-//- Spread the low 21 bits of x to every third bit (3D Morton code)
-inline std::uint64_t spreadBits3(std::uint64_t x)
+//- Spread the low bits of x (21 in 3D, 32 in 2D) to every Dim-th bit:
+//  the Morton code's share of one coordinate
+template<int Dim>
+inline std::uint64_t spreadBits(std::uint64_t x)
 {
-    x &= 0x1fffffull;
-    x = (x | x << 32) & 0x1f00000000ffffull;
-    x = (x | x << 16) & 0x1f0000ff0000ffull;
-    x = (x | x << 8) & 0x100f00f00f00f00full;
-    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
-    x = (x | x << 2) & 0x1249249249249249ull;
-    return x;
-}
-
-
-//- Spread the low 32 bits of x to every second bit (2D Morton code)
-inline std::uint64_t spreadBits2(std::uint64_t x)
-{
-    x &= 0xffffffffull;
-    x = (x | x << 16) & 0x0000ffff0000ffffull;
-    x = (x | x << 8) & 0x00ff00ff00ff00ffull;
-    x = (x | x << 4) & 0x0f0f0f0f0f0f0f0full;
-    x = (x | x << 2) & 0x3333333333333333ull;
-    x = (x | x << 1) & 0x5555555555555555ull;
+    static constexpr int shift[2][5] = {{16, 8, 4, 2, 1}, {32, 16, 8, 4, 2}};
+    static constexpr std::uint64_t mask[2][6] =
+    {
+        {
+            0xffffffffull, 0x0000ffff0000ffffull, 0x00ff00ff00ff00ffull,
+            0x0f0f0f0f0f0f0f0full, 0x3333333333333333ull,
+            0x5555555555555555ull
+        },
+        {
+            0x1fffffull, 0x1f00000000ffffull, 0x1f0000ff0000ffull,
+            0x100f00f00f00f00full, 0x10c30c30c30c30c3ull,
+            0x1249249249249249ull
+        }
+    };
+    constexpr int d = Dim == 3;
+    x &= mask[d][0];
+    for (int k = 0; k < 5; ++k)
+    {
+        x = (x | x << shift[d][k]) & mask[d][k + 1];
+    }
     return x;
 }
 
@@ -440,7 +443,7 @@ std::vector<std::uint32_t> mortonOrder(const double* q, const std::size_t n)
             double c = (q[Dim*i + k] - lo[k])*scale[k];
             c = c >= 0 ? std::min(c, maxQ) : 0;     // NaN too
             const std::uint64_t u = std::uint64_t(c);
-            code |= (Dim == 3 ? spreadBits3(u) : spreadBits2(u)) << k;
+            code |= spreadBits<Dim>(u) << k;
         }
         key[i] = code;
         order[i] = std::uint32_t(i);
