@@ -756,7 +756,8 @@ void Foam::meshMotionCheck::addPointCells
             internal = true;
             continue;
         }
-        for (label k = boundaryPointStart_[i]; k < boundaryPointStart_[i+1]; ++k)
+        const label e = boundaryPointStart_[i + 1];
+        for (label k = boundaryPointStart_[i]; k < e; ++k)
         {
             cells.set(boundaryPointCells_[k]);
         }

@@ -171,7 +171,8 @@ class meshMotionCheck
 
         //- The cells of each boundary point (made at the first
         //  addPointCells): of boundary point i (boundaryPoint_, -1 for an
-        //  internal point) boundaryPointCells_[start_[i] ... start_[i+1]-1]
+        //  internal point) boundaryPointCells_[boundaryPointStart_[i] ...
+        //  boundaryPointStart_[i+1]-1]
         mutable labelList boundaryPoint_;
         mutable labelList boundaryPointStart_;
         mutable labelList boundaryPointCells_;
