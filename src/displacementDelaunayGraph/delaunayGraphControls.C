@@ -62,6 +62,7 @@ Foam::delaunayGraphControls::delaunayGraphControls
     const pointField& points0,
     const labelHashSet& controlPatches,
     const labelHashSet& cornerPatches,
+    const UList<plane>& mirrorPlanes,
     const dictionary& dict
 )
 :
@@ -229,6 +230,48 @@ Foam::delaunayGraphControls::delaunayGraphControls
             &points0_[nd*k]
         );
     }
+
+    // Mirror images across the bounding planes, of every control point
+    // off the plane (one on it is its own image); the same on every
+    // processor, as the merged set is
+    const scalar tol =
+        1e-6*boundBox(points0, true).mag();
+    const label nControls = gathered_.size();
+    DynamicList<label> imageSources, imagePlanes, imageGroups;
+    mirrorNormals_.resize(nd*mirrorPlanes.size());
+    forAll(mirrorPlanes, m)
+    {
+        double* n = &mirrorNormals_[nd*m];
+        double o[3];
+        space.project(mirrorPlanes[m].normal(), n);
+        space.project(mirrorPlanes[m].origin(), o);
+        double magN = 0;
+        for (label k = 0; k < nd; ++k) magN += n[k]*n[k];
+        magN = std::sqrt(magN);
+        for (label k = 0; k < nd; ++k) n[k] /= magN;
+
+        for (label i = 0; i < nControls; ++i)
+        {
+            // A copy: the push_backs below may move points0_
+            double xi[3];
+            std::copy(&points0_[nd*i], &points0_[nd*i] + nd, xi);
+            double s = 0;
+            for (label k = 0; k < nd; ++k) s += (xi[k] - o[k])*n[k];
+            if (s < -tol)
+            {
+                for (label k = 0; k < nd; ++k)
+                {
+                    points0_.push_back(xi[k] - 2*s*n[k]);
+                }
+                imageSources.append(i);
+                imagePlanes.append(m);
+                imageGroups.append(groups_[i]);
+            }
+        }
+    }
+    imageSources_.transfer(imageSources);
+    imagePlanes_.transfer(imagePlanes);
+    groups_.append(imageGroups);
 }
 
 
@@ -249,7 +292,7 @@ std::vector<double> Foam::delaunayGraphControls::values
 
     const std::vector<double> all = gatherAll(local);
 
-    std::vector<double> result(nd*gathered_.size());
+    std::vector<double> result(nd*size());
     forAll(gathered_, k)
     {
         std::copy
@@ -258,6 +301,17 @@ std::vector<double> Foam::delaunayGraphControls::values
             &all[nd*gathered_[k]] + nd,
             &result[nd*k]
         );
+    }
+
+    // An image takes its original's value mirrored (a vector reflected)
+    forAll(imageSources_, j)
+    {
+        const double* v = &result[nd*imageSources_[j]];
+        const double* n = &mirrorNormals_[nd*imagePlanes_[j]];
+        double* w = &result[nd*(gathered_.size() + j)];
+        double vn = 0;
+        for (label k = 0; k < nd; ++k) vn += v[k]*n[k];
+        for (label k = 0; k < nd; ++k) w[k] = v[k] - 2*vn*n[k];
     }
     return result;
 }

@@ -33,11 +33,21 @@ Description
     Each control point carries the index of its patch (the lowest of the
     patches it is on), its group.
 
+    Given planes that bound the mesh (flat slip and symmetry patches), the
+    control set also holds the mirror images of the control points across
+    each (all but those on the plane), moving with the mirrored
+    displacement, in the group of their originals: the method of images,
+    so that a sliding plane moves with the motion beside it (as a zero
+    normal gradient would) instead of being held by the far field. The
+    images lie outside the mesh: every mesh point is on the planes' inner
+    side.
+
 Usage
     \verbatim
     const delaunayGraphControls controls
     (
-        mesh, space, points0, controlPatches, cornerPatches, coeffDict
+        mesh, space, points0, controlPatches, cornerPatches, planes,
+        coeffDict
     );
 
     // Control points at points0 and at points0 + D, nDim per point
@@ -55,6 +65,7 @@ SourceFiles
 
 #include "delaunayGraphSpace.H"
 #include "HashSet.H"
+#include "plane.H"
 
 #include <vector>
 
@@ -88,6 +99,15 @@ class delaunayGraphControls
         //- Patch index of each control point
         labelList groups_;
 
+        //- For each mirror image (the control points after the first
+        //  gathered_.size()) the control point it mirrors and its plane
+        labelList imageSources_;
+        labelList imagePlanes_;
+
+        //- The mirror planes' unit normals in the graph's space, nDim per
+        //  plane
+        std::vector<double> mirrorNormals_;
+
 
     // Private Member Functions
 
@@ -103,8 +123,9 @@ public:
     // Constructors
 
         //- Select, gather, sort and merge the control points of the given
-        //  patches; dict (the coefficients) for the errors. A reduction:
-        //  every processor constructs it.
+        //  patches, then add their images across the mirror planes (which
+        //  must bound the mesh); dict (the coefficients) for the errors. A
+        //  reduction: every processor constructs it.
         delaunayGraphControls
         (
             const polyMesh& mesh,
@@ -112,16 +133,23 @@ public:
             const pointField& points0,
             const labelHashSet& controlPatches,
             const labelHashSet& cornerPatches,
+            const UList<plane>& mirrorPlanes,
             const dictionary& dict
         );
 
 
     // Member Functions
 
-        //- Number of control points
+        //- Number of control points, images included
         label size() const
         {
-            return gathered_.size();
+            return groups_.size();
+        }
+
+        //- Number of mirror images among them
+        label nImages() const
+        {
+            return imageSources_.size();
         }
 
         //- Control points at points0, nDim per point

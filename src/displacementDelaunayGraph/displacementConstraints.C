@@ -47,6 +47,123 @@ Foam::vector fixedNormal(const Foam::pointPatchField<Foam::vector>& ppf)
     return n/mag(n);
 }
 
+//- The lexicographically smallest (or largest) of the points marked in
+//  alive over all processors, one coordinate at a time: exact, the same on
+//  any decomposition. A reduction.
+Foam::point lexicographicExtreme
+(
+    const Foam::pointField& points0,
+    const Foam::labelList& pointLabels,
+    Foam::boolList alive,
+    const bool largest
+)
+{
+    using namespace Foam;
+
+    point extreme;
+    for (direction k = 0; k < vector::nComponents; ++k)
+    {
+        scalar v = largest ? -GREAT : GREAT;
+        forAll(pointLabels, i)
+        {
+            if (alive[i])
+            {
+                const scalar c = points0[pointLabels[i]][k];
+                v = largest ? max(v, c) : min(v, c);
+            }
+        }
+        v = largest
+          ? returnReduce(v, maxOp<scalar>()) : returnReduce(v, minOp<scalar>());
+        forAll(pointLabels, i)
+        {
+            alive[i] = alive[i] && points0[pointLabels[i]][k] == v;
+        }
+        extreme[k] = v;
+    }
+    return extreme;
+}
+
+
+//- The plane of a patch at points0 if it is flat and bounds the mesh (every
+//  mesh point on its inner side) to tol, else false. The plane is spanned
+//  by three of the patch's points chosen by exact comparisons (the
+//  lexicographically smallest and largest, and the one farthest from the
+//  line through them), so that it is the same to the bit on any
+//  decomposition: the mirror images, and so the graph, are the serial ones.
+//  A reduction.
+bool boundingPlane
+(
+    const Foam::polyPatch& pp,
+    const Foam::pointField& points0,
+    const Foam::scalar tol,
+    Foam::vector& origin,
+    Foam::vector& normal
+)
+{
+    using namespace Foam;
+
+    // Flat: the face normals all alike
+    vector areaSum(Zero);
+    scalar magSum = 0;
+    for (const face& f : pp)
+    {
+        const vector a(f.areaNormal(points0));
+        areaSum += a;
+        magSum += mag(a);
+    }
+    reduce(areaSum, sumOp<vector>());
+    reduce(magSum, sumOp<scalar>());
+    if (magSum < VSMALL || mag(areaSum) < (1 - 1e-6)*magSum)
+    {
+        return false;
+    }
+
+    const labelList& meshPoints = pp.meshPoints();
+    const boolList all(meshPoints.size(), true);
+    const point a(lexicographicExtreme(points0, meshPoints, all, false));
+    const point b(lexicographicExtreme(points0, meshPoints, all, true));
+
+    scalar farthest = 0;
+    for (const label pointi : meshPoints)
+    {
+        farthest = max(farthest, magSqr((points0[pointi] - a) ^ (b - a)));
+    }
+    reduce(farthest, maxOp<scalar>());
+    boolList atFarthest(meshPoints.size());
+    forAll(meshPoints, i)
+    {
+        atFarthest[i] =
+            magSqr((points0[meshPoints[i]] - a) ^ (b - a)) == farthest;
+    }
+    const point c(lexicographicExtreme(points0, meshPoints, atFarthest, false));
+
+    normal = (b - a) ^ (c - a);
+    if (mag(normal) < VSMALL)
+    {
+        return false;
+    }
+    normal /= mag(normal);
+    if ((normal & areaSum) < 0)
+    {
+        normal = -normal;
+    }
+    origin = a;
+
+    scalar offPlane = 0;
+    for (const label pointi : meshPoints)
+    {
+        offPlane = max(offPlane, mag((points0[pointi] - origin) & normal));
+    }
+    scalar outside = -GREAT;
+    for (const point& p : points0)
+    {
+        outside = max(outside, (p - origin) & normal);
+    }
+    return
+        returnReduce(offPlane, maxOp<scalar>()) <= tol
+     && returnReduce(outside, maxOp<scalar>()) <= tol;
+}
+
 } // End anonymous namespace
 
 
@@ -68,6 +185,30 @@ Foam::displacementConstraints::displacementConstraints
     // the reductions match
     List<pointConstraint> constraints(nPoints);
     DynamicList<word> names;
+    DynamicList<plane> planes;
+    DynamicList<word> planeNames;
+    const scalar planeTol =
+        1e-6*boundBox(points0, true).mag();
+
+    // Flat sliding patches that bound the mesh, once per plane
+    auto addBoundingPlane = [&](const polyPatch& pp)
+    {
+        vector c, n;
+        if (!boundingPlane(pp, points0, planeTol, c, n)) return;
+        planeNames.append(pp.name());
+        for (const plane& pl : planes)
+        {
+            if
+            (
+                (pl.normal() & n) > 1 - 1e-10
+             && mag((pl.origin() - c) & n) <= planeTol
+            )
+            {
+                return;
+            }
+        }
+        planes.append(plane(c, n));
+    };
 
     forAll(pbm, patchi)
     {
@@ -84,6 +225,10 @@ Foam::displacementConstraints::displacementConstraints
         if (isA<wedgePolyPatch>(pp) || isA<symmetryPlanePolyPatch>(pp))
         {
             names.append(pp.name());
+            if (!isA<wedgePolyPatch>(pp))
+            {
+                addBoundingPlane(pp);
+            }
             // A plane: the normal of all its faces at points0
             vector sum(Zero);
             for (const face& f : pp)
@@ -103,6 +248,7 @@ Foam::displacementConstraints::displacementConstraints
         else if (isA<fixedNormalSlipPointPatchField<vector>>(ppf))
         {
             names.append(pp.name());
+            addBoundingPlane(pp);
             const vector n(fixedNormal(ppf));
             for (const label pointi : meshPoints)
             {
@@ -112,6 +258,7 @@ Foam::displacementConstraints::displacementConstraints
         else if (isA<basicSymmetryPointPatchField<vector>>(ppf))
         {
             names.append(pp.name());
+            addBoundingPlane(pp);
             // slip, symmetry: the point normals at points0, summed over
             // the processors that share a point
             vectorField sum(nPoints, Zero);
@@ -184,6 +331,8 @@ Foam::displacementConstraints::displacementConstraints
     slidingPoints_.transfer(sliding);
     directions_.transfer(directions);
     patchNames_.transfer(names);
+    boundingPlanes_.transfer(planes);
+    boundingPatchNames_.transfer(planeNames);
 }
 
 

@@ -67,6 +67,7 @@ SourceFiles
 #define displacementConstraints_H
 
 #include "pointFields.H"
+#include "plane.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -95,6 +96,14 @@ class displacementConstraints
         //  displacement: sliding and coupled ones (processors aside)
         wordList patchNames_;
 
+        //- The planes of the flat sliding patches that bound the mesh
+        //  (every point on their inner side), one per plane, outward
+        //  normals
+        List<plane> boundingPlanes_;
+
+        //- Names of the patches on those planes
+        wordList boundingPatchNames_;
+
 
     // Private Member Functions
 
@@ -119,6 +128,21 @@ public:
 
 
     // Member Functions
+
+        //- The planes of the flat sliding patches (symmetryPlane, slip,
+        //  symmetry, fixedNormalSlip; not wedge) at points0 that bound
+        //  the mesh, one per plane (patches on the same plane merged), in
+        //  patch order, outward normals
+        const List<plane>& boundingPlanes() const
+        {
+            return boundingPlanes_;
+        }
+
+        //- Names of the patches on those planes
+        const wordList& boundingPatchNames() const
+        {
+            return boundingPatchNames_;
+        }
 
         //- Names of the patches whose constraints change a mapped
         //  displacement: sliding and coupled ones (processors aside)

@@ -108,6 +108,11 @@ Usage
         // true) maps with it still if the moved mesh passes the check:
         // fewer rebuilds, lower quality beside the inverted elements
         graphInversion      subStep;
+
+        // Mirror the control points across the flat slip and symmetry
+        // patches that bound the mesh: their points slide with the motion
+        // beside them (exact for affine motions symmetric about them only)
+        mirrorSlipPatches   false;
     }
     \endverbatim
 
@@ -130,6 +135,7 @@ Usage
         checkMeshMotion    | Check the moved mesh, sub-step if needed | no | true
         mapping            | barycentric or rotationAware   | no  | barycentric
         graphInversion     | subStep or meshDecides         | no  | subStep
+        mirrorSlipPatches  | Images across flat bounding slip patches | no | false
     \endtable
 
     With graphUpdate fixed the graph is built once on points0 and each step
@@ -241,6 +247,10 @@ private:
 
             //- The map: rotationAware (else barycentric)
             bool rotationAware_;
+
+            //- mirrorSlipPatches: the control points' images across the
+            //  flat sliding patches that bound the mesh
+            bool mirrorSlipPatches_;
 
             //- graphInversion meshDecides: a fixed graph that would invert
             //  maps the step still if the moved mesh passes the check

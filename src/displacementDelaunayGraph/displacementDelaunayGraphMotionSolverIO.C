@@ -154,7 +154,8 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
         const wordList valid
         ({
             "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps",
-            "writeGraph", "checkMeshMotion", "mapping", "graphInversion"
+            "writeGraph", "checkMeshMotion", "mapping", "graphInversion",
+            "mirrorSlipPatches"
         });
 
         for (const entry& e : dict)
@@ -188,6 +189,9 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     rotationAware_ =
         mappingTypeNames.getOrDefault("mapping", dict, BARYCENTRIC)
      == ROTATION_AWARE;
+
+    mirrorSlipPatches_ =
+        dict.getOrDefault<bool>("mirrorSlipPatches", false);
 
     // The mesh may decide only where the check guarantees it: graphUpdate
     // fixed with checkMeshMotion. Not the default: the cells beside an

@@ -752,6 +752,7 @@ BAD_DICTIONARIES = [
     ('writeGraph', 'sometimes', ['writeGraph']),
     ('mapping', 'rotating', ['rotating', 'rotationAware', 'barycentric']),
     ('graphInversion', 'sometimes', ['sometimes', 'subStep', 'meshDecides']),
+    ('mirrorSlipPatches', 'sometimes', ['mirrorSlipPatches']),
 ]
 
 
@@ -1191,6 +1192,93 @@ def channel2D_constraintThatFoldsIsRefused(runDir):
           'times written: %s (0.5 must not be written)' % written)
     checkMesh(case, '0.25')
     return 'FatalError at t = 0.5 naming the constraints, nothing written'
+
+
+def channelFolding(runDir, label, mirror):
+    """channel2D with the body heaved towards the symmetryPlane (the motion
+    the constraint folds), mirrorSlipPatches as given"""
+    case = newCase('channel2D', runDir, label)
+    pd = open(case.file('0', 'pointDisplacement')).read()
+    case.write('0/pointDisplacement',
+               pd.replace('(0.5  (0.4 0.2 0))', '(0.5  (0.3 0.3 0))'))
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/mirrorSlipPatches',
+             'true' if mirror else 'false')
+    return case
+
+
+@test
+def channel2D_mirroredSymmetryPlaneLetsTheBodyApproach(runDir):
+    """The motion refused above (channel2D_constraintThatFoldsIsRefused),
+    with mirrorSlipPatches: the control points' images across the
+    symmetryPlane move with the mirrored displacement, so the plane's
+    points slide with the body beside them. Valid at every step, the plane
+    points on it and carried along, back bit for bit; 2 processors equal
+    serial; a uniform slide along the plane exact inside; a case with no
+    plane to mirror warns."""
+    case = channelFolding(runDir, 'mirrored', True)
+    log = case.run('moveDynamicMesh')
+    check('47 of them images across the plane(s) of 1(top)' in log,
+          'no images of the 47 control points:\n' + log[-1500:])
+    check(len(stepLines(log)) == 4, 'expected 4 step lines')
+    p0 = case.points()
+    top = readPatchPointLabels(case, 'top')
+    above = top[np.abs(p0[top, 0] - 0.3) < 0.5]
+    worstTop = 0
+    for t in ['0.25', '0.5', '0.75']:
+        checkMesh(case, t)
+        worstTop = max(worstTop, np.abs(case.points(t)[top, 1] - 2).max())
+    check(worstTop < 1e-14, 'symmetryPlane points off it by %.3g' % worstTop)
+    slide = (case.points('0.5')[above, 0] - p0[above, 0]).min()
+    check(slide > 0.15, 'the plane above the body slid only %.3g with it '
+          '(the body 0.3)' % slide)
+    check(np.all(case.points('1') == p0), 'did not return bit for bit')
+
+    # Decomposed across the body: the serial points
+    par = channelFolding(runDir, 'mirrored-parallel', True)
+    par.set('system/controlDict', 'endTime', '0.5')
+    par.write('system/decomposeParDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object decomposeParDict;
+}
+numberOfSubdomains 2;
+method simple;
+coeffs { n (2 1 1); }
+""")
+    par.run('decomposePar')
+    par.run('moveDynamicMesh', np_=2)
+    par.run('reconstructPar')
+    worstPar = max(np.abs(par.points(t) - case.points(t)).max()
+                   for t in ['0.25', '0.5'])/np.abs(p0).max()
+    check(worstPar < 1e-12, 'parallel differs from serial by %.3g' % worstPar)
+
+    # A uniform slide along the plane (every control point and image
+    # moves by it): every point moves by it
+    slid = channelFolding(runDir, 'mirrored-slide', True)
+    pd = open(slid.file('0', 'pointDisplacement')).read()
+    pd = pd.replace('(0.5  (0.3 0.3 0))', '(0.5  (0.25 0 0))')
+    pd = re.sub(r'(\n    bottom\n)    \{.*?\n    \}\n',
+                r'\1    {\n        type uniformFixedValue;\n'
+                r'        uniformValue table ((0 (0 0 0)) (0.5 (0.25 0 0)) '
+                r'(1 (0 0 0)));\n    }\n', pd, flags=re.S)
+    slid.write('0/pointDisplacement', pd)
+    slid.set('system/controlDict', 'endTime', '0.5')
+    slid.run('moveDynamicMesh')
+    err = np.abs(slid.points('0.5') - p0 - [0.25, 0, 0]).max()/6
+    check(err < 1e-12, 'the slide is off inside by %.3g of the domain' % err)
+
+    # Nothing to mirror: a warning naming the entry
+    none = newCase('box2D', runDir, 'mirrorNothing')
+    none.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/mirrorSlipPatches', 'true')
+    none.set('system/controlDict', 'endTime', '0.25')
+    wlog = none.run('moveDynamicMesh')
+    check('mirrorSlipPatches true' in wlog and 'no patch is mirrored'
+          in wlog, 'no warning:\n' + wlog[-1500:])
+    return 'valid at 3 times (refused without images), the plane above ' \
+        'the body slid %.2f of 0.3, on the plane to %.1g, returned bit ' \
+        'for bit; 2 processors to %.1g; a slide exact to %.1g' \
+        % (slide, worstTop, worstPar, err)
 
 
 @test
