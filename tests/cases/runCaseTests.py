@@ -1087,16 +1087,23 @@ def movingCone_slipTopStaysValid(runDir):
         '%.1g, %.1g of the domain' % (nSteps, topDrift, wedgeDrift)
 
 
-@test
-def movingCone_fixedNormalSlipParallelMatchesSerial(runDir):
-    """fixedNormalSlip top patches, 2 processors cut across and along the
-    cone: the wedge condition's projection used each processor's own first
-    point, so that points left the wedge planes by 3.4e-8 and the run
-    stopped at t = 0.0005. Now the serial points, on the planes, over the
-    first 200 steps (1 mm)."""
+def movingConeParallel(runDir, label, coeffs=''):
+    """fixedNormalSlip top, serial against 2 processors cut across and
+    along the cone, our coefficients coeffs: the points and the wedge
+    planes over the first 200 steps (1 mm)"""
     top = 'type fixedNormalSlip; n (0 1 0); value uniform (0 0 0);'
-    serial = movingCone(runDir, 'fixedNormalSlip-serial', top, '0.001')
-    stepsAllValid(serial.run('moveDynamicMesh'))
+
+    def make(name):
+        case = movingCone(runDir, label + '-' + name, top, '0.001')
+        if coeffs:
+            pd = open(case.file('constant', 'dynamicMeshDict')).read()
+            case.write('constant/dynamicMeshDict', pd +
+                       'displacementDelaunayGraphCoeffs { %s }\n' % coeffs)
+        return case
+
+    serial = make('serial')
+    slog = serial.run('moveDynamicMesh')
+    stepsAllValid(slog)
     p0 = serial.points()
     L = np.abs(p0.max(axis=0) - p0.min(axis=0)).max()
     normals = wedgeNormals(serial)
@@ -1105,8 +1112,7 @@ def movingCone_fixedNormalSlipParallelMatchesSerial(runDir):
 
     worst = drift = 0
     for n in ['(2 1 1)', '(1 2 1)']:
-        par = movingCone(runDir, 'fixedNormalSlip-' + n[1:-1].replace(' ', ''),
-                         top, '0.001')
+        par = make(n[1:-1].replace(' ', ''))
         par.write('system/decomposeParDict', """FoamFile
 {
     version 2.0; format ascii; class dictionary; object decomposeParDict;
@@ -1126,8 +1132,34 @@ coeffs { n %s; }
                 drift = max(drift, np.abs((pp[pts] - p0[pts]) @ nw).max()/L)
     check(worst < 1e-12, 'parallel differs from serial by %.3g' % worst)
     check(drift < 1e-12, 'wedge points left their planes by %.3g' % drift)
-    return '2 decompositions equal serial to %.2g, on the wedge planes to ' \
-        '%.1g of the domain, %d times' % (worst, drift, len(times))
+    return slog, '2 decompositions equal serial to %.2g, on the wedge ' \
+        'planes to %.1g of the domain, %d times' % (worst, drift, len(times))
+
+
+@test
+def movingCone_fixedNormalSlipParallelMatchesSerial(runDir):
+    """fixedNormalSlip top patches, 2 processors cut across and along the
+    cone: the wedge condition's projection used each processor's own first
+    point, so that points left the wedge planes by 3.4e-8 and the run
+    stopped at t = 0.0005. Now the serial points, on the planes, over the
+    first 200 steps (1 mm)."""
+    return movingConeParallel(runDir, 'fixedNormalSlip')[1]
+
+
+@test
+def movingCone_mirroredTopEveryStepParallelMatchesSerial(runDir):
+    """The same with the top's mirror images and the graph rebuilt every
+    step (graphUpdate everyStep, mirrorSlipPatches): images of a 3D wedge's
+    control points across the top plane, the same to the bit on every
+    decomposition, so the 200 graphs are the serial ones."""
+    slog, says = movingConeParallel(
+        runDir, 'mirroredEveryStep',
+        'graphUpdate everyStep; mirrorSlipPatches true;')
+    check(re.search(r'298 of them images across the plane\(s\) of '
+                    r'2\(farFieldMoving farField\)', slog) is not None,
+          'not the 298 images of the top (302 control points, 4 on '
+          'it):\n' + slog[:3000])
+    return says
 
 
 def periodicPairs(case):
