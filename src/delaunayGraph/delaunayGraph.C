@@ -612,6 +612,28 @@ void move
             std::copy(result.begin(), result.end(), disp);
             return;
         }
+
+        // The rotation-aware map at the same sub-steps, before halving
+        if (m.rotationAwareFallback && !m.rotationAware && hooks.accept)
+        {
+            mapping rotating(m);
+            rotating.rotationAware = true;
+            std::copy(disp, disp + nd, result.begin());
+            moveLevel
+            (
+                g, w, Y, P, n, result.data(), 0, maxLevels, forced, stats,
+                hooks.combineOccupied, rotating
+            );
+            const stopwatch watchRotating;
+            const bool acceptedRotating = hooks.accept(result.data(), nullptr);
+            stats.checkTime += watchRotating.seconds();
+            if (acceptedRotating)
+            {
+                std::copy(result.begin(), result.end(), disp);
+                ++stats.nRotationAware;
+                return;
+            }
+        }
         ++stats.nRejected;
     }
 

@@ -275,6 +275,10 @@ struct motionStats
     //- Halvings forced because the result was rejected
     int nRejected = 0;
 
+    //- Results of the barycentric map rejected and then accepted with the
+    //  rotation-aware map (mapping::rotationAwareFallback)
+    int nRotationAware = 0;
+
     //- Deepest halving level reached
     int maxLevel = 0;
 
@@ -335,6 +339,14 @@ struct mapping
     //  the displacement gradient fitted at vertex k (fitGradients) and x,
     //  x_k the point and the vertex at the graph's build configuration
     bool rotationAware = false;
+
+    //- With the barycentric map: a result that the accept hook rejects is
+    //  mapped again, at the same number of sub-steps, with the
+    //  rotation-aware map before the step is halved. A motion the paper's
+    //  map carries is unchanged to the bit; one whose cells it would fold
+    //  (a body turning inside a fan of thin layers) takes the map that
+    //  turns the cells beside the body with it.
+    bool rotationAwareFallback = false;
 
     //- Group of each control point (e.g. its patch), for the fit; empty:
     //  one group
@@ -400,8 +412,9 @@ std::unique_ptr<graph> buildAndLocate
 //  towards Y, then the step is halved: the graph moves to the midway
 //  configuration, is rebuilt there, the points are located anew and the
 //  rest is done from there, up to maxLevels halvings. If hooks.accept
-//  rejects the result, the motion is done again with one more forced
-//  halving, up to maxLevels. Throws error if the motion cannot be made
+//  rejects the result, the motion is done again (first, with
+//  m.rotationAwareFallback, with the rotation-aware map at the same
+//  halvings) with one more forced halving, up to maxLevels. Throws error if the motion cannot be made
 //  valid; disp is then left as it was. In a decomposed run w must hold the
 //  occupancy combined over the processors, and hooks.combineOccupied
 //  combines that of the graphs built here. With m.rotationAware the

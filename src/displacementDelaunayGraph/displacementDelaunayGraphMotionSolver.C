@@ -157,8 +157,12 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
             << flatOutput(constraints_->boundingPatchNames());
     }
     Info<< ", graphUpdate " << graphUpdateTypeNames[graphUpdate_]
-        << ", mapping " << (rotationAware_ ? "rotationAware" : "barycentric")
-        << endl;
+        << ", mapping " << (rotationAware_ ? "rotationAware" : "barycentric");
+    if (!rotationAware_ && rotationAwareFallback_ && checkMeshMotion_)
+    {
+        Info<< " (rotationAware where the mesh check refuses it)";
+    }
+    Info<< endl;
 }
 
 
@@ -426,7 +430,8 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
 
     delaunayGraph::mapping map;
     map.rotationAware = rotationAware_;
-    if (rotationAware_)
+    map.rotationAwareFallback = rotationAwareFallback_ && checkMeshMotion_;
+    if (rotationAware_ || map.rotationAwareFallback)
     {
         map.groups.assign
         (

@@ -103,6 +103,11 @@ Usage
         // body turn with it (displacement gradients fitted per patch)
         mapping             barycentric;
 
+        // With the barycentric map: where the mesh check refuses it, the
+        // rotation-aware map for that (sub-)step before halving it; false:
+        // the paper's map alone
+        rotationAwareFallback true;
+
         // A fixed graph whose elements would invert: subStep (the paper's
         // rule) sub-steps; meshDecides (graphUpdate fixed, checkMeshMotion
         // true) maps with it still if the moved mesh passes the check:
@@ -134,6 +139,7 @@ Usage
         writeGraph         | Write the graph as VTK         | no  | false
         checkMeshMotion    | Check the moved mesh, sub-step if needed | no | true
         mapping            | barycentric or rotationAware   | no  | barycentric
+        rotationAwareFallback | Rotation-aware where the check refuses | no | true
         graphInversion     | subStep or meshDecides         | no  | subStep
         mirrorSlipPatches  | Images across flat bounding slip patches | no | false
     \endtable
@@ -247,6 +253,11 @@ private:
 
             //- The map: rotationAware (else barycentric)
             bool rotationAware_;
+
+            //- rotationAwareFallback: a (sub-)step whose barycentric map
+            //  the mesh check refuses is mapped rotation-aware before
+            //  halving
+            bool rotationAwareFallback_;
 
             //- mirrorSlipPatches: the control points' images across the
             //  flat sliding patches that bound the mesh

@@ -155,7 +155,7 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
         ({
             "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps",
             "writeGraph", "checkMeshMotion", "mapping", "graphInversion",
-            "mirrorSlipPatches"
+            "mirrorSlipPatches", "rotationAwareFallback"
         });
 
         for (const entry& e : dict)
@@ -189,6 +189,9 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     rotationAware_ =
         mappingTypeNames.getOrDefault("mapping", dict, BARYCENTRIC)
      == ROTATION_AWARE;
+
+    rotationAwareFallback_ =
+        dict.getOrDefault<bool>("rotationAwareFallback", true);
 
     mirrorSlipPatches_ =
         dict.getOrDefault<bool>("mirrorSlipPatches", false);
@@ -379,6 +382,11 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
     {
         Info<< ", " << label(stats.nInvertedAccepted)
             << " element(s) inverted, the mesh valid";
+    }
+    if (stats.nRotationAware)
+    {
+        Info<< ", " << stats.nRotationAware << " rotation-aware (the "
+            << "barycentric map refused)";
     }
     Info<< ", " << stats.nSubSteps << " sub-step(s)"
         << " (" << stats.nGraphBuilds << " build(s), "

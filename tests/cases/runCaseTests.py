@@ -753,6 +753,7 @@ BAD_DICTIONARIES = [
     ('mapping', 'rotating', ['rotating', 'rotationAware', 'barycentric']),
     ('graphInversion', 'sometimes', ['sometimes', 'subStep', 'meshDecides']),
     ('mirrorSlipPatches', 'sometimes', ['mirrorSlipPatches']),
+    ('rotationAwareFallback', 'sometimes', ['rotationAwareFallback']),
 ]
 
 
@@ -1388,7 +1389,7 @@ def checkMeshAllTimes(case, allGeometry=False):
 
 
 def pitchCase(runDir, label, degrees, steps, mapping='rotationAware',
-              solver='displacementDelaunayGraph', check=True):
+              solver='displacementDelaunayGraph', check=True, extra=None):
     """The two-element aerofoil of the failing class (gmsh boundary layers,
     fans at the sharp trailing edges) pitched rigidly about the quarter
     chord by degrees in steps equal time steps, graph fixed. Returns the
@@ -1406,6 +1407,9 @@ def pitchCase(runDir, label, degrees, steps, mapping='rotationAware',
             case.set('constant/dynamicMeshDict',
                      'displacementDelaunayGraphCoeffs/checkMeshMotion',
                      'false')
+        for entry, value in (extra or {}).items():
+            case.set('constant/dynamicMeshDict',
+                     'displacementDelaunayGraphCoeffs/' + entry, value)
     else:
         case.write('constant/dynamicMeshDict', """FoamFile
 { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }
@@ -1442,23 +1446,63 @@ def pitchStaysValid(runDir, degrees, steps):
 
 @test
 def aerofoil2D_barycentricMapFailsOnIt(runDir):
-    """The failing class: with the paper's map, 60 degrees in 20 steps
-    stops (cells would invert in any number of sub-steps); without the
-    mesh check it writes inverted cells."""
+    """The failing class: with the paper's map alone (no rotation-aware
+    fallback), 60 degrees in 20 steps stops (cells would invert in any
+    number of sub-steps); without the mesh check it writes inverted
+    cells."""
+    paper = {'rotationAwareFallback': 'false'}
     case, log, rc = pitchCase(runDir, 'barycentric', 60, 20,
-                              mapping='barycentric')
+                              mapping='barycentric', extra=paper)
     check(rc != 0 and 'inverts cells of the mesh' in log,
           'the barycentric map should fail on this mesh:\n' + log[-1500:])
     reached = case.times()[-1]
     check(float(reached) < 1, 'reached %s' % reached)
     case, log, rc = pitchCase(runDir, 'barycentricUnchecked', 60, 20,
-                              mapping='barycentric', check=False)
+                              mapping='barycentric', check=False, extra=paper)
     check(rc == 0, 'moveDynamicMesh failed:\n' + log[-1500:])
     q = checkMeshAllTimes(case)['1']
     check(not q['valid'], 'the unchecked barycentric map should tangle')
     return 'barycentric map stops after %.0f deg; unchecked, at 60 deg ' \
         '%d negative cells, %d wrong faces' \
         % (60*float(reached), q['nNegative'], q['nWrongFaces'])
+
+
+@test
+def aerofoil2D_defaultFallsBackToRotationAware(runDir):
+    """The default (barycentric map, rotation-aware where the mesh check
+    refuses it) on the failing class, 60 degrees in 20 steps: valid at
+    every step; the steps the paper's map carries are its own to the bit
+    (the paper's map alone, run beside, until it stops); the others say
+    they took the rotation-aware map."""
+    case, log, rc = pitchCase(runDir, 'defaultFallback', 60, 20,
+                              mapping='barycentric')
+    check(rc == 0, 'moveDynamicMesh failed:\n' + log[-2000:])
+    check('(rotationAware where the mesh check refuses it)' in log,
+          'the fallback is not announced:\n' + log[:3000])
+    q = checkMeshAllTimes(case)
+    check(len(q) == 21, 'checked %d times, expected 21' % len(q))
+    bad = [t for t, f in q.items() if not f['valid']]
+    check(not bad, 'invalid meshes at times %s' % bad)
+    lines = stepLines(log)
+    fellBack = [i for i, l in enumerate(lines) if 'rotation-aware (the' in l]
+    check(fellBack and fellBack[0] > 0,
+          'steps that fell back: %s (expected some, not the first)'
+          % fellBack)
+
+    paper, plog, prc = pitchCase(runDir, 'defaultFallbackPaper', 60, 20,
+                                 mapping='barycentric',
+                                 extra={'rotationAwareFallback': 'false'})
+    check(prc != 0, 'the paper\'s map alone should stop here')
+    shared = [t for t in paper.times() if t != '0']
+    check(shared, 'the paper\'s map wrote no step')
+    for t in shared:
+        check(np.all(case.points(t) == paper.points(t)),
+              'time %s differs from the paper\'s map' % t)
+    last = q[case.times()[-1]]
+    return 'valid at 20 steps; %d step(s) rotation-aware from step %d, the ' \
+        '%d before them the paper\'s map to the bit; at 60 deg max ' \
+        'non-orth %.1f' % (len(fellBack), fellBack[0] + 1, len(shared),
+                           last['maxNonOrth'])
 
 
 @test
@@ -1696,11 +1740,14 @@ def wing3D_rotationAwarePitch30In15Steps(runDir):
 @test
 def aerofoil2D_qualityTable(runDir):
     """checkMesh figures at 0, 30, 60, 90, 120 degrees (3 degrees a step):
-    both maps (the barycentric one without the mesh check, the paper's
-    method, since with it it stops) and displacementLaplacian; a markdown
-    table in runDir/aerofoil2D-quality.md."""
+    the default (the barycentric map, rotation-aware where the check
+    refuses it), both maps (the barycentric one without the mesh check, the
+    paper's method, since with it it stops) and displacementLaplacian; a
+    markdown table in runDir/aerofoil2D-quality.md."""
     angles = [0, 30, 60, 90, 120]
     runs = [
+        ('default (barycentric, rotation-aware where refused)',
+         dict(mapping='barycentric')),
         ('rotation-aware map', dict(mapping='rotationAware')),
         ('barycentric map (paper, checkMeshMotion false)',
          dict(mapping='barycentric', check=False)),
@@ -1734,10 +1781,11 @@ def aerofoil2D_qualityTable(runDir):
     with open(os.path.join(runDir, 'aerofoil2D-quality.md'), 'w') as f:
         f.write(table)
     print(table)
-    ra = results['rotation-aware map']
-    for a in [30, 60, 90]:
-        check(a in ra and ra[a]['valid'],
-              'rotation-aware map invalid at %d deg' % a)
+    for name in ['rotation-aware map',
+                 'default (barycentric, rotation-aware where refused)']:
+        for a in [30, 60, 90]:
+            check(a in results[name] and results[name][a]['valid'],
+                  '%s invalid at %d deg' % (name, a))
     return 'table in ' + os.path.join(runDir, 'aerofoil2D-quality.md')
 
 
