@@ -1175,6 +1175,97 @@ TEST_P(coreTest, rotationAwareAcceptHookGetsNoSingleLocation)
 }
 
 
+TEST_P(coreTest, rotationAwareFallbackOnlyWhereTheBarycentricMapIsRefused)
+{
+    // The slender body pitched 20 degrees: with the fallback, a check
+    // that passes everything keeps the paper's map to the bit; one that
+    // refuses the paper's result gets the rotation-aware one at the same
+    // sub-steps (no halving); one that refuses both halves the step and
+    // tries the paper's map first again
+    const int dim = GetParam();
+    std::vector<int> groups;
+    const field X = slenderBodyInBox(dim, groups);
+    const std::size_t nc = X.size()/dim;
+    double R[3][3];
+    rotation(20*M_PI/180, R);
+    const double zero[3] = {0, 0, 0};
+    field Y = affine(dim, X, R, zero);
+    for (std::size_t i = 0; i < nc; ++i)
+    {
+        if (groups[i] == 0)
+        {
+            std::copy(&X[dim*i], &X[dim*i] + dim, &Y[dim*i]);
+        }
+    }
+    const field P = meshPoints(dim, 400, rng);
+    const std::size_t n = P.size()/dim;
+    const graph g(dim, X.data(), nc);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+    ASSERT_EQ(g.nInverted(Y.data(), &w), 0u);
+
+    auto run = [&](const mapping& m, const acceptFunction& accept,
+                   motionStats& stats)
+    {
+        motionHooks hooks;
+        hooks.accept = accept;
+        field disp(P.size(), 0.0);
+        move(g, w, Y.data(), P.data(), n, disp.data(), 2, stats, hooks, m);
+        return disp;
+    };
+    const acceptFunction all = [](const double*, const pointWeights*)
+    {
+        return true;
+    };
+
+    mapping paper;
+    mapping rotating;
+    rotating.rotationAware = true;
+    rotating.groups = groups;
+    mapping fallback;
+    fallback.rotationAwareFallback = true;
+    fallback.groups = groups;
+
+    motionStats s0, s1, s2;
+    const field dPaper = run(paper, all, s0);
+    const field dRotating = run(rotating, all, s0);
+    ASSERT_NE(dPaper, dRotating);
+
+    // Everything passes: the paper's map
+    EXPECT_EQ(run(fallback, all, s1), dPaper);
+    EXPECT_EQ(s1.nRotationAware, 0);
+
+    // The paper's result refused: the rotation-aware one, not halved
+    const acceptFunction notPaper = [&](const double* d, const pointWeights*)
+    {
+        return !std::equal(dPaper.begin(), dPaper.end(), d);
+    };
+    EXPECT_EQ(run(fallback, notPaper, s2), dRotating);
+    EXPECT_EQ(s2.nRotationAware, 1);
+    EXPECT_EQ(s2.nRejected, 0);
+    EXPECT_EQ(s2.nGraphBuilds, 0);
+
+    // Both refused at the full step: halved, the paper's map first
+    int nCalls = 0;
+    std::vector<bool> singles;
+    const acceptFunction third = [&](const double*, const pointWeights* w1)
+    {
+        singles.push_back(w1 != nullptr);
+        return ++nCalls == 3;
+    };
+    motionStats s3;
+    run(fallback, third, s3);
+    EXPECT_EQ(nCalls, 3);
+    EXPECT_EQ(s3.nRejected, 1);
+    EXPECT_EQ(s3.nRotationAware, 0);
+    // The first call is the paper's full step (one affine map per element,
+    // so a single location), the second the rotation-aware one (none)
+    ASSERT_EQ(singles.size(), 3u);
+    EXPECT_TRUE(singles[0]);
+    EXPECT_FALSE(singles[1]);
+}
+
+
 TEST_P(coreTest, rotationAwareWrongGroupCountIsAnError)
 {
     const int dim = GetParam();
