@@ -129,15 +129,16 @@ void symmetricEigen(double A[Dim][Dim], double V[Dim][Dim], double l[Dim])
 }
 
 
-//- Least-squares gradient from the moments M = sum w dx dx^T and
-//  B = sum w dd dx^T: G = B M^+ on the span of M, whose projector goes to
-//  Pr. Where M spans nothing, G and Pr are zero.
+//- The least-squares gradient from the moments M = sum w dx dx^T and
+//  B = sum w dd dx^T is G = B Mp, Mp the pseudo-inverse of M on its span
+//  (eigenvalues above spanTolerance of the largest), whose projector goes
+//  to Pr. Where M spans nothing, Mp and Pr are zero. M alone: made once
+//  per graph (fitMoments).
 template<int Dim>
-void fitOnSpan
+void pseudoInverseOnSpan
 (
     const double M[Dim][Dim],
-    const double B[Dim][Dim],
-    double G[Dim][Dim],
+    double Mp[Dim][Dim],
     double Pr[Dim][Dim]
 )
 {
@@ -146,10 +147,9 @@ void fitOnSpan
     symmetricEigen<Dim>(A, V, l);
     const double lMax = *std::max_element(l, l + Dim);
 
-    double Mp[Dim][Dim] = {};
     for (int a = 0; a < Dim; ++a)
     {
-        for (int b = 0; b < Dim; ++b) Pr[a][b] = 0;
+        for (int b = 0; b < Dim; ++b) Mp[a][b] = Pr[a][b] = 0;
     }
     for (int e = 0; e < Dim; ++e)
     {
@@ -163,13 +163,84 @@ void fitOnSpan
             }
         }
     }
+}
+
+
+//- G = B Mp (Mp row-major, Dim*Dim)
+template<int Dim>
+void multiply(const double B[Dim][Dim], const double* Mp, double G[Dim][Dim])
+{
     for (int a = 0; a < Dim; ++a)
     {
         for (int b = 0; b < Dim; ++b)
         {
             double sum = 0;
-            for (int k = 0; k < Dim; ++k) sum += B[a][k]*Mp[k][b];
+            for (int k = 0; k < Dim; ++k) sum += B[a][k]*Mp[Dim*k + b];
             G[a][b] = sum;
+        }
+    }
+}
+
+
+//- Per control point of fitMoments: Mp (same group), P (its projector),
+//  Mp (all neighbours), the flag that the group spans every direction
+template<int Dim>
+constexpr std::size_t fitStride = 3*Dim*Dim + 1;
+
+
+template<int Dim>
+void fitMomentsDim
+(
+    const graph& g,
+    const int* groups,
+    std::vector<double>& F
+)
+{
+    const std::vector<double>& x = g.points();
+    const std::vector<int>& start = g.neighbourStart();
+    const std::vector<int>& nbrs = g.neighbours();
+    const std::size_t nc = g.nControlPoints();
+    constexpr std::size_t S = fitStride<Dim>;
+    F.assign(S*nc, 0.0);
+
+    for (std::size_t i = 0; i < nc; ++i)
+    {
+        double Mg[Dim][Dim] = {}, Ma[Dim][Dim] = {};
+        for (int n = start[i]; n < start[i + 1]; ++n)
+        {
+            const std::size_t j = nbrs[n];
+            double dx[Dim], l2 = 0;
+            for (int k = 0; k < Dim; ++k)
+            {
+                dx[k] = x[Dim*j + k] - x[Dim*i + k];
+                l2 += dx[k]*dx[k];
+            }
+            if (!(l2 > 0)) continue;
+            const bool same =
+                j < nc && (!groups || groups[j] == groups[i]);
+            for (int a = 0; a < Dim; ++a)
+            {
+                for (int b = 0; b < Dim; ++b)
+                {
+                    const double m = dx[a]*dx[b]/l2;
+                    Ma[a][b] += m;
+                    if (same) Mg[a][b] += m;
+                }
+            }
+        }
+
+        double* f = &F[S*i];
+        double (*Mpg)[Dim] = reinterpret_cast<double (*)[Dim]>(f);
+        double (*Pg)[Dim] = reinterpret_cast<double (*)[Dim]>(f + Dim*Dim);
+        double (*Mpa)[Dim] = reinterpret_cast<double (*)[Dim]>(f + 2*Dim*Dim);
+        double Pa[Dim][Dim];
+        pseudoInverseOnSpan<Dim>(Mg, Mpg, Pg);
+        double trace = 0;
+        for (int a = 0; a < Dim; ++a) trace += Pg[a][a];
+        f[S - 1] = trace > Dim - 0.5;
+        if (!f[S - 1])
+        {
+            pseudoInverseOnSpan<Dim>(Ma, Mpa, Pa);
         }
     }
 }
@@ -190,6 +261,8 @@ void fitGradientsDim
     const std::vector<int>& nbrs = g.neighbours();
     const std::size_t nc = g.nControlPoints();
     const std::size_t nPoints = x.size()/Dim;
+    const std::vector<double>& F = g.fitMoments(groups);
+    constexpr std::size_t S = fitStride<Dim>;
 
     for (std::size_t i = 0; i < nPoints; ++i)
     {
@@ -199,10 +272,11 @@ void fitGradientsDim
             std::copy(hullGradient, hullGradient + Dim*Dim, Gi);
             continue;
         }
+        const double* f = &F[S*i];
+        const bool full = f[S - 1] != 0;
 
         // Moments over the same-group neighbours and over all
-        double Mg[Dim][Dim] = {}, Bg[Dim][Dim] = {};
-        double Ma[Dim][Dim] = {}, Ba[Dim][Dim] = {};
+        double Bg[Dim][Dim] = {}, Ba[Dim][Dim] = {};
         for (int n = start[i]; n < start[i + 1]; ++n)
         {
             const std::size_t j = nbrs[n];
@@ -222,27 +296,20 @@ void fitGradientsDim
             {
                 for (int b = 0; b < Dim; ++b)
                 {
-                    const double m = dx[a]*dx[b]/l2, d = dd[a]*dx[b]/l2;
-                    Ma[a][b] += m;
+                    const double d = dd[a]*dx[b]/l2;
                     Ba[a][b] += d;
-                    if (same)
-                    {
-                        Mg[a][b] += m;
-                        Bg[a][b] += d;
-                    }
+                    if (same) Bg[a][b] += d;
                 }
             }
         }
 
         // G = G_group P + G_all (I - P), P the projector onto the group's
-        // span (G_group = G_group P already)
-        double Gg[Dim][Dim], Pg[Dim][Dim], Ga[Dim][Dim], Pa[Dim][Dim];
-        fitOnSpan<Dim>(Mg, Bg, Gg, Pg);
+        // span (G_group = G_group P already); G_group = B_group Mp_group
+        double Gg[Dim][Dim], Ga[Dim][Dim];
+        multiply<Dim>(Bg, f, Gg);
 
         // The group spans every direction (a closed body, a box): done
-        double trace = 0;
-        for (int a = 0; a < Dim; ++a) trace += Pg[a][a];
-        if (trace > Dim - 0.5)
+        if (full)
         {
             for (int a = 0; a < Dim; ++a)
             {
@@ -251,13 +318,14 @@ void fitGradientsDim
             continue;
         }
 
-        fitOnSpan<Dim>(Ma, Ba, Ga, Pa);
+        const double* Pg = f + Dim*Dim;
+        multiply<Dim>(Ba, f + 2*Dim*Dim, Ga);
         for (int a = 0; a < Dim; ++a)
         {
             for (int b = 0; b < Dim; ++b)
             {
                 double sum = Gg[a][b] + Ga[a][b];
-                for (int k = 0; k < Dim; ++k) sum -= Ga[a][k]*Pg[k][b];
+                for (int k = 0; k < Dim; ++k) sum -= Ga[a][k]*Pg[Dim*k + b];
                 Gi[Dim*a + b] = sum;
             }
         }
@@ -489,6 +557,30 @@ void mapIncrement
     {
         mapIncrementDim<3>(w, inc.data(), disp);
     }
+}
+
+
+const std::vector<double>& graph::fitMoments(const int* groups) const
+{
+    const std::size_t nc = nControlPoints();
+    std::vector<int> these;
+    if (groups)
+    {
+        these.assign(groups, groups + nc);
+    }
+    if (fitMoments_.empty() || these != fitGroups_)
+    {
+        if (dim() == 2)
+        {
+            fitMomentsDim<2>(*this, groups, fitMoments_);
+        }
+        else
+        {
+            fitMomentsDim<3>(*this, groups, fitMoments_);
+        }
+        fitGroups_.swap(these);
+    }
+    return fitMoments_;
 }
 
 

@@ -166,6 +166,11 @@ private:
         //- The CGAL triangulation and the flat element list
         std::unique_ptr<impl> impl_;
 
+        //- The gradient fit's per-vertex inverse moments (fitMoments),
+        //  and the groups they were made for
+        mutable std::vector<double> fitMoments_;
+        mutable std::vector<int> fitGroups_;
+
 
 public:
 
@@ -239,6 +244,15 @@ public:
         //  Made on first use.
         const std::vector<int>& neighbourStart() const;
         const std::vector<int>& neighbours() const;
+
+        //- What the gradient fit (fitGradients) takes from the build
+        //  positions alone, per control point: the inverse moments of its
+        //  same-group and of all its neighbours on their spans, the
+        //  projector onto the same-group span, whether that spans every
+        //  direction. Made on first use for the given groups (nullptr:
+        //  one group), so that a fit per step costs a pass over the
+        //  neighbours and no eigen-decomposition.
+        const std::vector<double>& fitMoments(const int* groups) const;
 
         //- Locate n points (dim coordinates each) and store their elements
         //  and weights. Walks from the previous point's element over the
