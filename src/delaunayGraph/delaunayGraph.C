@@ -188,6 +188,37 @@ template<int Dim>
 constexpr std::size_t fitStride = 3*Dim*Dim + 1;
 
 
+//- Visit the graph neighbours j of control point i apart from it at the
+//  build positions: visit(j, dx = x_j - x_i, |dx|^2, whether j is a control
+//  point of i's group)
+template<int Dim, class Visit>
+inline void forEachNeighbour
+(
+    const graph& g,
+    const int* groups,
+    const std::size_t i,
+    const Visit& visit
+)
+{
+    const std::vector<double>& x = g.points();
+    const std::vector<int>& start = g.neighbourStart();
+    const std::vector<int>& nbrs = g.neighbours();
+    const std::size_t nc = g.nControlPoints();
+    for (int n = start[i]; n < start[i + 1]; ++n)
+    {
+        const std::size_t j = nbrs[n];
+        double dx[Dim], l2 = 0;
+        for (int k = 0; k < Dim; ++k)
+        {
+            dx[k] = x[Dim*j + k] - x[Dim*i + k];
+            l2 += dx[k]*dx[k];
+        }
+        if (!(l2 > 0)) continue;
+        visit(j, dx, l2, j < nc && (!groups || groups[j] == groups[i]));
+    }
+}
+
+
 template<int Dim>
 void fitMomentsDim
 (
@@ -196,9 +227,6 @@ void fitMomentsDim
     std::vector<double>& F
 )
 {
-    const std::vector<double>& x = g.points();
-    const std::vector<int>& start = g.neighbourStart();
-    const std::vector<int>& nbrs = g.neighbours();
     const std::size_t nc = g.nControlPoints();
     constexpr std::size_t S = fitStride<Dim>;
     F.assign(S*nc, 0.0);
@@ -206,28 +234,22 @@ void fitMomentsDim
     for (std::size_t i = 0; i < nc; ++i)
     {
         double Mg[Dim][Dim] = {}, Ma[Dim][Dim] = {};
-        for (int n = start[i]; n < start[i + 1]; ++n)
-        {
-            const std::size_t j = nbrs[n];
-            double dx[Dim], l2 = 0;
-            for (int k = 0; k < Dim; ++k)
+        forEachNeighbour<Dim>
+        (
+            g, groups, i,
+            [&](std::size_t, const double* dx, double l2, bool same)
             {
-                dx[k] = x[Dim*j + k] - x[Dim*i + k];
-                l2 += dx[k]*dx[k];
-            }
-            if (!(l2 > 0)) continue;
-            const bool same =
-                j < nc && (!groups || groups[j] == groups[i]);
-            for (int a = 0; a < Dim; ++a)
-            {
-                for (int b = 0; b < Dim; ++b)
+                for (int a = 0; a < Dim; ++a)
                 {
-                    const double m = dx[a]*dx[b]/l2;
-                    Ma[a][b] += m;
-                    if (same) Mg[a][b] += m;
+                    for (int b = 0; b < Dim; ++b)
+                    {
+                        const double m = dx[a]*dx[b]/l2;
+                        Ma[a][b] += m;
+                        if (same) Mg[a][b] += m;
+                    }
                 }
             }
-        }
+        );
 
         double* f = &F[S*i];
         double (*Mpg)[Dim] = reinterpret_cast<double (*)[Dim]>(f);
@@ -257,8 +279,6 @@ void fitGradientsDim
 )
 {
     const std::vector<double>& x = g.points();
-    const std::vector<int>& start = g.neighbourStart();
-    const std::vector<int>& nbrs = g.neighbours();
     const std::size_t nc = g.nControlPoints();
     const std::size_t nPoints = x.size()/Dim;
     const std::vector<double>& F = g.fitMoments(groups);
@@ -277,31 +297,29 @@ void fitGradientsDim
 
         // Moments over the same-group neighbours and over all
         double Bg[Dim][Dim] = {}, Ba[Dim][Dim] = {};
-        for (int n = start[i]; n < start[i + 1]; ++n)
-        {
-            const std::size_t j = nbrs[n];
-            double dx[Dim], dd[Dim], l2 = 0;
-            for (int k = 0; k < Dim; ++k)
+        forEachNeighbour<Dim>
+        (
+            g, groups, i,
+            [&](std::size_t j, const double* dx, double l2, bool same)
             {
-                dx[k] = x[Dim*j + k] - x[Dim*i + k];
-                dd[k] =
-                    (y[Dim*j + k] - x[Dim*j + k])
-                  - (y[Dim*i + k] - x[Dim*i + k]);
-                l2 += dx[k]*dx[k];
-            }
-            if (!(l2 > 0)) continue;
-            const bool same =
-                j < nc && (!groups || groups[j] == groups[i]);
-            for (int a = 0; a < Dim; ++a)
-            {
-                for (int b = 0; b < Dim; ++b)
+                double dd[Dim];
+                for (int k = 0; k < Dim; ++k)
                 {
-                    const double d = dd[a]*dx[b]/l2;
-                    Ba[a][b] += d;
-                    if (same) Bg[a][b] += d;
+                    dd[k] =
+                        (y[Dim*j + k] - x[Dim*j + k])
+                      - (y[Dim*i + k] - x[Dim*i + k]);
+                }
+                for (int a = 0; a < Dim; ++a)
+                {
+                    for (int b = 0; b < Dim; ++b)
+                    {
+                        const double d = dd[a]*dx[b]/l2;
+                        Ba[a][b] += d;
+                        if (same) Bg[a][b] += d;
+                    }
                 }
             }
-        }
+        );
 
         // G = G_group P + G_all (I - P), P the projector onto the group's
         // span (G_group = G_group P already); G_group = B_group Mp_group

@@ -357,6 +357,20 @@ def sphere3D_affineMotionIsExactInside(runDir):
                           '(1 2 3)', '(0.1 -0.2 0.3)')
 
 
+def decompose(case, nProcs, coeffs=None, method='simple'):
+    """decomposePar with a decomposeParDict of nProcs subdomains (simple
+    (nProcs 1 1) unless coeffs and method say otherwise)"""
+    case.write('system/decomposeParDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object decomposeParDict;
+}
+numberOfSubdomains %d;
+method %s;
+coeffs { %s }
+""" % (nProcs, method, coeffs or 'n (%d 1 1);' % nProcs))
+    case.run('decomposePar')
+
+
 def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
                           corners=False, bodyCondition=None):
     """Decomposed runs give the serial points (reconstructPar)."""
@@ -380,15 +394,7 @@ def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
     slog = serial.run('moveDynamicMesh')
     nSub = max(int(v) for v in re.findall(r'(\d+) sub-step\(s\)', slog))
 
-    par.write('system/decomposeParDict', """FoamFile
-{
-    version 2.0; format ascii; class dictionary; object decomposeParDict;
-}
-numberOfSubdomains %d;
-method %s;
-coeffs { %s }
-""" % (nProcs, method, coeffs))
-    par.run('decomposePar')
+    decompose(par, nProcs, coeffs, method)
     log = par.run('moveDynamicMesh', np_=nProcs)
     check(len(stepLines(log)) == 2, 'expected 2 step lines in parallel')
     check(re.findall(r'(\d+) sub-step', log) == re.findall(r'(\d+) sub-step',
@@ -509,15 +515,7 @@ def sphere3D_graphInversionMeshDecides(runDir):
     logs = {p: cases[p].run('moveDynamicMesh')
             for p in ['subStep', 'meshDecides']}
     par = cases['meshDecidesPar']
-    par.write('system/decomposeParDict', """FoamFile
-{
-    version 2.0; format ascii; class dictionary; object decomposeParDict;
-}
-numberOfSubdomains 2;
-method simple;
-coeffs { n (2 1 1); }
-""")
-    par.run('decomposePar')
+    decompose(par, 2)
     logs['meshDecidesPar'] = par.run('moveDynamicMesh', np_=2)
     par.run('reconstructPar')
 
@@ -583,15 +581,7 @@ def restartContinues(runDir, name, nProcs):
     parts = newCase(name, runDir, 'restart-%d' % nProcs)
     parts.set('system/controlDict', 'endTime', '0.5')
     if nProcs > 1:
-        parts.write('system/decomposeParDict', """FoamFile
-{
-    version 2.0; format ascii; class dictionary; object decomposeParDict;
-}
-numberOfSubdomains %d;
-method simple;
-coeffs { n (%d 1 1); }
-""" % (nProcs, nProcs))
-        parts.run('decomposePar')
+        decompose(parts, nProcs)
     parts.run('moveDynamicMesh', np_=nProcs, log='log.first')
     parts.set('system/controlDict', 'startFrom', 'latestTime')
     parts.set('system/controlDict', 'endTime', '1')
@@ -864,15 +854,7 @@ def meshCheckAgrees(runDir, name, dual=False, nProcs=1):
         check(re.search(r'polyhedra:\s+[1-9]', text) is not None,
               'polyDualMesh gave no polyhedra')
     if nProcs > 1:
-        case.write('system/decomposeParDict', """FoamFile
-{
-    version 2.0; format ascii; class dictionary; object decomposeParDict;
-}
-numberOfSubdomains %d;
-method simple;
-coeffs { n (%d 1 1); }
-""" % (nProcs, nProcs))
-        case.run('decomposePar')
+        decompose(case, nProcs)
     log = case.run('Test-meshMotionCheck', np_=nProcs)
     check('\nOK\n' in log, log[-1500:])
     m = re.search(r'Agree (\d+), disagree (\d+); (\d+) valid, (\d+) invalid'
@@ -1114,15 +1096,7 @@ def movingConeParallel(runDir, label, coeffs=''):
     worst = drift = 0
     for n in ['(2 1 1)', '(1 2 1)']:
         par = make(n[1:-1].replace(' ', ''))
-        par.write('system/decomposeParDict', """FoamFile
-{
-    version 2.0; format ascii; class dictionary; object decomposeParDict;
-}
-numberOfSubdomains 2;
-method simple;
-coeffs { n %s; }
-""" % n)
-        par.run('decomposePar')
+        decompose(par, 2, 'n %s;' % n)
         log = par.run('moveDynamicMesh', np_=2)
         stepsAllValid(log)
         par.run('reconstructPar')
@@ -1270,15 +1244,7 @@ def channel2D_mirroredSymmetryPlaneLetsTheBodyApproach(runDir):
     # Decomposed across the body: the serial points
     par = channelFolding(runDir, 'mirrored-parallel', True)
     par.set('system/controlDict', 'endTime', '0.5')
-    par.write('system/decomposeParDict', """FoamFile
-{
-    version 2.0; format ascii; class dictionary; object decomposeParDict;
-}
-numberOfSubdomains 2;
-method simple;
-coeffs { n (2 1 1); }
-""")
-    par.run('decomposePar')
+    decompose(par, 2)
     par.run('moveDynamicMesh', np_=2)
     par.run('reconstructPar')
     worstPar = max(np.abs(par.points(t) - case.points(t)).max()
