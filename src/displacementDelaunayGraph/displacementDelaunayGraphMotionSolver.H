@@ -44,9 +44,10 @@ Description
        planes with normals that do not move.
     6. The moved mesh, with the constrained displacement that is used, is
        checked with polyMesh::checkMeshMotion's criteria (checkMeshMotion):
-       a motion that would invert a cell is done again in more sub-steps,
-       and if it still would, a FatalError stops the run before anything is
-       written.
+       a motion that would invert a cell is done again, first with the
+       rotation-aware map (below; rotationAwareFallback), then in more
+       sub-steps, and if it still would, a FatalError stops the run before
+       anything is written.
 
     A case one cell thick with empty front and back patches is 2D
     (delaunayGraphSpace). The graph has 2^d virtual corners beyond the
@@ -65,6 +66,13 @@ Description
     body instead of translating. Affine motions stay exact and zero motion
     moves nothing; the map is not affine inside an element, so every cell
     is checked (delaunayGraph.H).
+    By default (rotationAwareFallback) the barycentric map is kept wherever
+    the check passes it, to the bit, and the rotation-aware map takes the
+    steps it refuses (a body turning inside fans of thin layers).
+
+    With mirrorSlipPatches the control points' mirror images across the
+    flat slip and symmetry patches that bound the mesh join the graph, so
+    that those planes slide with the motion beside them.
 
     Decomposed runs gather the control points on every processor (sorted
     and merged by coordinates), so that each builds the same graph as the
