@@ -164,8 +164,10 @@ public:
             return groups_;
         }
 
-        //- Control-point values of a point field, gathered from all
-        //  processors, in the graph's order (nDim per point). A reduction.
+        //- Control-point values of a vector field (a displacement),
+        //  gathered from all processors, in the graph's order (nDim per
+        //  point); the images take their originals' values mirrored. A
+        //  reduction.
         std::vector<double> values(const UList<vector>& pf) const;
 
         //- Control-point positions for a displacement field: points0()
