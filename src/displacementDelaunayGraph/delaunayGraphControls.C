@@ -248,6 +248,13 @@ Foam::delaunayGraphControls::delaunayGraphControls
         double magN = 0;
         for (label k = 0; k < nd; ++k) magN += n[k]*n[k];
         magN = std::sqrt(magN);
+        if (!(magN > 0.5))
+        {
+            // Not a plane of the graph's space (parallel to a 2D case's
+            // plane): nothing to mirror across
+            for (label k = 0; k < nd; ++k) n[k] = 0;
+            continue;
+        }
         for (label k = 0; k < nd; ++k) n[k] /= magN;
 
         for (label i = 0; i < nControls; ++i)
