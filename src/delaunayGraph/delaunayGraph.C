@@ -580,13 +580,14 @@ void mapIncrement
 
 const std::vector<double>& graph::fitMoments(const int* groups) const
 {
+    // Compared in place: a step's fit allocates nothing here
     const std::size_t nc = nControlPoints();
-    std::vector<int> these;
-    if (groups)
-    {
-        these.assign(groups, groups + nc);
-    }
-    if (fitMoments_.empty() || these != fitGroups_)
+    const bool same =
+        groups
+      ? fitGroups_.size() == nc
+     && std::equal(fitGroups_.begin(), fitGroups_.end(), groups)
+      : fitGroups_.empty();
+    if (fitMoments_.empty() || !same)
     {
         if (dim() == 2)
         {
@@ -596,7 +597,7 @@ const std::vector<double>& graph::fitMoments(const int* groups) const
         {
             fitMomentsDim<3>(*this, groups, fitMoments_);
         }
-        fitGroups_.swap(these);
+        fitGroups_.assign(groups, groups ? groups + nc : groups);
     }
     return fitMoments_;
 }

@@ -28,6 +28,8 @@ License
 #include "IStringStream.H"
 #include "OStringStream.H"
 
+#include <vector>
+
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
@@ -54,7 +56,7 @@ Foam::point lexicographicExtreme
 (
     const Foam::pointField& points0,
     const Foam::labelList& pointLabels,
-    Foam::boolList alive,
+    std::vector<char> alive,
     const bool largest
 )
 {
@@ -119,7 +121,7 @@ bool boundingPlane
     }
 
     const labelList& meshPoints = pp.meshPoints();
-    const boolList all(meshPoints.size(), true);
+    const std::vector<char> all(meshPoints.size(), true);
     const point a(lexicographicExtreme(points0, meshPoints, all, false));
     const point b(lexicographicExtreme(points0, meshPoints, all, true));
 
@@ -129,7 +131,7 @@ bool boundingPlane
         farthest = max(farthest, magSqr((points0[pointi] - a) ^ (b - a)));
     }
     reduce(farthest, maxOp<scalar>());
-    boolList atFarthest(meshPoints.size());
+    std::vector<char> atFarthest(meshPoints.size());
     forAll(meshPoints, i)
     {
         atFarthest[i] =
@@ -172,7 +174,8 @@ bool boundingPlane
 Foam::displacementConstraints::displacementConstraints
 (
     const pointVectorField& pointDisplacement,
-    const pointField& points0
+    const pointField& points0,
+    const bool findBoundingPlanes
 )
 :
     mesh_(pointDisplacement.mesh()())
@@ -186,15 +189,21 @@ Foam::displacementConstraints::displacementConstraints
     List<pointConstraint> constraints(nPoints);
     DynamicList<word> names;
     DynamicList<plane> planes;
-    DynamicList<word> planeNames;
+    DynamicList<word> planeNames, otherNames;
     const scalar planeTol =
-        1e-6*boundBox(points0, true).mag();
+        findBoundingPlanes ? 1e-6*boundBox(points0, true).mag() : 0;
 
-    // Flat sliding patches that bound the mesh, once per plane
+    // Flat sliding patches that bound the mesh, once per plane (every
+    // processor alike: the flag and the patch order are the same)
     auto addBoundingPlane = [&](const polyPatch& pp)
     {
+        if (!findBoundingPlanes) return;
         vector c, n;
-        if (!boundingPlane(pp, points0, planeTol, c, n)) return;
+        if (!boundingPlane(pp, points0, planeTol, c, n))
+        {
+            otherNames.append(pp.name());
+            return;
+        }
         planeNames.append(pp.name());
         for (const plane& pl : planes)
         {
@@ -333,6 +342,7 @@ Foam::displacementConstraints::displacementConstraints
     patchNames_.transfer(names);
     boundingPlanes_.transfer(planes);
     boundingPatchNames_.transfer(planeNames);
+    unboundingPatchNames_.transfer(otherNames);
 }
 
 

@@ -104,6 +104,10 @@ class displacementConstraints
         //- Names of the patches on those planes
         wordList boundingPatchNames_;
 
+        //- Names of the other sliding patches but wedges: not flat, or
+        //  not bounding the mesh
+        wordList unboundingPatchNames_;
+
 
     // Private Member Functions
 
@@ -118,21 +122,24 @@ public:
 
     // Constructors
 
-        //- Construct for a displacement field's conditions at points0. A
-        //  reduction: every processor constructs it.
+        //- Construct for a displacement field's conditions at points0,
+        //  with findBoundingPlanes the planes of the flat sliding patches
+        //  that bound the mesh (else none). A reduction: every processor
+        //  constructs it.
         displacementConstraints
         (
             const pointVectorField& pointDisplacement,
-            const pointField& points0
+            const pointField& points0,
+            const bool findBoundingPlanes = false
         );
 
 
     // Member Functions
 
-        //- The planes of the flat sliding patches (symmetryPlane, slip,
-        //  symmetry, fixedNormalSlip; not wedge) at points0 that bound
-        //  the mesh, one per plane (patches on the same plane merged), in
-        //  patch order, outward normals
+        //- With findBoundingPlanes, the planes of the flat sliding patches
+        //  (symmetryPlane, slip, symmetry, fixedNormalSlip; not wedge) at
+        //  points0 that bound the mesh, one per plane (patches on the same
+        //  plane merged), in patch order, outward normals
         const List<plane>& boundingPlanes() const
         {
             return boundingPlanes_;
@@ -142,6 +149,12 @@ public:
         const wordList& boundingPatchNames() const
         {
             return boundingPatchNames_;
+        }
+
+        //- With findBoundingPlanes, the other sliding patches but wedges
+        const wordList& unboundingPatchNames() const
+        {
+            return unboundingPatchNames_;
         }
 
         //- Names of the patches whose constraints change a mapped

@@ -25,7 +25,6 @@ Description
 #include "addToRunTimeSelectionTable.H"
 #include "foamCompat.H"
 #include "mapPolyMesh.H"
-#include "wedgePolyPatch.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -89,55 +88,40 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
     space_.reset(new delaunayGraphSpace(mesh(), points0()));
     constraints_.reset
     (
-        new displacementConstraints(pointDisplacement_, points0())
+        new displacementConstraints
+        (
+            pointDisplacement_, points0(), mirrorSlipPatches_
+        )
     );
     controls_.reset
     (
         new delaunayGraphControls
         (
             mesh(), *space_, points0(), controlPatches_, cornerPatches_,
-            mirrorSlipPatches_
-          ? constraints_->boundingPlanes() : List<plane>(),
-            coeffDict()
+            constraints_->boundingPlanes(), coeffDict()
         )
     );
     motionCheck_.reset(new meshMotionCheck(mesh()));
 
     // Sliding patches that cannot be mirrored: named, they keep the
     // constraint after the map
-    if (mirrorSlipPatches_)
+    if (mirrorSlipPatches_ && constraints_->boundingPlanes().empty())
     {
-        DynamicList<word> notMirrored;
-        for (const word& name : constraints_->patchNames())
-        {
-            const label patchi = mesh().boundaryMesh().findPatchID(name);
-            if
-            (
-                !constraints_->boundingPatchNames().found(name)
-             && !isA<wedgePolyPatch>(mesh().boundaryMesh()[patchi])
-             && !mesh().boundaryMesh()[patchi].coupled()
-            )
-            {
-                notMirrored.append(name);
-            }
-        }
-        if (constraints_->boundingPlanes().empty())
-        {
-            WarningInFunction
-                << "mirrorSlipPatches true in " << coeffDict().name()
-                << ", but no symmetryPlane, symmetry, slip or fixedNormalSlip "
-                << "patch is flat and bounds the mesh (every point on the "
-                << "inner side of its plane): no patch is mirrored." << endl;
-        }
-        else if (notMirrored.size())
-        {
-            WarningInFunction
-                << "mirrorSlipPatches true in " << coeffDict().name()
-                << ": the sliding patches " << flatOutput(notMirrored)
-                << " are not flat or do not bound the mesh (every point on "
-                << "the inner side of their plane), so they have no images "
-                << "and follow their constraints after the map." << endl;
-        }
+        WarningInFunction
+            << "mirrorSlipPatches true in " << coeffDict().name()
+            << ", but no symmetryPlane, symmetry, slip or fixedNormalSlip "
+            << "patch is flat and bounds the mesh (every point on the "
+            << "inner side of its plane): no patch is mirrored." << endl;
+    }
+    else if (constraints_->unboundingPatchNames().size())
+    {
+        WarningInFunction
+            << "mirrorSlipPatches true in " << coeffDict().name()
+            << ": the sliding patches "
+            << flatOutput(constraints_->unboundingPatchNames())
+            << " are not flat or do not bound the mesh (every point on "
+            << "the inner side of their plane), so they have no images "
+            << "and follow their constraints after the map." << endl;
     }
 
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
