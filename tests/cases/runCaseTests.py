@@ -1131,7 +1131,7 @@ def movingCone_mirroredTopEveryStepParallelMatchesSerial(runDir):
         runDir, 'mirroredEveryStep',
         'graphUpdate everyStep; mirrorSlipPatches true;')
     check(re.search(r'298 of them images across the plane\(s\) of '
-                    r'2\(farFieldMoving farField\)', slog) is not None,
+                    r'2?\(farFieldMoving farField\)', slog) is not None,
           'not the 298 images of the top (302 control points, 4 on '
           'it):\n' + slog[:3000])
     return says
@@ -1225,7 +1225,9 @@ def channel2D_mirroredSymmetryPlaneLetsTheBodyApproach(runDir):
     plane to mirror warns."""
     case = channelFolding(runDir, 'mirrored', True)
     log = case.run('moveDynamicMesh')
-    check('47 of them images across the plane(s) of 1(top)' in log,
+    # v1912 writes a short list with its size, 1(top); v2412 as (top)
+    check(re.search(r'47 of them images across the plane\(s\) of '
+                    r'1?\(top\)', log) is not None,
           'no images of the 47 control points:\n' + log[-1500:])
     check(len(stepLines(log)) == 4, 'expected 4 step lines')
     p0 = case.points()
