@@ -200,11 +200,11 @@ Foam::displacementDelaunayGraphMotionSolver::meshDecides
     // combined)
     const locatedDelaunayGraph* g = &graph0(stats, combine);
     delaunayGraph::stopwatch watch;
-    std::size_t nInverted = g->graph().nInverted(Y.data(), &g->weights());
+    std::size_t nInverted = g->nInverted(Y);
     if (nInverted && rebuilt_)
     {
         g = rebuilt_.get();
-        nInverted = g->graph().nInverted(Y.data(), &g->weights());
+        nInverted = g->nInverted(Y);
     }
     stats.mapTime += watch.seconds();
     if (nInverted == 0)

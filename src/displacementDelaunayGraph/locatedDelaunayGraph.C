@@ -52,9 +52,17 @@ Foam::locatedDelaunayGraph::locatedDelaunayGraph
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::locatedDelaunayGraph::valid(const std::vector<double>& Y) const
+std::size_t Foam::locatedDelaunayGraph::nInverted
+(
+    const std::vector<double>& Y
+) const
 {
-    return graph_->nInverted(Y.data(), &weights_) == 0;
+    if (Y != invertedAt_)
+    {
+        nInvertedAt_ = graph_->nInverted(Y.data(), &weights_);
+        invertedAt_ = Y;
+    }
+    return nInvertedAt_;
 }
 
 

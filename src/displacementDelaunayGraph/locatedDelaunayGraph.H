@@ -94,6 +94,11 @@ class locatedDelaunayGraph
         //- Cells that straddle the elements holding points, once found
         mutable std::unique_ptr<bitSet> straddling_;
 
+        //- The last control points nInverted was asked for, and its answer:
+        //  a step with graphInversion meshDecides asks twice for one Y
+        mutable std::vector<double> invertedAt_;
+        mutable std::size_t nInvertedAt_ = 0;
+
 
     // Private Member Functions
 
@@ -155,9 +160,16 @@ public:
             return timeName_;
         }
 
+        //- Number of the elements that hold points and do not stay
+        //  positive with the control points at Y (the last answer kept)
+        std::size_t nInverted(const std::vector<double>& Y) const;
+
         //- Whether every element that holds points stays positive with the
         //  control points at Y
-        bool valid(const std::vector<double>& Y) const;
+        bool valid(const std::vector<double>& Y) const
+        {
+            return nInverted(Y) == 0;
+        }
 
         //- The cells whose points are not all in one element that holds
         //  points: those the map may deform beyond an affine motion
