@@ -31,6 +31,7 @@ import re
 import shutil
 import subprocess
 import sys
+import time
 
 here = os.path.dirname(os.path.abspath(__file__))
 project = os.path.abspath(os.path.join(here, '..', '..'))
@@ -586,13 +587,13 @@ def pictures(out, mesh, results):
               for label, r in results.items()
               if 'failed' not in r and 'no mesh check' not in label]
     names = []
-    for label, case, time, dy in shots:
+    for label, case, when, dy in shots:
         name = 'section_%s.png' % caseName(label)
-        run([plot, '-case', case, '-time', time, '-normal', 'z',
+        run([plot, '-case', case, '-time', when, '-normal', 'z',
              '-at', '%g' % z, '-window', '%g' % (x0 - 0.12),
              '%g' % (x0 + 0.55), '%g' % (dy - 0.17), '%g' % (dy + 0.17),
              '-title', 'section z = %.2f near the tip, %s%s'
-             % (z, label, '' if time == 'constant' else ', %s deg' % STEPS),
+             % (z, label, '' if when == 'constant' else ', %s deg' % STEPS),
              '-o', os.path.join(out, 'images', name)],
             os.path.join(out, 'log.plotMeshSlice'))
         names.append((label, name))
@@ -703,6 +704,238 @@ def snakeRiverCanyon(out, small):
     return text, bad
 
 
+WING_SOLVERS = [
+    # label, dynamicMeshDict (None: the tutorial's), wing condition (True:
+    # sixDoFRigidBodyDisplacement, the body integrated by the wing's
+    # pointDisplacement condition)
+    ("sixDoFRigidBodyMotion (the tutorial's)", None, False),
+    ('delaunayGraph (default)',
+     'dynamicFvMesh dynamicMotionSolverFvMesh;\n'
+     'motionSolverLibs (delaunayGraphMotion sixDoFRigidBodyMotion);\n'
+     'motionSolver displacementDelaunayGraph;\n', True),
+    ('delaunayGraph, no mesh check',
+     'dynamicFvMesh dynamicMotionSolverFvMesh;\n'
+     'motionSolverLibs (delaunayGraphMotion sixDoFRigidBodyMotion);\n'
+     'motionSolver displacementDelaunayGraph;\n'
+     'displacementDelaunayGraphCoeffs { checkMeshMotion false; }\n', True),
+    ('displacementLaplacian',
+     'dynamicFvMesh dynamicMotionSolverFvMesh;\n'
+     'motionSolverLibs (fvMotionSolvers sixDoFRigidBodyMotion);\n'
+     'motionSolver displacementLaplacian;\n'
+     'displacementLaplacianCoeffs '
+     '{ diffusivity quadratic inverseDistance (wing); }\n', True),
+    # The flow alone on the mesh at rest: what the others add is the motion
+    ('static mesh (the flow alone)', 'dynamicFvMesh staticFvMesh;\n', False),
+]
+
+WING_CONDITION = """
+    wing
+    {
+        type            sixDoFRigidBodyDisplacement;
+        // The tutorial's body: its sixDoFRigidBodyMotion dictionary
+        #include        "$FOAM_CASE/constant/wingBody"
+        value           uniform (0 0 0);
+    }
+"""
+
+
+def bodyState(log):
+    """The last pitch (deg, about z) and heave (the centre of rotation's y)
+    of the body's reports"""
+    centres = re.findall(r'Centre of rotation: \((\S+) (\S+) \S+\)', log)
+    orients = re.findall(r'Orientation: \((\S+) (\S+)', log)
+    if not centres or not orients:
+        return None
+    xx, xy = float(orients[-1][0]), float(orients[-1][1])
+    return math.degrees(math.atan2(-xy, xx)), float(centres[-1][1])
+
+
+def wingRun(top, flow, label, dynamicMesh, condition, endTime):
+    """pimpleFoam on a copy of the flow case with one motion solver: its
+    CPU times, the body's last state, the final mesh's quality, or why it
+    failed"""
+    case = os.path.join(top, caseName(label))
+    if os.path.exists(case):
+        shutil.rmtree(case)
+    shutil.copytree(flow, case)
+    dmd = os.path.join(case, 'constant', 'dynamicMeshDict')
+    if dynamicMesh:
+        write(dmd, HEADER % ('dictionary', 'dynamicMeshDict') + dynamicMesh)
+    if 'staticFvMesh' not in (dynamicMesh or ''):
+        # dynamicMotionSolverFvMesh with stopwatches (bench/src); the text
+        # edited, since foamDictionary would write the tutorial's
+        # orientation to 6 digits, no longer a rotation
+        text = open(dmd).read()
+        write(dmd, re.sub(r'^(dynamicFvMesh\s+)dynamicMotionSolverFvMesh;',
+                          r'\1timedMotionSolverFvMesh;', text, flags=re.M))
+        run(['foamDictionary', '-entry', 'libs', '-set',
+             '(timedMotionSolverFvMesh)', 'system/controlDict'],
+            os.path.join(case, 'log.foamDict'), cwd=case)
+    if condition:
+        pd = os.path.join(case, '0', 'pointDisplacement')
+        text = open(pd).read()
+        wing = re.search(r'\n\s*wing\s*\{[^}]*\}\n', text)
+        write(pd, text[:wing.start()] + WING_CONDITION + text[wing.end():])
+    print('runBench: wingMotion, %s' % label, flush=True)
+    t0 = time.time()
+    log = run(['pimpleFoam'], os.path.join(case, 'log.pimpleFoam'),
+              cwd=case, check=False)
+    wall = time.time() - t0
+    if log is None:
+        text = open(os.path.join(case, 'log.pimpleFoam')).read()
+        m = re.search(r'FOAM FATAL (?:IO )?ERROR:?\s*\n(.*)', text)
+        return {'failed': 'failed at t = %s: %s' % (
+            (re.findall(r'^Time = (\S+)', text, re.M) or ['0'])[-1],
+            m.group(1).strip() if m else 'crashed')}
+    motion = [float(t) for t in re.findall(
+        r'^timedMotionSolverFvMesh: motion solver (\S+) s', log, re.M)]
+    move = [float(t) for t in re.findall(
+        r'^timedMotionSolverFvMesh: .*movePoints (\S+) s', log, re.M)]
+    return {'steps': len(re.findall(r'^Time = ', log, re.M)),
+            'motion': motion, 'movePoints': move, 'wall': wall,
+            'split': parseBench(log)['split'], 'state': bodyState(log),
+            'quality': qualityTable.figures(case, endTime)}
+
+
+def wingMotion(out, small):
+    """OpenFOAM's wingMotion (copied from $FOAM_TUTORIALS at run time): its
+    mesh (snappyHexMesh, extrudeMesh) and steady start (simpleFoam) as the
+    tutorial's Allrun makes them, then pimpleFoam on one processor with
+    each motion solver, the body moved by the flow: the whole run's time
+    (the motion is coupled to the flow, so it is not timed apart), beside
+    the flow alone on the mesh at rest."""
+    src = os.path.join(os.environ.get('FOAM_TUTORIALS', ''), 'incompressible',
+                       'pimpleFoam', 'RAS', 'wingMotion')
+    title = "## OpenFOAM's wingMotion\n\n"
+    if not os.path.isdir(src):
+        return title + "Not run: no %s (OpenFOAM's tutorials).\n" % src, []
+    endTime = '0.0005' if small else '0.005'
+    top = os.path.join(out, 'cases', 'wingMotion')
+    if os.path.exists(top):
+        shutil.rmtree(top)
+    base = os.path.join(top, 'tutorial')
+    shutil.copytree(src, base)
+    print('runBench: wingMotion, the mesh and the steady start', flush=True)
+    snappy = os.path.join(base, 'wingMotion_snappyHexMesh')
+    steady = os.path.join(base, 'wingMotion2D_simpleFoam')
+    if small:
+        run(['foamDictionary', '-entry', 'endTime', '-set', '50',
+             'system/controlDict'], os.path.join(steady, 'log.foamDict'),
+            cwd=steady)
+    for cwd, cmd in [(snappy, ['blockMesh']),
+                     (snappy, ['snappyHexMesh', '-overwrite']),
+                     (steady, ['extrudeMesh']),
+                     (steady, ['createPatch', '-overwrite']),
+                     (steady, ['cp', '-r', '0.orig', '0']),
+                     (steady, ['checkMesh']),
+                     (steady, ['simpleFoam'])]:
+        run(cmd, os.path.join(cwd, 'log.' + cmd[0]), cwd=cwd)
+    cells, points, _ = meshSize(steady)
+    mesh = open(os.path.join(steady, 'log.checkMesh')).read()
+    kinds = ', '.join('%s %s' % (m.group(2), m.group(1)) for m in
+                      re.finditer(r'^\s*(hexahedra|prisms|polyhedra):\s+(\d+)',
+                                  mesh, re.M))
+
+    flow = os.path.join(base, 'wingMotion2D_pimpleFoam')
+    shutil.rmtree(os.path.join(flow, 'constant', 'polyMesh'),
+                  ignore_errors=True)
+    shutil.copytree(os.path.join(steady, 'constant', 'polyMesh'),
+                    os.path.join(flow, 'constant', 'polyMesh'))
+    shutil.copytree(os.path.join(flow, '0.orig'), os.path.join(flow, '0'))
+    run(['mapFields', '../wingMotion2D_simpleFoam', '-sourceTime',
+         'latestTime', '-consistent'], os.path.join(flow, 'log.mapFields'),
+        cwd=flow)
+    shutil.move(os.path.join(flow, '0', 'pointDisplacement.unmapped'),
+                os.path.join(flow, '0', 'pointDisplacement'))
+    for entry, value in [('endTime', endTime), ('writeInterval', endTime),
+                         ('functions', '{}')]:
+        run(['foamDictionary', '-entry', entry, '-set', value,
+             'system/controlDict'], os.path.join(flow, 'log.foamDict'),
+            cwd=flow)
+    # The tutorial's body for the wing's condition: its dynamicMeshDict
+    shutil.copy(os.path.join(flow, 'constant', 'dynamicMeshDict'),
+                os.path.join(flow, 'constant', 'wingBody'))
+
+    def perStep(r):
+        # The motion solver's mean step after the first (which holds the
+        # start-up: graph, distances); the whole step for the mesh at rest
+        m = r['motion'][1:]
+        return sum(m)/len(m) if m else r['wall']/r['steps']
+
+    # The machine's timings vary by a fifth between runs of one case:
+    # every solver twice, in turn, the faster run kept (one with -small)
+    results = {}
+    bad = []
+    for rep in range(1 if small else 2):
+        for label, dynamicMesh, condition in WING_SOLVERS:
+            if 'failed' in results.get(label, {}):
+                continue
+            r = wingRun(top, flow, label, dynamicMesh, condition, endTime)
+            if label not in results or 'failed' in r \
+               or perStep(r) < perStep(results[label]):
+                results[label] = r
+    for label, r in results.items():
+        if label.startswith('delaunayGraph'):
+            if 'failed' in r:
+                bad.append('wingMotion %s: %s' % (label, r['failed']))
+            elif r['quality']['negative'] or r['quality']['wrong']:
+                bad.append('wingMotion %s: invalid mesh' % label)
+
+    def median(x):
+        return sorted(x)[len(x)//2] if x else float('nan')
+
+    sixDoF = results[WING_SOLVERS[0][0]]
+    rows = ['| motion solver | steps | motion solver: first step (s) | '
+            "mean step after it (s) | median (s) | over the sixDoF solver's "
+            '(mean) | movePoints a step (s) | whole run a step, wall (s) '
+            '| pitch, heave at the end (deg, m) | max non-orth (deg) | '
+            'negative volumes | our build / locate / map / check (s) |',
+            '|---|---|---|---|---|---|---|---|---|---|---|---|']
+    for label, r in results.items():
+        if 'failed' in r:
+            rows.append('| %s | %s |%s' % (label, r['failed'], ' |'*10))
+            continue
+        q = r['quality']
+        st = r['state']
+        sp = r['split']
+        m = r['motion']
+        ratio = ''
+        if m and sixDoF.get('motion'):
+            ratio = fmt(perStep(r)/perStep(sixDoF))
+        rows.append('| %s | %d | %s | %s | %s | %s | %s | %s | %s | %.1f '
+                    '| %d | %s |'
+                    % (label, r['steps'], fmt(m[0]) if m else '',
+                       fmt(perStep(r)) if m else '',
+                       fmt(median(m[1:])) if m else '', ratio,
+                       fmt(sum(r['movePoints'])/len(r['movePoints']))
+                       if m else '',
+                       fmt(r['wall']/r['steps']),
+                       '%.3f, %.5f' % st if st else '',
+                       q['nonOrth'], q['negative'],
+                       ' / '.join(fmt(sp[k]) for k in
+                                  ['build', 'locate', 'map', 'mesh check'])
+                       if label.startswith('delaunayGraph') else ''))
+    text = (title + "The tutorial's mesh (snappyHexMesh, extrudeMesh: %d "
+            'cells, %s; %d points) and steady start (simpleFoam%s), then '
+            'pimpleFoam to t = %s on one processor, the body moved by the '
+            "flow (the tutorial's mass, springs and constraints): with its "
+            "sixDoFRigidBodyMotion solver, and with the others through the "
+            "wing's sixDoFRigidBodyDisplacement condition (the same body "
+            'dictionary). The mesh update of each step is timed inside '
+            'the flow run (bench/src/timedMotionSolverFvMesh, '
+            "dynamicMotionSolverFvMesh with stopwatches): the motion "
+            "solver's own work (newPoints: the body's integration, the "
+            "solve, the new points) apart from OpenFOAM's movePoints; and "
+            "the whole run's wall clock over its steps, beside the flow "
+            'alone on the mesh at rest. Each solver run %s, the run with '
+            "the faster motion solver kept. Ours with the default "
+            'settings.\n\n'
+            % (cells, kinds, points, ', 50 iterations' if small else '',
+               endTime, 'once' if small else 'twice, in turn')
+            + '\n'.join(rows) + '\n')
+    return text, bad
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[1])
     ap.add_argument('-out', required=True)
@@ -737,6 +970,11 @@ def main():
     write(os.path.join(out, 'snakeRiverCanyon.md'), snake)
     text += snake + '\n'
     bad += badSnake
+
+    wing, badWing = wingMotion(out, args.small)
+    write(os.path.join(out, 'wingMotion.md'), wing)
+    text += wing + '\n'
+    bad += badWing
 
     if not args.noScaling:
         sc = scaling(out, args.small, None)
