@@ -1378,6 +1378,43 @@ def pitchCase(runDir, label, degrees, steps, mapping='rotationAware',
         for entry, value in (extra or {}).items():
             case.set('constant/dynamicMeshDict',
                      'displacementDelaunayGraphCoeffs/' + entry, value)
+    elif solver == 'sixDoFRigidBodyMotion':
+        # A rigid near-wall zone: OpenFOAM's sixDoF solver moves the points
+        # within innerDistance rigidly with the body and blends the motion
+        # (SLERP) to rest at outerDistance. Its body prescribed: test mode
+        # (no forces, no gravity), a constant angular velocity about the
+        # quarter chord that reaches the pitch at t = 1 (axis -z: nose up,
+        # as the affine condition)
+        for patch in ['aerofoil', 'flap']:
+            case.write('0/pointDisplacement',
+                       re.sub(r'(\n    %s\n    \{)[^}]*\}' % patch,
+                              r'\1 type calculated; value uniform (0 0 0); }',
+                              open(case.file('0/pointDisplacement')).read()))
+        case.write('constant/dynamicMeshDict', """FoamFile
+{ version 2.0; format ascii; class dictionary; object dynamicMeshDict; }
+dynamicFvMesh       dynamicMotionSolverFvMesh;
+motionSolverLibs    (sixDoFRigidBodyMotion);
+motionSolver        sixDoFRigidBodyMotion;
+patches             (aerofoil flap);
+innerDistance       %g;
+outerDistance       %g;
+test                true;
+g                   (0 0 0);
+mass                1;
+centreOfMass        (0.25 0 0);
+momentOfInertia     (1 1 1);
+angularMomentum     (0 0 %.17g);
+rho                 rhoInf;
+rhoInf              1;
+solver              { type symplectic; }
+constraints
+{
+    quarterChord { sixDoFRigidBodyMotionConstraint point;
+                   centreOfRotation (0.25 0 0); }
+    pitchAxis    { sixDoFRigidBodyMotionConstraint axis; axis (0 0 1); }
+}
+""" % (extra['innerDistance'], extra['outerDistance'],
+       -math.radians(degrees)))
     else:
         case.write('constant/dynamicMeshDict', """FoamFile
 { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }
@@ -1710,8 +1747,9 @@ def aerofoil2D_qualityTable(runDir):
     """checkMesh figures at 0, 30, 60, 90, 120 degrees (3 degrees a step):
     the default (the barycentric map, rotation-aware where the check
     refuses it), both maps (the barycentric one without the mesh check, the
-    paper's method, since with it it stops) and displacementLaplacian; a
-    markdown table in runDir/aerofoil2D-quality.md."""
+    paper's method, since with it it stops), displacementLaplacian and a
+    rigid near-wall zone (OpenFOAM's sixDoF solver's blend); a markdown
+    table in runDir/aerofoil2D-quality.md."""
     angles = [0, 30, 60, 90, 120]
     runs = [
         ('default (barycentric, rotation-aware where refused)',
@@ -1720,12 +1758,24 @@ def aerofoil2D_qualityTable(runDir):
         ('barycentric map (paper, checkMeshMotion false)',
          dict(mapping='barycentric', check=False)),
         ('displacementLaplacian', dict(solver='displacementLaplacian')),
+        # A rigid near-wall zone, as OpenFOAM's sixDoF solver blends it
+        ('rigid near-wall zone (sixDoFRigidBodyMotion, inner 0.3, '
+         'outer 2.5 chords)',
+         dict(solver='sixDoFRigidBodyMotion',
+              extra=dict(innerDistance=0.3, outerDistance=2.5))),
     ]
     rows = []
     results = {}
     for name, kw in runs:
         case, log, rc = pitchCase(runDir, 'table-' + re.sub(r'\W', '', name),
                                   120, 40, **kw)
+        if rc != 0 and re.search(r'Unknown (motionSolver|solver) type',
+                                 log):
+            # A build of OpenFOAM without that solver's library (v1912 and
+            # v2412 word it differently)
+            rows.append('| %s | | (not in this OpenFOAM build) | | | |'
+                        % name)
+            continue
         q = checkMeshAllTimes(case, allGeometry=True) if case.times() else {}
         byAngle = {}
         for t, f in q.items():
