@@ -223,6 +223,10 @@ boundaryField
 ''' % (ROOT_Z, SPAN, bendingTable()))
 
 
+def median(x):
+    return sorted(x)[len(x)//2] if x else float('nan')
+
+
 def parseBench(text):
     """The figures benchMotionSolver and our solver's log lines print"""
     out = {}
@@ -232,7 +236,7 @@ def parseBench(text):
             out[key] = float(value)
     steps = sorted(float(t) for t in re.findall(
         r'^benchMotionSolver: step \d+ solver (\S+) s', text, re.M))
-    out['median'] = steps[len(steps)//2] if steps else float('nan')
+    out['median'] = median(steps)
     split = {'build': 0.0, 'locate': 0.0, 'map': 0.0, 'mesh check': 0.0}
     for line in re.findall(r'^displacementDelaunayGraph: graph .*$', text,
                            re.M):
@@ -248,16 +252,19 @@ def parseBench(text):
     return out
 
 
+def stopReason(text):
+    """Why an OpenFOAM run stopped, from its log"""
+    if 'sigFpe' in text:
+        return 'floating-point exception (tangled mesh)'
+    m = re.search(r'FOAM FATAL (?:IO )?ERROR:?\s*\n(.*)', text)
+    return m.group(1).strip() if m else 'crashed'
+
+
 def failure(text):
     """Why and when a benchMotionSolver run stopped"""
     steps = re.findall(r'^benchMotionSolver: step (\d+)', text, re.M)
     at = int(steps[-1]) + 1 if steps else 1
-    if 'sigFpe' in text:
-        why = 'floating-point exception (tangled mesh)'
-    else:
-        m = re.search(r'FOAM FATAL (?:IO )?ERROR:?\s*\n(.*)', text)
-        why = m.group(1).strip() if m else 'crashed'
-    return 'failed at step %d: %s' % (at, why)
+    return 'failed at step %d: %s' % (at, stopReason(text))
 
 
 def benchCase(case, steps):
@@ -547,18 +554,18 @@ def timingPlot(out, results):
     import matplotlib.pyplot as plt
     labels = [l for l in results if 'failed' not in results[l]]
     mean = [results[l]['solverTotal']/results[l]['steps'] for l in labels]
-    median = [results[l]['median'] for l in labels]
+    medians = [results[l]['median'] for l in labels]
     move = [results[l]['movePointsTotal']/results[l]['steps'] for l in labels]
     fig, ax = plt.subplots(figsize=(10, 0.6*len(labels) + 1.5))
     y = range(len(labels))
     h = 0.27
     ax.barh([k - h for k in y], mean, h, label='motion solver, mean step')
-    ax.barh(list(y), median, h, label='motion solver, median step')
+    ax.barh(list(y), medians, h, label='motion solver, median step')
     ax.barh([k + h for k in y], move, h, label='fvMesh::movePoints')
     for k in y:
         ax.annotate('%.3g s' % mean[k], (mean[k], k - h), fontsize=7,
                     va='center', xytext=(3, 0), textcoords='offset points')
-        ax.annotate('%.3g s' % median[k], (median[k], k), fontsize=7,
+        ax.annotate('%.3g s' % medians[k], (medians[k], k), fontsize=7,
                     va='center', xytext=(3, 0), textcoords='offset points')
     ax.set_yticks(list(y))
     ax.set_yticklabels(labels)
@@ -783,10 +790,9 @@ def wingRun(top, flow, label, dynamicMesh, condition, endTime):
     wall = time.time() - t0
     if log is None:
         text = open(os.path.join(case, 'log.pimpleFoam')).read()
-        m = re.search(r'FOAM FATAL (?:IO )?ERROR:?\s*\n(.*)', text)
         return {'failed': 'failed at t = %s: %s' % (
             (re.findall(r'^Time = (\S+)', text, re.M) or ['0'])[-1],
-            m.group(1).strip() if m else 'crashed')}
+            stopReason(text))}
     motion = [float(t) for t in re.findall(
         r'^timedMotionSolverFvMesh: motion solver (\S+) s', log, re.M)]
     move = [float(t) for t in re.findall(
@@ -880,9 +886,6 @@ def wingMotion(out, small):
                 bad.append('wingMotion %s: %s' % (label, r['failed']))
             elif r['quality']['negative'] or r['quality']['wrong']:
                 bad.append('wingMotion %s: invalid mesh' % label)
-
-    def median(x):
-        return sorted(x)[len(x)//2] if x else float('nan')
 
     sixDoF = results[WING_SOLVERS[0][0]]
     rows = ['| motion solver | steps | motion solver: first step (s) | '
