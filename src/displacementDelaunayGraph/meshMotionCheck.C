@@ -43,6 +43,13 @@ int Foam::meshMotionCheck::threads()
 }
 
 
+int Foam::meshMotionCheck::threadsFor(const label n) const
+{
+    // Waking the threads costs more than a loop over a few thousand cells
+    return n > 20000 ? nThreads_ : 1;
+}
+
+
 void Foam::meshMotionCheck::build() const
 {
     if (built_)
@@ -170,7 +177,61 @@ void Foam::meshMotionCheck::build() const
         (fast ? fastCells : exactCells).append(celli);
     }
     fastCells_.transfer(fastCells);
-    exactCells_.transfer(exactCells);
+
+    // Of the others, those with a coupled face stay exact (the other side
+    // needs their centres); the rest get the margin test, with their
+    // points from their faces
+    DynamicList<label> coupledCells, marginCells;
+    DynamicList<label> marginPoints;
+    marginPointStart_.setSize(exactCells.size() + 1);
+    marginPointStart_[0] = 0;
+    for (const label celli : exactCells)
+    {
+        bool coupled = false;
+        const label e = cellFaceStart_[celli + 1];
+        for (label k = cellFaceStart_[celli]; k < e; ++k)
+        {
+            const label facei = cellFaces_[k];
+            coupled = coupled
+             || (facei >= nInternal && coupled_[facei - nInternal]);
+        }
+        if (coupled)
+        {
+            coupledCells.append(celli);
+            continue;
+        }
+        const label s = marginPoints.size();
+        for (label k = cellFaceStart_[celli]; k < e; ++k)
+        {
+            for (const label pointi : faces[cellFaces_[k]])
+            {
+                bool found = false;
+                for (label j = s; !found && j < marginPoints.size(); ++j)
+                {
+                    found = marginPoints[j] == pointi;
+                }
+                if (!found)
+                {
+                    marginPoints.append(pointi);
+                }
+            }
+        }
+        marginCells.append(celli);
+        marginPointStart_[marginCells.size()] = marginPoints.size();
+    }
+    exactCells_.transfer(coupledCells);
+    marginCells_.transfer(marginCells);
+    marginPoints_.transfer(marginPoints);
+    marginPointStart_.setSize(marginCells_.size() + 1);
+    marginEps_.setSize(marginCells_.size());
+    marginTau_.setSize(marginCells_.size());
+    marginE_.setSize(marginCells_.size());
+    refPoints_ = mesh_.points();
+    margins_ = false;
+    marginBaseline_ = -1;
+    marginExcess_ = 0;
+    marginOff_ = 0;
+    nMarginPassed_ = 0;
 
     // The exact path's arrays when first needed: a mesh of tetrahedra may
     // never need them
@@ -224,6 +285,323 @@ void Foam::meshMotionCheck::buildExact() const
     cellMark_.setSize(nCells, 0);
     exactMark_.setSize(nCells, 0);
     mark_ = 0;
+}
+
+
+void Foam::meshMotionCheck::computeMargins() const
+{
+    // The margin test's distances at refPoints_ (the class description).
+    // Per face: its vertex average fC, area vector S (out of its owner),
+    // rho = sum |p - fC| and its centroids C (its triangles' about fC as in
+    // makeFaceCentresAndAreas, or fC itself for a triangle). Per pair of a
+    // cell's faces, u_f = s_f/|s_f| outward: mu_fj = min u_f.C_f -
+    // max u_f.C_j. For a residual e <= kappa D (D the cell's diameter) and
+    // |delta s_f| <= e b_f |s_f|, b_f = (rho_f + n_f kappa D/2)/|s_f|:
+    //     s'_f.(fc'_f - fc'_j)/|s_f| >= mu_fj - 2e - e b_f (1 + 2 kappa) D
+    // whose mean over j (with 0 for j = f) bounds v'_f = s'_f.(fc'_f -
+    // cEst') and 3x + v'_f the pyramid about each pyramid centre.
+    const faceList& faces = mesh_.faces();
+    const pointField& X = refPoints_;
+    const scalar eps = std::numeric_limits<double>::epsilon();
+    const scalar kappa = 1.0/16.0;
+    const label nMargin = marginCells_.size();
+
+    // Per cell, its faces' data in small work arrays (face data for the
+    // whole mesh would raise the peak memory by a quarter of a mesh)
+    const int nt = threadsFor(nMargin);
+    #pragma omp parallel num_threads(nt)
+    {
+    DynamicList<vector> unit;
+    DynamicList<scalar> area, rho;
+    DynamicList<label> nFacePoints, centroidStart;
+    DynamicList<point> centroids;
+    #pragma omp for schedule(static)
+    for (label i = 0; i < nMargin; ++i)
+    {
+        const label celli = marginCells_[i];
+        label* pts = marginPoints_.data() + marginPointStart_[i];
+        const label np = marginPointStart_[i + 1] - marginPointStart_[i];
+        marginEps_[i] = -1;
+        marginTau_[i] = Zero;
+        marginE_[i] = -1;
+        if (np < 4)
+        {
+            continue;
+        }
+
+        // The frame: the point farthest from the first, then the one
+        // farthest from their line; and the diameter
+        const point& a = X[pts[0]];
+        scalar D2 = 0;
+        label far1 = 1;
+        for (label k = 1; k < np; ++k)
+        {
+            const scalar d2 = magSqr(X[pts[k]] - a);
+            if (d2 > D2)
+            {
+                D2 = d2;
+                far1 = k;
+            }
+        }
+        std::swap(pts[1], pts[far1]);
+        if (!(D2 > 0))
+        {
+            continue;
+        }
+        const vector e1 = (X[pts[1]] - a)/std::sqrt(D2);
+        scalar w2 = 0;
+        label far2 = 2;
+        for (label k = 2; k < np; ++k)
+        {
+            const vector d = X[pts[k]] - a;
+            const scalar d2 = magSqr(d - (d & e1)*e1);
+            if (d2 > w2)
+            {
+                w2 = d2;
+                far2 = k;
+            }
+        }
+        std::swap(pts[2], pts[far2]);
+        for (label k = 1; k < np; ++k)
+        {
+            for (label j = k + 1; j < np; ++j)
+            {
+                D2 = max(D2, magSqr(X[pts[k]] - X[pts[j]]));
+            }
+        }
+        const scalar D = (1 + 1e-12)*std::sqrt(D2);
+
+        // The faces, out of the cell
+        unit.clear();
+        area.clear();
+        rho.clear();
+        nFacePoints.clear();
+        centroidStart.clear();
+        centroids.clear();
+        bool degenerate = false;
+        const label e = cellFaceStart_[celli + 1];
+        for (label k = cellFaceStart_[celli]; !degenerate && k < e; ++k)
+        {
+            const label facei = cellFaces_[k];
+            const face& f = faces[facei];
+            const label n = f.size();
+            point c = X[f[0]];
+            for (label pi = 1; pi < n; ++pi)
+            {
+                c += X[f[pi]];
+            }
+            c /= n;
+            vector S = Zero;
+            scalar r = 0;
+            centroidStart.append(centroids.size());
+            for (label pi = 0; pi < n; ++pi)
+            {
+                const point& pa = X[f[pi]];
+                const point& pb = X[f[pi == n - 1 ? 0 : pi + 1]];
+                S += (pa - c)^(pb - c);
+                r += mag(pa - c);
+                if (n > 3)
+                {
+                    centroids.append((1.0/3.0)*(pa + pb + c));
+                }
+            }
+            if (n <= 3)
+            {
+                centroids.append(c);
+            }
+            S *= (owner_[facei] == celli ? 0.5 : -0.5);
+            const scalar magS = mag(S);
+            degenerate = !(magS > 1e-60);
+            if (!degenerate)
+            {
+                unit.append(S/magS);
+                area.append(magS);
+                rho.append(r);
+                nFacePoints.append(n);
+            }
+        }
+        if (degenerate)
+        {
+            continue;
+        }
+        centroidStart.append(centroids.size());
+
+        const label N = unit.size();
+        scalar hMin = GREAT;
+        for (label fi = 0; fi < N; ++fi)
+        {
+            hMin = min(hMin, area[fi]/(rho[fi] + D));
+        }
+        const scalar q = scalar(N - 1)/N;
+        scalar eStar = kappa*D;
+        scalar Bmin = GREAT;
+        for (label fi = 0; fi < N; ++fi)
+        {
+            const vector& u = unit[fi];
+            scalar hi = GREAT;
+            const label cEnd = centroidStart[fi + 1];
+            for (label c = centroidStart[fi]; c < cEnd; ++c)
+            {
+                hi = min(hi, u & centroids[c]);
+            }
+            scalar M = 0, muMin = GREAT;
+            for (label fj = 0; fj < N; ++fj)
+            {
+                if (fj == fi)
+                {
+                    continue;
+                }
+                scalar lo = -GREAT;
+                for
+                (
+                    label c = centroidStart[fj];
+                    c < centroidStart[fj + 1];
+                    ++c
+                )
+                {
+                    lo = max(lo, u & centroids[c]);
+                }
+                M += hi - lo;
+                muMin = min(muMin, hi - lo);
+            }
+            const scalar bD =
+                (rho[fi] + nFacePoints[fi]*kappa*D/2)/area[fi]
+               *(1 + 2*kappa)*D;
+            // v'_f and the pyramids about the pyramid centres: A - e B
+            const scalar AV = M/N;
+            const scalar BV = (2 + bD)*q;
+            const scalar AP = 3*muMin + M/N;
+            const scalar BP = 6 + 2*q + bD*(3 + q);
+            eStar = min(eStar, min(AV/BV, AP/BP));
+            Bmin = min(Bmin, min(BV, BP));
+        }
+
+        // The round-off margin for coordinates up to P: the bounds must
+        // exceed 4 tau(P) (the pyramid distance is a quarter of them),
+        // tau(P) = sqrt(1e6 eps P D) + 1e4 eps P D/h, and the residual's
+        // own round-off is 64 eps P. With Bmin the smallest rate,
+        // min (A - 4 tau)/B >= min A/B - 4 tau/Bmin
+        if (eStar > 0 && hMin > 0)
+        {
+            marginEps_[i] = marginScale_*eStar;
+            marginTau_[i] = vector
+            (
+                4*std::sqrt(1e6*eps*D)/Bmin,
+                4e4*eps*D/(hMin*Bmin) + 64*eps,
+                2*D
+            );
+        }
+    }
+    }
+
+    // The residual allowed at coordinates up to twice the reference's
+    // largest, once
+    marginPref_ = 0;
+    for (const point& x : X)
+    {
+        marginPref_ = max(marginPref_, cmptMax(cmptMag(x)));
+    }
+    forAll(marginE_, i)
+    {
+        if (marginEps_[i] > 0)
+        {
+            const vector& tau = marginTau_[i];
+            const scalar P = 2*marginPref_ + tau.z();
+            marginE_[i] = marginEps_[i] - tau.x()*std::sqrt(P) - tau.y()*P;
+        }
+    }
+
+    margins_ = true;
+}
+
+
+inline bool Foam::meshMotionCheck::marginValid
+(
+    const pointField& p,
+    const label i
+) const
+{
+    // The residual of the cell's points from refPoints_ to p after a rigid
+    // motion, against the allowed one: the translation of its first point,
+    // else with the turn of its frame (its first three points)
+    if (!(marginEps_[i] > 0))
+    {
+        return false;
+    }
+    const label* pts = marginPoints_.cdata() + marginPointStart_[i];
+    const label np = marginPointStart_[i + 1] - marginPointStart_[i];
+    const pointField& X = refPoints_;
+    const point& x0 = X[pts[0]];
+    const point& y0 = p[pts[0]];
+
+    // The residual allowed: at coordinates up to 2 marginPref_ (the
+    // reference's largest) as computed, else at the cell's
+    scalar e = marginE_[i];
+    const scalar y0Max = cmptMax(cmptMag(y0));
+    if (!(y0Max <= 2*marginPref_))
+    {
+        const vector& tau = marginTau_[i];
+        const scalar P = y0Max + tau.z();
+        e = marginEps_[i] - tau.x()*std::sqrt(P) - tau.y()*P;
+    }
+    if (!(e > 0))
+    {
+        return false;
+    }
+
+    // At rest or moved without turning: the displacements' differences
+    const scalar e2 = e*e;
+    {
+        const vector d0 = y0 - x0;
+        label k = 1;
+        while (k < np && magSqr((p[pts[k]] - X[pts[k]]) - d0) <= e2)
+        {
+            ++k;
+        }
+        if (k == np)
+        {
+            return true;
+        }
+    }
+
+    // Orthonormal frames (rows) of the three points at the reference and
+    // now; R = FY^T FX
+    tensor F[2];
+    const point* Q[2][3] =
+    {
+        {&x0, &X[pts[1]], &X[pts[2]]},
+        {&y0, &p[pts[1]], &p[pts[2]]}
+    };
+    for (label s = 0; s < 2; ++s)
+    {
+        vector t1 = *Q[s][1] - *Q[s][0];
+        const scalar l1 = mag(t1);
+        if (!(l1 > 0))
+        {
+            return false;
+        }
+        t1 /= l1;
+        vector t2 = *Q[s][2] - *Q[s][0];
+        t2 -= (t2 & t1)*t1;
+        const scalar l2 = mag(t2);
+        if (!(l2 > 0))
+        {
+            return false;
+        }
+        t2 /= l2;
+        F[s] = tensor(t1, t2, t1 ^ t2);
+    }
+    const tensor R = F[1].T() & F[0];
+
+    for (label k = 1; k < np; ++k)
+    {
+        const vector r = (p[pts[k]] - y0) - (R & (X[pts[k]] - x0));
+        if (!(magSqr(r) <= e2))
+        {
+            return false;
+        }
+    }
+    return true;
 }
 
 
@@ -490,17 +868,58 @@ bool Foam::meshMotionCheck::check
     const label nInternal = mesh_.nInternalFaces();
     const label* tetPoints = tetPoints_.cdata();
 
+    // The margins at the reference points, at the first check after a
+    // build
+    const label nMargin = marginCells_.size();
+    const bool margins = marginTest_ && nMargin && marginOff_ == 0;
+    if (margins && !margins_)
+    {
+        startCycle();
+    }
+
     // The cells on the exact path: the fast tetrahedra that fail the
     // four-point test (in a subset, also those with a neighbour outside
     // it that fails: their shared face's orthogonality is not implied),
-    // and the others
+    // the others that fail the margin test (in a subset, also those with
+    // a neighbour outside it) and those with a coupled face
     DynamicList<label>& exact = exactList_;
     exact.clear();
-    const int nThreads = nThreads_;
     const label nFast = fastCells_.size();
-    #pragma omp parallel num_threads(nThreads)
+    label nPassed = 0, nFailed = 0;
+    #pragma omp parallel num_threads(threadsFor(nMargin + nFast))
     {
     DynamicList<label> failed;
+    #pragma omp for schedule(static) nowait reduction(+:nPassed, nFailed)
+    for (label i = 0; i < nMargin; ++i)
+    {
+        const label celli = marginCells_[i];
+        if (cells && !cells->test(celli))
+        {
+            continue;
+        }
+        bool pass = margins && marginValid(newPoints, i);
+        for
+        (
+            label k = cellFaceStart_[celli];
+            pass && cells && k < cellFaceStart_[celli+1];
+            ++k
+        )
+        {
+            const label facei = cellFaces_[k];
+            const label other =
+                owner_[facei] == celli ? neighbour_[facei] : owner_[facei];
+            pass = other < 0 || cells->test(other);
+        }
+        if (pass)
+        {
+            ++nPassed;
+        }
+        else
+        {
+            ++nFailed;
+            failed.append(celli);
+        }
+    }
     #pragma omp for schedule(static) nowait
     for (label fasti = 0; fasti < nFast; ++fasti)
     {
@@ -541,10 +960,12 @@ bool Foam::meshMotionCheck::check
         }
     }
     nExact_ = exact.size();
+    nMarginPassed_ = nPassed;
 
     // Every processor takes part in the exchange of centres below
     if (exact.empty() && !anyCoupled_ && !Pstream::parRun())
     {
+        accepted(newPoints, margins, nFailed);
         return false;
     }
     buildExact();
@@ -556,25 +977,13 @@ bool Foam::meshMotionCheck::check
     }
 
     // Geometry of the exact cells, their face neighbours and the owners of
-    // coupled faces (their centres go to the other side)
-    if (exact.size() == nCells)
+    // coupled faces (their centres go to the other side): of them only, or
+    // of all where they are many (a pass in order is faster than one
+    // gathered over a quarter of the mesh)
+    DynamicList<label>& centred = centredList_;
+    centred.clear();
+    if (exact.size() < nCells)
     {
-        const label nFaces = mesh_.nFaces();
-        #pragma omp parallel for num_threads(nThreads) schedule(static)
-        for (label facei = 0; facei < nFaces; ++facei)
-        {
-            makeFace(facei, newPoints);
-        }
-        #pragma omp parallel for num_threads(nThreads) schedule(static)
-        for (label celli = 0; celli < nCells; ++celli)
-        {
-            makeCell(celli);
-        }
-    }
-    else
-    {
-        DynamicList<label>& centred = centredList_;
-        centred.clear();
         auto addCell = [&](const label celli)
         {
             if (cellMark_[celli] != mark_)
@@ -605,6 +1014,25 @@ bool Foam::meshMotionCheck::check
         {
             addCell(celli);
         }
+    }
+    if (exact.size() == nCells || 4*centred.size() > nCells)
+    {
+        const label nFaces = mesh_.nFaces();
+        const int ntFaces = threadsFor(nFaces);
+        #pragma omp parallel for num_threads(ntFaces) schedule(static)
+        for (label facei = 0; facei < nFaces; ++facei)
+        {
+            makeFace(facei, newPoints);
+        }
+        const int ntCells = threadsFor(nCells);
+        #pragma omp parallel for num_threads(ntCells) schedule(static)
+        for (label celli = 0; celli < nCells; ++celli)
+        {
+            makeCell(celli);
+        }
+    }
+    else
+    {
         DynamicList<label>& faceList = faceList_;
         faceList.clear();
         for (const label celli : centred)
@@ -621,13 +1049,15 @@ bool Foam::meshMotionCheck::check
             }
         }
         const label nf = faceList.size();
-        #pragma omp parallel for num_threads(nThreads) schedule(static)
+        const int ntFaces = threadsFor(nf);
+        #pragma omp parallel for num_threads(ntFaces) schedule(static)
         for (label i = 0; i < nf; ++i)
         {
             makeFace(faceList[i], newPoints);
         }
         const label nc = centred.size();
-        #pragma omp parallel for num_threads(nThreads) schedule(static)
+        const int ntCells = threadsFor(nc);
+        #pragma omp parallel for num_threads(ntCells) schedule(static)
         for (label i = 0; i < nc; ++i)
         {
             makeCell(centred[i]);
@@ -644,7 +1074,8 @@ bool Foam::meshMotionCheck::check
     // Any failing cell decides; the others stop at their next cell
     bool bad = false;
     const label ne = exact.size();
-    #pragma omp parallel for num_threads(nThreads) schedule(static)
+    const int ntTests = threadsFor(ne);
+    #pragma omp parallel for num_threads(ntTests) schedule(static)
     for (label i = 0; i < ne; ++i)
     {
         bool stop;
@@ -657,7 +1088,81 @@ bool Foam::meshMotionCheck::check
         }
     }
 
-    return returnReduce(bad, orOp<bool>());
+    bad = returnReduce(bad, orOp<bool>());
+    if (!bad)
+    {
+        accepted(newPoints, margins, nFailed);
+    }
+    return bad;
+}
+
+
+void Foam::meshMotionCheck::startCycle() const
+{
+    computeMargins();
+    marginBaseline_ = -1;
+    marginExcess_ = 0;
+    marginCycleCost_ = moveCost*marginCells_.size();
+    marginCycleSteps_ = 0;
+}
+
+
+void Foam::meshMotionCheck::accepted
+(
+    const pointField& newPoints,
+    const bool margins,
+    const label nFailed
+) const
+{
+    if (margins)
+    {
+        moveReference(newPoints, nFailed);
+    }
+    else if (marginOff_ > 0 && --marginOff_ == 0)
+    {
+        // The test on again, from these points
+        refPoints_ = newPoints;
+        margins_ = false;
+    }
+}
+
+
+void Foam::meshMotionCheck::moveReference
+(
+    const pointField& newPoints,
+    const label nFailed
+) const
+{
+    // Accepted points. Costs in exact checks of a cell: the test about
+    // selectCost, computing the margins moveCost (measured on hexahedra).
+    // Move the reference to them once the cells failing the test beyond
+    // those failing just after the last move cost as much as a move; but
+    // if since the last move the test has cost more than the exact check
+    // of its cells would have (a motion too fast for the margins), leave
+    // it off for four times as many steps
+    const label nMargin = marginCells_.size();
+    marginCycleCost_ += selectCost*nMargin + nFailed;
+    ++marginCycleSteps_;
+    if (marginBaseline_ < 0)
+    {
+        marginBaseline_ = nFailed;
+        return;
+    }
+    marginExcess_ += max(nFailed - marginBaseline_, label(0));
+    if (marginExcess_ > moveCost*nMargin)
+    {
+        if (marginCycleCost_ > marginCycleSteps_*scalar(nMargin))
+        {
+            marginOff_ = max(label(8), 4*marginCycleSteps_);
+            margins_ = false;
+        }
+        else
+        {
+            refPoints_ = newPoints;
+            startCycle();
+            ++nReferenceMoves_;
+        }
+    }
 }
 
 
@@ -669,6 +1174,17 @@ Foam::meshMotionCheck::meshMotionCheck(const polyMesh& mesh)
     nThreads_(threads()),
     built_(false),
     anyCoupled_(false),
+    marginPref_(0),
+    margins_(false),
+    marginBaseline_(-1),
+    marginExcess_(0),
+    marginCycleCost_(0),
+    marginCycleSteps_(0),
+    marginOff_(0),
+    nMarginPassed_(0),
+    nReferenceMoves_(0),
+    marginTest_(true),
+    marginScale_(1),
     mark_(0),
     nExact_(0)
 {}
@@ -779,6 +1295,27 @@ void Foam::meshMotionCheck::addPointCells
                     break;
                 }
             }
+        }
+    }
+}
+
+
+void Foam::meshMotionCheck::marginPassedCells
+(
+    const pointField& newPoints,
+    bitSet& cells
+) const
+{
+    build();
+    if (!margins_)
+    {
+        startCycle();
+    }
+    forAll(marginCells_, i)
+    {
+        if (marginValid(newPoints, i))
+        {
+            cells.set(marginCells_[i]);
         }
     }
 }

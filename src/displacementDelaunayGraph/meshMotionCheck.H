@@ -48,8 +48,40 @@ Description
       which differs in the last bits) is near enough, by a bound on their
       distance, to change its sign: then with face::centre.
 
+    - The other cells without a coupled face are first given a margin
+      test against reference points (the mesh's points at the first check,
+      then those of a later accepted check): the residual of a cell's
+      points after a rigid motion (the translation of its first point,
+      else the turn of a frame of three of its points as well) against a
+      distance eps* computed once at the reference. It passes only cells
+      that checkMeshMotion passes, so the decision is unchanged. In exact
+      arithmetic every criterion of a cell follows from the signs of
+      S_f.(fc_f - fc_j) over its face pairs (the cell centre is a positive
+      mix of the pyramid centres 3/4 fc + 1/4 cEst, cEst the mean of the
+      face centres; the volume is the sum of the pyramids; the
+      orthogonality of a face is the sum of its two cells' pyramids), and
+      each face centre lies in the hull of its triangles' centroids, which
+      move no more than the points. So from the reference's hull distances
+      and a bound on the change of S (eps rho + n eps^2/2) follows the
+      residual below which every sign holds, reduced by a round-off margin
+      (of the pyramid distance: sqrt(1e6 eps P D) + 1e4 eps P D/h, D the
+      cell's diameter, h its thinnest face's area over perimeter, P the
+      largest coordinate; a first-order bound of OpenFOAM's formulae is
+      some 1e3 times smaller). A rigid motion changes none of these in
+      exact arithmetic, so a cell that turns with a body passes. The
+      reference moves to the accepted points when the cells failing the
+      test beyond those failing just after the last move have cost as much
+      as a move (computing the margins: about two exact checks); if since
+      the last move the test has cost more than the exact check of its
+      cells would have (a motion too fast for the margins), it is left off
+      for four times as many checks. Cells that fail go on the exact path;
+      where they and their neighbours are a quarter of the mesh, its
+      geometry is computed in one pass.
+
     The loops run on OpenMP threads (OMP_NUM_THREADS; one thread in a
-    decomposed run unless it is set); the decision does not depend on them.
+    decomposed run unless it is set, and for loops of 20,000 items or
+    fewer, where waking them costs more); the decision does not depend on
+    them.
     The exact path's arrays are allocated when it is first needed: a mesh
     of tetrahedra that pass the four-point test never needs them.
 
@@ -91,6 +123,14 @@ namespace Foam
 
 class meshMotionCheck
 {
+    // Private Static Data
+
+        //- Costs in exact checks of a cell: the margin test of one, and
+        //  computing its margins (measured on hexahedra)
+        static constexpr scalar selectCost = 0.2;
+        static constexpr scalar moveCost = 2.0;
+
+
     // Private Data
 
         //- The mesh
@@ -136,8 +176,60 @@ class meshMotionCheck
         //  from their four points when they pass the test
         mutable labelList fastCells_;
 
-        //- The other cells: always on the exact path
+        //- Cells with a coupled face: always on the exact path
         mutable labelList exactCells_;
+
+        //- The other cells: on the exact path unless they pass the margin
+        //  test
+        mutable labelList marginCells_;
+
+        //- Points of the margin test's cells, of cell i
+        //  marginPoints_[marginPointStart_[i] ...]: the frame's three first
+        mutable labelList marginPointStart_;
+        mutable labelList marginPoints_;
+
+        //- The reference points of the margin test
+        mutable pointField refPoints_;
+
+        //- Per margin cell: the residual below which it passes in exact
+        //  arithmetic (negative: never), and its round-off margin at
+        //  coordinates up to P = |first point| + z, x sqrt(P) + y P
+        mutable scalarField marginEps_;
+        mutable vectorField marginTau_;
+
+        //- The largest coordinate of the reference points, and per margin
+        //  cell the residual allowed at coordinates up to twice it
+        mutable scalar marginPref_;
+        mutable scalarField marginE_;
+
+        //- Whether the margins are computed for refPoints_
+        mutable bool margins_;
+
+        //- Margin cells that failed the test: at the first check after the
+        //  reference moved (-1: none yet), beyond that since
+        mutable label marginBaseline_;
+        mutable label marginExcess_;
+
+        //- Since the reference moved: the test's cost (in exact checks of
+        //  a cell, the move included) and the accepted checks
+        mutable scalar marginCycleCost_;
+        mutable label marginCycleSteps_;
+
+        //- Accepted checks left with the test off (it cost more than it
+        //  saved)
+        mutable label marginOff_;
+
+        //- Margin cells passed by the last call
+        mutable label nMarginPassed_;
+
+        //- Times the reference moved
+        mutable label nReferenceMoves_;
+
+        //- Whether the margin test is used
+        bool marginTest_;
+
+        //- The allowed residuals' factor (1; tests only)
+        scalar marginScale_;
 
         //- Owners of coupled faces: their centres go to the other side
         mutable labelList coupledOwners_;
@@ -183,6 +275,9 @@ class meshMotionCheck
         //- The threads to use
         static int threads();
 
+        //- The threads of a loop over n items
+        int threadsFor(const label n) const;
+
         //- Build the flat topology
         void build() const;
 
@@ -204,6 +299,32 @@ class meshMotionCheck
             const pointField& p,
             const label* tet
         );
+
+        //- The margins of the margin test's cells at refPoints_
+        void computeMargins() const;
+
+        //- Compute the margins at refPoints_ and start counting their cost
+        void startCycle() const;
+
+        //- After an accepted check (with the margin test or not, nFailed
+        //  margin cells failing it)
+        void accepted
+        (
+            const pointField& newPoints,
+            const bool margins,
+            const label nFailed
+        ) const;
+
+        //- After an accepted check with the margin test: move the
+        //  reference to newPoints if it pays, or turn the test off a while
+        void moveReference
+        (
+            const pointField& newPoints,
+            const label nFailed
+        ) const;
+
+        //- Whether margin cell i passes the margin test at p
+        inline bool marginValid(const pointField& p, const label i) const;
 
         //- Whether celli (with the geometry computed) fails a criterion;
         //  neiCentres across coupled faces
@@ -262,6 +383,51 @@ public:
         label nExact() const
         {
             return nExact_;
+        }
+
+        //- Cells the last call passed by the margin test (this processor)
+        label nMarginPassed() const
+        {
+            return nMarginPassed_;
+        }
+
+        //- Set in cells the cells the margin test passes at newPoints
+        //  against the current reference (for tests: each must pass the
+        //  exact path)
+        void marginPassedCells
+        (
+            const pointField& newPoints,
+            bitSet& cells
+        ) const;
+
+        //- How many times the reference moved
+        label nReferenceMoves() const
+        {
+            return nReferenceMoves_;
+        }
+
+        //- Multiply the allowed residuals (1, the default). Only for a
+        //  test's proof that it catches a wrong bound: above 1 the margin
+        //  test may pass invalid cells
+        void marginScale(const scalar scale)
+        {
+            marginScale_ = scale;
+            margins_ = false;
+        }
+
+        //- Use the margin test (the default) or not: the same decisions,
+        //  for measuring it
+        void marginTest(const bool use)
+        {
+            marginTest_ = use;
+        }
+
+        //- Cells that get the margin test (neither fast tetrahedra nor
+        //  with a coupled face)
+        label nMarginCells() const
+        {
+            build();
+            return marginCells_.size();
         }
 
         //- Tetrahedra that may be decided from their four points
