@@ -308,10 +308,18 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
     // moves by one positive affine map, unless the constraints moved one of
     // its points. The whole mesh's check is the faster where many cells
     // need one (a graph as fine as the mesh)
-    if (single)
+    const bitSet* straddling =
+        single ? &from.straddlingCells(mesh()) : nullptr;
+    const label nAll = returnReduce(mesh().nCells(), sumOp<label>());
+    if
+    (
+        straddling
+     && returnReduce(label(straddling->count()), sumOp<label>()) <= nAll/3
+    )
     {
-        // And the cells of the points the constraints moved
-        bitSet cells(from.straddlingCells(mesh()));
+        // And the cells of the points the constraints moved (only where
+        // the straddling cells alone leave the subset worth it)
+        bitSet cells(*straddling);
         bitSet moved(D.size());
         forAll(D, pointi)
         {
@@ -325,11 +333,7 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
             motionCheck_->addPointCells(moved, cells);
         }
 
-        if
-        (
-            returnReduce(label(cells.count()), sumOp<label>())
-         <= returnReduce(mesh().nCells(), sumOp<label>())/3
-        )
+        if (returnReduce(label(cells.count()), sumOp<label>()) <= nAll/3)
         {
             return !motionCheck_->invalid(newPoints, cells);
         }

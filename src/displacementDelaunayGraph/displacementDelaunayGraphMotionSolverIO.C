@@ -398,6 +398,21 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
     if (checkMeshMotion_)
     {
         Info<< ", mesh check " << formatSeconds(tCheck).c_str();
+        if (motionCheck_)
+        {
+            // The last check's cells decided by their margins (cheap) and
+            // on the exact path
+            const label nPassed = returnReduce
+            (
+                motionCheck_->nMarginPassed(), sumOp<label>()
+            );
+            const label nExact = returnReduce
+            (
+                motionCheck_->nExact(), sumOp<label>()
+            );
+            Info<< " (" << nPassed << " cell(s) by their margins, "
+                << nExact << " exact)";
+        }
     }
     Info<< endl;
 }
