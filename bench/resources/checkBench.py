@@ -8,14 +8,17 @@ mesh check"), run by bench/checkSpeed:
 Cases, each moved by displacementDelaunayGraph (graphUpdate fixed, the
 default checked mode) in 20 steps and run by bench/apps/benchMeshCheck,
 which times on every step's new points OpenFOAM's polyMesh::checkMeshMotion
-and meshMotionCheck::invalid (the median of N runs each; they must decide
-alike):
+and meshMotionCheck::invalid with and without its margin test (the median
+of N calls of the former, of N checks each called once a step of the
+latter; they must decide alike):
 
   wingBody  the Table 1 mesh (bench/resources/wingBodyMesh, 350k
             tetrahedra) and motion (the wing bent 20 deg)
   cubeHex   hexahedra: a cube body in a box, 26 graded blocks (blockMesh),
             the body turned 20 deg about z
   cubePoly  polyhedra: polyDualMesh of a coarser cubeHex, the same motion
+  cubeHex, cubePoly 2 deg: the same meshes turned 2 deg (0.1 deg a
+            step, as a flow solver's time steps move a body)
 
 The map's time per step comes from the motion solver's log line. Prints a
 markdown table and writes it to DIR/check.md. Timings are wall clock:
@@ -27,7 +30,6 @@ import importlib.machinery
 import os
 import re
 import statistics
-import subprocess
 import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
@@ -111,7 +113,7 @@ boundary
 ''' % (verts, '\n'.join(blocks), '\n'.join(body), '\n'.join(far)))
 
 
-def cubeCase(case, n, dual):
+def cubeCase(case, n, dual, turn=20):
     os.makedirs(os.path.join(case, 'system'), exist_ok=True)
     bench.write(os.path.join(case, 'system', 'blockMeshDict'),
                 cubeBlockMesh(n))
@@ -143,7 +145,7 @@ boundaryField
         type            affineMotionDisplacement;
         origin          (0 0 0);
         axis            (0 0 1);
-        angle           table ((0 0) (%d %d));
+        angle           table ((0 0) (%d %g));
         value           uniform (0 0 0);
     }
     farField
@@ -152,7 +154,7 @@ boundaryField
         value           uniform (0 0 0);
     }
 }
-''' % (STEPS, STEPS))
+''' % (STEPS, turn))
 
 
 def runCheck(label, case, repeat):
@@ -164,10 +166,13 @@ def runCheck(label, case, repeat):
         sys.stderr.write(text[-3000:])
         sys.exit('checkBench: benchMeshCheck failed on ' + label)
     cells = re.search(r'benchMeshCheck: cells (\d+), tetrahedra decided from '
-                      r'their points (\d+), topology (\S+) s', text)
+                      r'their points (\d+), with the margin test (\d+), '
+                      r'topology (\S+) s', text)
     steps = re.findall(r'benchMeshCheck: step \d+ checkMeshMotion (\S+) s '
                        r'\((\w+)\), meshMotionCheck (\S+) s \((\w+)\), '
-                       r'exact (\d+)', text)
+                       r'exact (\d+), margin test passed (\d+), exact path '
+                       r'only (\S+) s', text)
+    moves = re.search(r'reference moves (\d+)', text)
     maps = [float(m) for m in re.findall(r'map (\S+) s', text)]
     # The solver's own check (its subset of the cells, or checkMeshMotion)
     solverChecks = [float(m) for m in
@@ -177,10 +182,14 @@ def runCheck(label, case, repeat):
         'label': label,
         'cells': int(cells.group(1)),
         'fast': int(cells.group(2)),
-        'topology': float(cells.group(3)),
+        'margin': int(cells.group(3)),
+        'topology': float(cells.group(4)),
         'openfoam': med(float(s[0]) for s in steps),
         'ours': med(float(s[2]) for s in steps),
         'exact': med(int(s[4]) for s in steps),
+        'passed': med(int(s[5]) for s in steps),
+        'exactOnly': med(float(s[6]) for s in steps),
+        'moves': int(moves.group(1)),
         'valid': sum(s[1] == 'valid' for s in steps),
         'steps': len(steps),
         'map': med(maps) if maps else float('nan'),
@@ -209,28 +218,37 @@ def main():
                    'graphUpdate fixed;', ['delaunayGraphMotion'], 1)
     rows.append(runCheck('wingBody (tetrahedra)', case, args.repeat))
 
-    for label, name, n, dual in [
+    for label, name, n, dual, turn in [
             ('cubeHex (hexahedra)', 'cubeHex', 6 if args.small else 22,
-             False),
+             False, 20),
             ('cubePoly (polyhedra)', 'cubePoly', 4 if args.small else 12,
-             True)]:
+             True, 20),
+            ('cubeHex, 2 deg', 'cubeHexSlow', 6 if args.small else 22,
+             False, 2),
+            ('cubePoly, 2 deg', 'cubePolySlow', 4 if args.small else 12,
+             True, 2)]:
         case = os.path.join(out, name)
-        cubeCase(case, n, dual)
+        cubeCase(case, n, dual, turn)
         rows.append(runCheck(label, case, args.repeat))
 
     f = bench.fmt
     text = ('### The mesh check per step\n\nMachine: %s. Medians over %d '
             'steps (each timing the median of %d runs); wall seconds.\n\n'
             % (bench.machine(), STEPS, args.repeat))
-    text += ('| case | cells | four-point tets | exact path (cells) | '
+    text += ('| case | cells | four-point tets | margin test: cells, '
+             'passed a step, reference moves | exact path (cells) | '
              'map | solver\'s check | checkMeshMotion | meshMotionCheck | '
-             'meshMotionCheck / map | topology (once) |\n'
-             '|---|---|---|---|---|---|---|---|---|---|\n')
+             'without the margin test | meshMotionCheck / map | '
+             'topology (once) |\n'
+             '|---|---|---|---|---|---|---|---|---|---|---|---|\n')
     for r in rows:
-        text += ('| %s | %d | %d | %d | %s | %s | %s | %s | %.1f | %s |\n'
-                 % (r['label'], r['cells'], r['fast'], r['exact'],
+        text += ('| %s | %d | %d | %d, %d, %d | %d | %s | %s | %s | %s | %s '
+                 '| %.1f | %s |\n'
+                 % (r['label'], r['cells'], r['fast'], r['margin'],
+                    r['passed'], r['moves'], r['exact'],
                     f(r['map']), f(r['solverCheck']), f(r['openfoam']),
-                    f(r['ours']), r['ours']/r['map'], f(r['topology'])))
+                    f(r['ours']), f(r['exactOnly']), r['ours']/r['map'],
+                    f(r['topology'])))
     bench.write(os.path.join(out, 'check.md'), text)
     print(text)
 

@@ -12,13 +12,18 @@ Description
     The mesh check's cost per step: runs the motion solver of
     constant/dynamicMeshDict over the case's time steps and, on each step's
     new points, times OpenFOAM's polyMesh::checkMeshMotion and
-    meshMotionCheck::invalid (the median of -repeat runs each), which must
-    decide alike (exits non-zero otherwise). Prints one "benchMeshCheck:"
-    line per step and the medians over the steps:
+    meshMotionCheck::invalid, which must decide alike (exits non-zero
+    otherwise): checkMeshMotion the median of -repeat calls, meshMotionCheck
+    with and without its margin test the median of -repeat checks each
+    called once a step (the margin test's reference follows the accepted
+    steps, as in the solver). Prints one "benchMeshCheck:" line
+    per step and the medians over the steps:
 
         checkMeshMotion     seconds of polyMesh::checkMeshMotion
         meshMotionCheck     seconds of meshMotionCheck::invalid
         exact               cells meshMotionCheck tested on the exact path
+        margin test passed  cells it passed by the margin test
+        exact path only     seconds of meshMotionCheck without margin test
 
     The motion solver's own split (its map) is in its log line.
 
@@ -87,12 +92,27 @@ int main(int argc, char *argv[])
     const label nFast = check.nFast();
     const double tBuild = watch.elapsedTime();
     Info<< "benchMeshCheck: cells " << mesh.nCells() << ", tetrahedra decided"
-        << " from their points " << nFast << ", topology "
-        << tBuild << " s" << endl;
+        << " from their points " << nFast << ", with the margin test "
+        << check.nMarginCells() << ", topology " << tBuild << " s"
+        << endl;
+
+    // The margin test's reference follows the accepted steps, so a second
+    // call on the same points would find them at rest: repeat checks,
+    // each called once a step as the solver calls its own; and as many
+    // without the test, called alike (the same caches)
+    PtrList<meshMotionCheck> checks(repeat), exactChecks(repeat);
+    forAll(checks, i)
+    {
+        checks.set(i, new meshMotionCheck(mesh));
+        checks[i].nFast();
+        exactChecks.set(i, new meshMotionCheck(mesh));
+        exactChecks[i].marginTest(false);
+        exactChecks[i].nFast();
+    }
 
     autoPtr<motionSolver> motionPtr = motionSolver::New(mesh);
 
-    std::vector<double> tOpenFOAM, tOurs, nExact;
+    std::vector<double> tOpenFOAM, tOurs, tExact, nExact, nPassed;
     label nDisagree = 0;
     while (runTime.loop())
     {
@@ -100,7 +120,7 @@ int main(int argc, char *argv[])
         tmp<pointField> tnewPoints(motionPtr->newPoints());
         const pointField& newPoints = tnewPoints();
 
-        bool theirs = false, ours = false;
+        bool theirs = false, ours = false, exact = false;
         tOpenFOAM.push_back
         (
             timed
@@ -110,28 +130,41 @@ int main(int argc, char *argv[])
                 theirs
             )
         );
-        tOurs.push_back
-        (
-            timed(repeat, [&](){ return check.invalid(newPoints); }, ours)
-        );
-        nExact.push_back(check.nExact());
-        if (theirs != ours)
+        std::vector<double> t, te;
+        forAll(checks, i)
         {
-            ++nDisagree;
+            const clockTime watch;
+            ours = checks[i].invalid(newPoints);
+            t.push_back(watch.elapsedTime());
+            nDisagree += (ours != theirs);
+
+            const clockTime watchExact;
+            exact = exactChecks[i].invalid(newPoints);
+            te.push_back(watchExact.elapsedTime());
+            nDisagree += (exact != theirs);
         }
+        tOurs.push_back(median(t));
+        tExact.push_back(median(te));
+        nExact.push_back(checks[0].nExact());
+        nPassed.push_back(checks[0].nMarginPassed());
 
         Info<< "benchMeshCheck: step " << label(tOurs.size())
             << " checkMeshMotion " << tOpenFOAM.back() << " s ("
             << (theirs ? "invalid" : "valid") << "), meshMotionCheck "
             << tOurs.back() << " s (" << (ours ? "invalid" : "valid")
-            << "), exact " << label(nExact.back()) << endl;
+            << "), exact " << label(nExact.back()) << ", margin test passed "
+            << label(nPassed.back()) << ", exact path only "
+            << tExact.back() << " s" << endl;
 
         mesh.movePoints(newPoints);
     }
 
     Info<< "benchMeshCheck: median checkMeshMotion " << median(tOpenFOAM)
-        << " s, meshMotionCheck " << median(tOurs) << " s, exact "
-        << median(nExact) << " cells, disagree " << nDisagree << endl;
+        << " s, meshMotionCheck " << median(tOurs) << " s, exact path only "
+        << median(tExact) << " s, exact " << median(nExact)
+        << " cells, margin test passed " << median(nPassed)
+        << " cells, reference moves " << checks[0].nReferenceMoves()
+        << ", disagree " << nDisagree << endl;
 
     Info<< "End\n" << endl;
 
