@@ -25,6 +25,32 @@ License
 #include <omp.h>
 #endif
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The average of a face's n points, as makeFaceCentresAndAreas sums them
+template<class FaceType>
+inline Foam::point vertexAverage
+(
+    const FaceType& f,
+    const Foam::label n,
+    const Foam::pointField& p
+)
+{
+    Foam::point c = p[f[0]];
+    for (Foam::label pi = 1; pi < n; ++pi)
+    {
+        c += p[f[pi]];
+    }
+    c /= n;
+    return c;
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 int Foam::meshMotionCheck::threads()
@@ -385,12 +411,7 @@ void Foam::meshMotionCheck::computeMargins() const
             const label facei = cellFaces_[k];
             const face& f = faces[facei];
             const label n = f.size();
-            point c = X[f[0]];
-            for (label pi = 1; pi < n; ++pi)
-            {
-                c += X[f[pi]];
-            }
-            c /= n;
+            const point c = vertexAverage(f, n, X);
             vector S = Zero;
             scalar r = 0;
             centroidStart.append(centroids.size());
@@ -605,6 +626,35 @@ inline bool Foam::meshMotionCheck::marginValid
 }
 
 
+inline Foam::label Foam::meshMotionCheck::otherCell
+(
+    const label facei,
+    const label celli
+) const
+{
+    return owner_[facei] == celli ? neighbour_[facei] : owner_[facei];
+}
+
+
+inline bool Foam::meshMotionCheck::neighboursIn
+(
+    const label celli,
+    const bitSet& cells
+) const
+{
+    const label e = cellFaceStart_[celli + 1];
+    for (label k = cellFaceStart_[celli]; k < e; ++k)
+    {
+        const label other = otherCell(cellFaces_[k], celli);
+        if (other >= 0 && !cells.test(other))
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
 void Foam::meshMotionCheck::nextMark() const
 {
     if (mark_ == labelMax)
@@ -641,12 +691,7 @@ inline void Foam::meshMotionCheck::makeFace
         return;
     }
 
-    vector fCentre = p[f[0]];
-    for (label pi = 1; pi < nPoints; ++pi)
-    {
-        fCentre += p[f[pi]];
-    }
-    fCentre /= nPoints;
+    const vector fCentre = vertexAverage(f, nPoints, p);
 
     vector sumN = Zero;
     scalar sumA = 0.0;
@@ -897,20 +942,12 @@ bool Foam::meshMotionCheck::check
         {
             continue;
         }
-        bool pass = margins && marginValid(newPoints, i);
-        for
+        if
         (
-            label k = cellFaceStart_[celli];
-            pass && cells && k < cellFaceStart_[celli+1];
-            ++k
+            margins
+         && marginValid(newPoints, i)
+         && (!cells || neighboursIn(celli, *cells))
         )
-        {
-            const label facei = cellFaces_[k];
-            const label other =
-                owner_[facei] == celli ? neighbour_[facei] : owner_[facei];
-            pass = other < 0 || cells->test(other);
-        }
-        if (pass)
         {
             ++nPassed;
         }
@@ -936,9 +973,7 @@ bool Foam::meshMotionCheck::check
             ++k
         )
         {
-            const label facei = cellFaces_[k];
-            const label other =
-                owner_[facei] == celli ? neighbour_[facei] : owner_[facei];
+            const label other = otherCell(cellFaces_[k], celli);
             fast =
                 other < 0
              || cells->test(other)
@@ -1001,12 +1036,7 @@ bool Foam::meshMotionCheck::check
                 const label facei = cellFaces_[k];
                 if (facei < nInternal)
                 {
-                    addCell
-                    (
-                        owner_[facei] == celli
-                      ? neighbour_[facei]
-                      : owner_[facei]
-                    );
+                    addCell(otherCell(facei, celli));
                 }
             }
         }

@@ -287,6 +287,17 @@ class meshMotionCheck
         //- Start a new call's marks
         void nextMark() const;
 
+        //- The cell on the other side of facei from celli (-1 on the
+        //  boundary)
+        inline label otherCell(const label facei, const label celli) const;
+
+        //- Whether every face neighbour of celli is in cells
+        inline bool neighboursIn
+        (
+            const label celli,
+            const bitSet& cells
+        ) const;
+
         //- Geometry of facei as makeFaceCentresAndAreas
         inline void makeFace(const label facei, const pointField& p) const;
 

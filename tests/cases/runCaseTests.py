@@ -839,7 +839,10 @@ def sphere3D_topologyChangeRebuildsTheGraph(runDir):
 def meshCheckAgrees(runDir, name, dual=False, nProcs=1):
     """meshMotionCheck on the whole mesh and on the cells that hold moved
     points decides as polyMesh::checkMeshMotion on the whole mesh
-    (tests/apps), over random perturbations from harmless to tangling;
+    (tests/apps), over random perturbations from harmless to tangling,
+    rigid motions with noise and a twist in steps; its margin test passes
+    only cells the exact path passes, nearly all of a rigid motion, and
+    a bound a hundred times too loose is caught;
     dual: on the polyhedral dual of the mesh (polyDualMesh); nProcs > 1:
     decomposed (coupled faces; each processor perturbs its own copy of a
     shared point, which both checks see alike)."""
@@ -861,11 +864,18 @@ def meshCheckAgrees(runDir, name, dual=False, nProcs=1):
                   r'; cells on the exact path (\d+)', log)
     c = re.search(r'Cells (\d+), tetrahedra decided from their points (\d+)',
                   log)
+    g = re.search(r'Margin test: (\d+) cells, (\d+) passed a perturbation, '
+                  r'.*rigid motions passed (\d+) of (\d+); twist: the '
+                  r'reference moved (\d+) times; .* in (\d+) of 12', log)
     return ('%s perturbations decided alike (%s valid, %s invalid); '
             '%s cells, %s tetrahedra with the four-point test, %s cells a '
-            'perturbation on the exact path'
+            'perturbation on the exact path; margin test on %s cells: %s '
+            'passed a perturbation, every one valid, rigid motions %s of '
+            '%s, the twist\'s reference moved %s times, a bound 100x too '
+            'loose caught in %s of 12'
             % (m.group(1), m.group(3), m.group(4), c.group(1), c.group(2),
-               m.group(5)))
+               m.group(5), g.group(1), g.group(2), g.group(3), g.group(4),
+               g.group(5), g.group(6)))
 
 
 @test
