@@ -441,7 +441,7 @@ void Foam::meshMotionCheck::computeMargins() const
                 nFacePoints.append(n);
             }
         }
-        if (degenerate)
+        if (degenerate || unit.size() < 4)
         {
             continue;
         }
