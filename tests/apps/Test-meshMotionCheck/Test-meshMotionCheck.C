@@ -39,6 +39,7 @@ Description
 #include "meshMotionCheck.H"
 #include "Random.H"
 #include "quaternion.H"
+#include "unitConversion.H"
 #include "boundBox.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
