@@ -47,7 +47,6 @@ Description
       centre unless face::centre (which checkMeshMotion's pyramids use and
       which differs in the last bits) is near enough, by a bound on their
       distance, to change its sign: then with face::centre.
-
     - The other cells without a coupled face are first given a margin
       test against reference points (the mesh's points at the first check,
       then those of a later accepted check): the residual of a cell's
@@ -66,8 +65,8 @@ Description
       residual below which every sign holds, reduced by a round-off margin
       (of the pyramid distance: sqrt(1e6 eps P D) + 1e4 eps P D/h, D the
       cell's diameter, h its thinnest face's area over perimeter, P the
-      largest coordinate; a first-order bound of OpenFOAM's formulae is
-      some 1e3 times smaller). A rigid motion changes none of these in
+      largest coordinate; a first-order estimate of the round-off of
+      OpenFOAM's formulae is about 1e3 times smaller). A rigid motion changes none of these in
       exact arithmetic, so a cell that turns with a body passes. The
       reference moves to the accepted points when the cells failing the
       test beyond those failing just after the last move have cost as much
@@ -76,7 +75,9 @@ Description
       cells would have (a motion too fast for the margins), it is left off
       for four times as many checks. Cells that fail go on the exact path;
       where they and their neighbours are a quarter of the mesh, its
-      geometry is computed in one pass.
+      geometry is computed in one pass. In a check of given cells a cell
+      passes the test only if its face neighbours are given too (the
+      orthogonality of a face to an unchecked cell is not implied).
 
     The loops run on OpenMP threads (OMP_NUM_THREADS; one thread in a
     decomposed run unless it is set, and for loops of 20,000 items or
