@@ -187,7 +187,7 @@ void Foam::meshMotionCheck::build() const
     // Fast: tetrahedra whose internal faces are shared with tetrahedra and
     // with no coupled face (a boundary face needs only its area and its
     // owner pyramid)
-    DynamicList<label> fastCells, exactCells;
+    DynamicList<label> fastCells, otherCells;
     for (label celli = 0; celli < nCells; ++celli)
     {
         bool fast = cellTet_[celli] >= 0;
@@ -197,10 +197,10 @@ void Foam::meshMotionCheck::build() const
             const label facei = cellFaces_[k];
             fast =
                 facei < nInternal
-              ? cellTet_[own[facei] == celli ? nei[facei] : own[facei]] >= 0
+              ? cellTet_[otherCell(facei, celli)] >= 0
               : !coupled_[facei - nInternal];
         }
-        (fast ? fastCells : exactCells).append(celli);
+        (fast ? fastCells : otherCells).append(celli);
     }
     fastCells_.transfer(fastCells);
 
@@ -209,9 +209,9 @@ void Foam::meshMotionCheck::build() const
     // points from their faces
     DynamicList<label> coupledCells, marginCells;
     DynamicList<label> marginPoints;
-    marginPointStart_.setSize(exactCells.size() + 1);
+    marginPointStart_.setSize(otherCells.size() + 1);
     marginPointStart_[0] = 0;
-    for (const label celli : exactCells)
+    for (const label celli : otherCells)
     {
         bool coupled = false;
         const label e = cellFaceStart_[celli + 1];
