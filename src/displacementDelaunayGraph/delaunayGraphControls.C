@@ -239,23 +239,32 @@ Foam::delaunayGraphControls::delaunayGraphControls
     const label nControls = gathered_.size();
     DynamicList<label> imageSources, imagePlanes, imageGroups;
     mirrorNormals_.resize(nd*mirrorPlanes.size());
+    mirrorDirections_.resize(nd*mirrorPlanes.size());
     forAll(mirrorPlanes, m)
     {
         double* n = &mirrorNormals_[nd*m];
+        double* a = &mirrorDirections_[nd*m];
         double o[3];
-        space.project(mirrorPlanes[m].normal(), n);
+        space.projectNormal(mirrorPlanes[m].normal(), n);
+        space.project(mirrorPlanes[m].normal(), a);
         space.project(mirrorPlanes[m].origin(), o);
-        double magN = 0;
-        for (label k = 0; k < nd; ++k) magN += n[k]*n[k];
-        magN = std::sqrt(magN);
-        if (!(magN > 0.5))
+
+        // n.a: the square of the normal's part in the graph's plane
+        double na = 0;
+        for (label k = 0; k < nd; ++k) na += n[k]*a[k];
+        if (!(na > 0.25))
         {
             // Not a plane of the graph's space (parallel to a 2D case's
             // plane): nothing to mirror across
-            for (label k = 0; k < nd; ++k) n[k] = 0;
+            for (label k = 0; k < nd; ++k) n[k] = a[k] = 0;
             continue;
         }
-        for (label k = 0; k < nd; ++k) n[k] /= magN;
+        const double magN = std::sqrt(na);
+        for (label k = 0; k < nd; ++k)
+        {
+            n[k] /= magN;
+            a[k] /= magN;
+        }
 
         for (label i = 0; i < nControls; ++i)
         {
@@ -268,7 +277,7 @@ Foam::delaunayGraphControls::delaunayGraphControls
             {
                 for (label k = 0; k < nd; ++k)
                 {
-                    points0_.push_back(xi[k] - 2*s*n[k]);
+                    points0_.push_back(xi[k] - 2*s*a[k]);
                 }
                 imageSources.append(i);
                 imagePlanes.append(m);
@@ -315,10 +324,11 @@ std::vector<double> Foam::delaunayGraphControls::values
     {
         const double* v = &result[nd*imageSources_[j]];
         const double* n = &mirrorNormals_[nd*imagePlanes_[j]];
+        const double* a = &mirrorDirections_[nd*imagePlanes_[j]];
         double* w = &result[nd*(gathered_.size() + j)];
         double vn = 0;
         for (label k = 0; k < nd; ++k) vn += v[k]*n[k];
-        for (label k = 0; k < nd; ++k) w[k] = v[k] - 2*vn*n[k];
+        for (label k = 0; k < nd; ++k) w[k] = v[k] - 2*vn*a[k];
     }
     return result;
 }

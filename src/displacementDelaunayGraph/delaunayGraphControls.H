@@ -104,9 +104,13 @@ class delaunayGraphControls
         labelList imageSources_;
         labelList imagePlanes_;
 
-        //- The mirror planes' unit normals in the graph's space, nDim per
-        //  plane
+        //- The mirror planes' unit normals in the graph's space as
+        //  normals (n: n.(x - o) is the distance to the plane) and as
+        //  vectors (a), nDim per plane: the reflection is
+        //  x - 2 n.(x - o) a. They differ where the graph is scaled
+        //  (graphScale), and n.a = 1.
         std::vector<double> mirrorNormals_;
+        std::vector<double> mirrorDirections_;
 
 
     // Private Member Functions

@@ -34,6 +34,47 @@ namespace
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::vector Foam::delaunayGraphSpace::unprojectVector(const double* x) const
+{
+    return
+    (
+        nDim_ == 2
+      ? x[0]*e1_ + x[1]*e2_
+      : vector(x[0], x[1], x[2])
+    );
+}
+
+
+void Foam::delaunayGraphSpace::checkScale(const dictionary& dict) const
+{
+    // Factors far apart would leave the graph's predicates only round-off
+    // to decide by
+    const scalar lo = cmptMin(scale_);
+    const scalar hi = cmptMax(scale_);
+    if (!(lo > 0) || !(hi < GREAT) || hi > 1e6*lo)
+    {
+        FatalIOErrorInFunction(dict)
+            << "graphScale " << scale_ << " in " << dict.name()
+            << ": the factors of the graph's coordinates along x, y and z "
+            << "must be positive and within a factor 1e6 of each other, "
+            << "e.g. graphScale (1 0.1 1) to join points across y."
+            << exit(FatalIOError);
+    }
+
+    // 2D: the scaling must keep the plane (its normal an eigenvector)
+    const vector sn(cmptMultiply(scale_, normal_));
+    if (nDim_ == 2 && mag(sn ^ normal_) > 1e-12*mag(sn))
+    {
+        FatalIOErrorInFunction(dict)
+            << "graphScale " << scale_ << " in " << dict.name()
+            << " does not keep the plane of this 2D case (normal "
+            << normal_ << "): scale only along the plane's coordinate "
+            << "axes, or give every axis of the normal the same factor."
+            << exit(FatalIOError);
+    }
+}
+
+
 void Foam::delaunayGraphSpace::calcPlane()
 {
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
@@ -132,7 +173,9 @@ bool Foam::delaunayGraphSpace::pairLayers()
 Foam::delaunayGraphSpace::delaunayGraphSpace
 (
     const polyMesh& mesh,
-    const pointField& points0
+    const pointField& points0,
+    const vector& scale,
+    const dictionary& dict
 )
 :
     mesh_(mesh),
@@ -141,9 +184,11 @@ Foam::delaunayGraphSpace::delaunayGraphSpace
     e2_(0, 1, 0),
     normal_(0, 0, 1),
     offset_(0),
+    scale_(scale),
     inLayer_(points0.size(), true)
 {
     calcPlane();
+    checkScale(dict);
 
     // 2D: the graph lives in the front layer's plane
     if (nDim_ == 2)
@@ -193,24 +238,15 @@ void Foam::delaunayGraphSpace::unproject
     forAll(D, pointi)
     {
         const double* d = &disp[nd*pointToMapped_[pointi]];
-        D[pointi] =
-        (
-            nd == 2
-          ? d[0]*e1_ + d[1]*e2_
-          : vector(d[0], d[1], d[2])
-        );
+        D[pointi] = cmptDivide(unprojectVector(d), scale_);
     }
 }
 
 
 Foam::vector Foam::delaunayGraphSpace::position(const double* x) const
 {
-    return
-    (
-        nDim_ == 2
-      ? x[0]*e1_ + x[1]*e2_ + offset_*normal_
-      : vector(x[0], x[1], x[2])
-    );
+    const vector p(cmptDivide(unprojectVector(x), scale_));
+    return nDim_ == 2 ? p + offset_*normal_ : p;
 }
 
 

@@ -32,12 +32,22 @@ Description
     last bit even with no motion. Any other mesh, wedges included, is 3D
     and every point is mapped.
 
+    The graph's coordinates may be scaled along the coordinate axes
+    (graphScale): the graph is then the Delaunay graph of the scaled
+    control points. Barycentric weights do not change under an affine map,
+    so the scaling changes only which points the graph joins: a factor
+    below 1 along a direction joins points across that direction, which
+    then move together (the analogue of OpenFOAM's directional
+    diffusivity). Vectors scale as points do, normals (covectors) by the
+    inverse factors. In 2D the plane's normal must be a coordinate axis,
+    unless the two in-plane factors are equal.
+
     Coordinates in the graph's space are flat arrays of doubles, nDim() per
     point, the layout of the CGAL core (delaunayGraph).
 
 Usage
     \verbatim
-    const delaunayGraphSpace space(mesh, points0);
+    const delaunayGraphSpace space(mesh, points0, graphScale, coeffDict);
 
     // nDim() coordinates per mapped point
     const std::vector<double> x(space.projectMapped(points0));
@@ -84,6 +94,9 @@ class delaunayGraphSpace
         //- Offset of the front layer's plane along the normal (2D)
         scalar offset_;
 
+        //- Factors of the graph's coordinates along the coordinate axes
+        vector scale_;
+
         //- Points in the graph's layer: the front layer in 2D, all in 3D
         boolList inLayer_;
 
@@ -97,6 +110,29 @@ class delaunayGraphSpace
 
 
     // Private Member Functions
+
+        //- The components of v in the graph's axes
+        inline void projectUnscaled(const vector& v, double* x) const
+        {
+            if (nDim_ == 2)
+            {
+                x[0] = v & e1_;
+                x[1] = v & e2_;
+            }
+            else
+            {
+                x[0] = v.x();
+                x[1] = v.y();
+                x[2] = v.z();
+            }
+        }
+
+        //- A vector of the graph's space in 3D, unscaled (in 2D in the
+        //  plane)
+        vector unprojectVector(const double* x) const;
+
+        //- Check the factors: positive, and in 2D with the plane
+        void checkScale(const dictionary& dict) const;
 
         //- Find the plane of a 2D case, if any
         void calcPlane();
@@ -115,9 +151,17 @@ public:
 
     // Constructors
 
-        //- Construct for a mesh at its reference points (points0). A
-        //  reduction: every processor constructs it.
-        delaunayGraphSpace(const polyMesh& mesh, const pointField& points0);
+        //- Construct for a mesh at its reference points (points0), with
+        //  the factors of the graph's coordinates (the entry graphScale of
+        //  dict, named in its errors). A reduction: every processor
+        //  constructs it.
+        delaunayGraphSpace
+        (
+            const polyMesh& mesh,
+            const pointField& points0,
+            const vector& scale,
+            const dictionary& dict
+        );
 
 
     // Member Functions
@@ -146,20 +190,23 @@ public:
             return pointToMapped_;
         }
 
+        //- Factors of the graph's coordinates
+        const vector& scale() const
+        {
+            return scale_;
+        }
+
         //- A point or vector in the graph's space (nDim() doubles)
         inline void project(const vector& v, double* x) const
         {
-            if (nDim_ == 2)
-            {
-                x[0] = v & e1_;
-                x[1] = v & e2_;
-            }
-            else
-            {
-                x[0] = v.x();
-                x[1] = v.y();
-                x[2] = v.z();
-            }
+            projectUnscaled(cmptMultiply(scale_, v), x);
+        }
+
+        //- A normal (covector) in the graph's space: n.v is kept, for
+        //  every vector v
+        inline void projectNormal(const vector& n, double* x) const
+        {
+            projectUnscaled(cmptDivide(n, scale_), x);
         }
 
         //- The mapped points' entries of a point field in the graph's

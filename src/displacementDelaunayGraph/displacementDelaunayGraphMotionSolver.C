@@ -85,7 +85,10 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
 {
     clearGraphs();
 
-    space_.reset(new delaunayGraphSpace(mesh(), points0()));
+    space_.reset
+    (
+        new delaunayGraphSpace(mesh(), points0(), graphScale_, coeffDict())
+    );
     constraints_.reset
     (
         new displacementConstraints
@@ -139,6 +142,10 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
         Info<< ", " << controls_->nImages() << " of them images across "
             << "the plane(s) of "
             << flatOutput(constraints_->boundingPatchNames());
+    }
+    if (graphScale_ != vector::one)
+    {
+        Info<< ", coordinates scaled by " << graphScale_;
     }
     Info<< ", graphUpdate " << graphUpdateTypeNames[graphUpdate_]
         << ", mapping " << (rotationAware_ ? "rotationAware" : "barycentric");

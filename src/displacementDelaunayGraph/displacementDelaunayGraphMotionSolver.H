@@ -74,6 +74,17 @@ Description
     flat slip and symmetry patches that bound the mesh join the graph, so
     that those planes slide with the motion beside them.
 
+    With graphScale the graph is the Delaunay graph of the control points
+    with their coordinates scaled along x, y and z: the weights of a point
+    in an element do not change under the scaling, only which control
+    points the graph joins. A factor below 1 joins points across its
+    direction into elements that move them together, as OpenFOAM's
+    directional diffusivity does (OpenFOAM's movingCone, a body pushed
+    along x under a slip top: graphScale (1 0.1 0.1) with
+    mirrorSlipPatches moves the columns of cells above it as one, as the
+    tutorial's velocityComponentLaplacian with directional (1 200 0)
+    does). Affine motions stay exact, zero motion moves nothing.
+
     Decomposed runs gather the control points on every processor (sorted
     and merged by coordinates), so that each builds the same graph as the
     serial run; each processor then locates and maps its own points.
@@ -126,6 +137,10 @@ Usage
         // patches that bound the mesh: their points slide with the motion
         // beside them (exact for affine motions symmetric about them only)
         mirrorSlipPatches   false;
+
+        // Factors of the coordinates the graph is triangulated in, along
+        // x, y and z: below 1 joins points across that direction
+        graphScale          (1 1 1);
     }
     \endverbatim
 
@@ -150,6 +165,7 @@ Usage
         rotationAwareFallback | Rotation-aware where the check refuses | no | true
         graphInversion     | subStep or meshDecides         | no  | subStep
         mirrorSlipPatches  | Images across flat bounding slip patches | no | false
+        graphScale         | Factors of the graph's coordinates | no | (1 1 1)
     \endtable
 
     With graphUpdate fixed the graph is built once on points0 and each step
@@ -270,6 +286,10 @@ private:
             //- mirrorSlipPatches: the control points' images across the
             //  flat sliding patches that bound the mesh
             bool mirrorSlipPatches_;
+
+            //- graphScale: factors of the graph's coordinates along x, y
+            //  and z
+            vector graphScale_;
 
             //- graphInversion meshDecides: a fixed graph that would invert
             //  maps the step still if the moved mesh passes the check

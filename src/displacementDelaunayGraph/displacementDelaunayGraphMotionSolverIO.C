@@ -155,7 +155,7 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
         ({
             "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps",
             "writeGraph", "checkMeshMotion", "mapping", "graphInversion",
-            "mirrorSlipPatches", "rotationAwareFallback"
+            "mirrorSlipPatches", "rotationAwareFallback", "graphScale"
         });
 
         for (const entry& e : dict)
@@ -195,6 +195,10 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
 
     mirrorSlipPatches_ =
         dict.getOrDefault<bool>("mirrorSlipPatches", false);
+
+    // Checked with the graph's space (delaunayGraphSpace), which knows a
+    // 2D case's plane
+    graphScale_ = dict.getOrDefault<vector>("graphScale", vector::one);
 
     // The mesh may decide only where the check guarantees it: graphUpdate
     // fixed with checkMeshMotion. Not the default: the cells beside an

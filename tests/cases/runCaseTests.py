@@ -206,33 +206,34 @@ def baseCase(name, runDir):
     return BASE[name]
 
 
-# The 'mapping' of every new case, if set (the rotation-aware variants)
-MAPPING = {}
+# Coefficients set in every new case, and the suffix of its name (the
+# variants of the invariants: the rotation-aware map, a scaled graph)
+VARIANT = {}
 
 
 def newCase(name, runDir, label):
     base = baseCase(name, runDir)
-    if MAPPING:
-        label += '-' + MAPPING['mapping']
+    if VARIANT:
+        label += '-' + VARIANT['suffix']
     dst = os.path.join(runDir, name + '-' + label)
     shutil.rmtree(dst, ignore_errors=True)
     shutil.copytree(base, dst)
     case = Case(dst)
-    if MAPPING:
+    for entry, value in VARIANT.get('coeffs', []):
         case.set('constant/dynamicMeshDict',
-                 'displacementDelaunayGraphCoeffs/mapping', MAPPING['mapping'])
+                 'displacementDelaunayGraphCoeffs/' + entry, value)
     return case
 
 
-def withMapping(mapping, fn):
-    """Test fn again with every case's 'mapping' set"""
+def withCoeffs(suffix, coeffs, fn):
+    """Test fn again with the coefficients [(entry, value)] in every case"""
     def variant(runDir):
-        MAPPING['mapping'] = mapping
+        VARIANT.update(suffix=suffix, coeffs=coeffs)
         try:
             return fn(runDir)
         finally:
-            MAPPING.clear()
-    variant.__name__ = fn.__name__ + '_' + mapping
+            VARIANT.clear()
+    variant.__name__ = fn.__name__ + '_' + suffix
     return variant
 
 
@@ -744,6 +745,10 @@ BAD_DICTIONARIES = [
     ('graphInversion', 'sometimes', ['sometimes', 'subStep', 'meshDecides']),
     ('mirrorSlipPatches', 'sometimes', ['mirrorSlipPatches']),
     ('rotationAwareFallback', 'sometimes', ['rotationAwareFallback']),
+    ('graphScale', '(1 0 1)', ['graphScale (1 0 1)', 'must be positive']),
+    ('graphScale', '(1 1e-7 1)', ['graphScale', 'within a factor 1e6']),
+    ('graphScale', '(1 -1 1)', ['graphScale', 'must be positive']),
+    ('graphScale', 'big', ['graphScale']),
 ]
 
 
@@ -962,8 +967,15 @@ def box2D_tiltedPlane(runDir):
     check(moved > 0.1, 'mesh did not move')
     p1 = case.points('1')
     check(np.all(p1 == p0), 'did not return bit for bit')
-    return 'normal %s: in-plane to %.1g, returned bit for bit' \
-        % (np.round(n, 3), normalDrift)
+
+    # A scaling that would take the graph out of the tilted plane
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/graphScale', '(1 0.1 1)')
+    log = case.run('moveDynamicMesh', fail=True)
+    check('FOAM FATAL IO ERROR' in log and 'does not keep the plane' in log,
+          'graphScale (1 0.1 1) in a tilted plane: ' + log[-1500:])
+    return 'normal %s: in-plane to %.1g, returned bit for bit; ' \
+        'graphScale (1 0.1 1) refused' % (np.round(n, 3), normalDrift)
 
 
 # ------------------------------------------------ constraints after the map
@@ -1061,6 +1073,15 @@ def movingCone_slipTopStaysValid(runDir):
     nSteps = stepsAllValid(log)
     check(len(stepLines(log)) == nSteps, 'a step without our log line')
 
+    topDrift, wedgeDrift = movingConeOnPlanes(case)
+    check(len(case.times()) == 16, 'written times %s' % case.times())
+    return '%d steps Mesh OK; top and wedge points on their planes to ' \
+        '%.1g, %.1g of the domain' % (nSteps, topDrift, wedgeDrift)
+
+
+def movingConeOnPlanes(case):
+    """At the last time: the cone moved 3 mm, the top and wedge points on
+    their planes (their drifts, of the domain's size)"""
     p0 = case.points()
     L = np.abs(p0.max(axis=0) - p0.min(axis=0)).max()
     p = case.points(case.times()[-1])
@@ -1075,9 +1096,56 @@ def movingCone_slipTopStaysValid(runDir):
     cone = readPatchPointLabels(case, 'movingWall')
     moved = p[cone, 0] - p0[cone, 0]
     check(np.abs(moved - 0.003).max() < 1e-15, 'the cone did not move 3 mm')
-    check(len(case.times()) == 16, 'written times %s' % case.times())
-    return '%d steps Mesh OK; top and wedge points on their planes to ' \
-        '%.1g, %.1g of the domain' % (nSteps, topDrift, wedgeDrift)
+    return topDrift, wedgeDrift
+
+
+@test
+def movingCone_graphScaleWithinThreeDegreesOfTheTutorial(runDir):
+    """The goal of issue 10 on OpenFOAM's movingCone: max non-orthogonality
+    within 3 deg of the tutorial's own velocityComponentLaplacian
+    (directional (1 200 0)), run here on the same mesh. Ours with
+    graphScale (1 0.1 0.1) and mirrorSlipPatches: the graph, built with y
+    and z shrunk tenfold, joins the cone to the top's images above it, so
+    the columns over the cone move with it. Every step valid (checkMesh
+    in moveDynamicMesh), the top and wedge points on their planes."""
+    src = os.path.join(os.environ['FOAM_TUTORIALS'], MOVING_CONE)
+    tut = Case(os.path.join(runDir, 'movingCone-tutorial'))
+    shutil.rmtree(tut.path, ignore_errors=True)
+    shutil.copytree(src, tut.path)
+    for entry, value in [('endTime', '0.003'), ('writeInterval', '200'),
+                         ('writeFormat', 'ascii'), ('functions', '{}')]:
+        tut.set('system/controlDict', entry, value)
+    tut.run('blockMesh')
+    stepsAllValid(tut.run('moveDynamicMesh'))
+    theirs = checkMesh(tut, '0.003')['maxNonOrth']
+
+    case = movingCone(runDir, 'graphScale', 'type slip;')
+    dmd = open(case.file('constant', 'dynamicMeshDict')).read()
+    case.write('constant/dynamicMeshDict', dmd +
+               'displacementDelaunayGraphCoeffs\n{\n'
+               '    graphScale (1 0.1 0.1);\n'
+               '    mirrorSlipPatches true;\n}\n')
+    log = case.run('moveDynamicMesh')
+    check(re.search(r'coordinates scaled by \(1 0\.1', log),
+          'the log does not name the scaling')
+    nSteps = stepsAllValid(log)
+    movingConeOnPlanes(case)
+    ours = max(checkMesh(case, t)['maxNonOrth']
+               for t in ['0.001', '0.002', '0.003'])
+    check(ours <= theirs + 3, 'max non-orthogonality %.1f deg, the '
+          "tutorial's %.1f" % (ours, theirs))
+    return '%d steps valid; max non-orthogonality %.1f deg, the ' \
+        "tutorial's velocityComponentLaplacian %.1f at the end" \
+        % (nSteps, ours, theirs)
+
+
+@test
+def movingCone_graphScaleParallelMatchesSerial(runDir):
+    """graphScale with the top's images, 2 processors cut across and along
+    the cone: the scaled images and graph are the serial ones."""
+    return movingConeParallel(
+        runDir, 'graphScale',
+        'graphScale (1 0.1 0.1); mirrorSlipPatches true;')[1]
 
 
 def movingConeParallel(runDir, label, coeffs=''):
@@ -1819,7 +1887,21 @@ def aerofoil2D_qualityTable(runDir):
 
 # The invariants again with the rotation-aware map: exact return, affine
 # motions exact inside (both graph policies), parallel equal to serial,
-# restart
+# restart; and with a scaled graph (graphScale: other elements, the same
+# invariants; in 2D the factor of the box's normal z must be allowed)
+GRAPH_SCALE = '(1 0.3 0.5)'
+for _fn in list(TESTS):
+    if _fn.__name__ in [
+        'box2D_fixedGraphReturnsBitForBit',
+        'sphere3D_fixedGraphReturnsBitForBit',
+        'box2D_affineMotionIsExactInside',
+        'sphere3D_generalAffineMotionIsExactInside',
+        'box2D_everyStepAffineMotionIsExactInside',
+        'box2D_parallelMatchesSerial',
+        'sphere3D_fourProcessorsMatchSerial',
+    ]:
+        TESTS.append(withCoeffs('graphScale',
+                                [('graphScale', GRAPH_SCALE)], _fn))
 for _fn in list(TESTS):
     if _fn.__name__ in [
         'box2D_fixedGraphReturnsBitForBit',
@@ -1835,7 +1917,8 @@ for _fn in list(TESTS):
         'sphere3D_fourProcessorsMatchSerial',
         'box2D_restartContinuesTheTrajectory',
     ]:
-        TESTS.append(withMapping('rotationAware', _fn))
+        TESTS.append(withCoeffs('rotationAware',
+                                [('mapping', 'rotationAware')], _fn))
 
 
 # -------------------------------------------------------------------- main
