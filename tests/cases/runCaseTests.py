@@ -1902,6 +1902,15 @@ for _fn in list(TESTS):
     ]:
         TESTS.append(withCoeffs('graphScale',
                                 [('graphScale', GRAPH_SCALE)], _fn))
+    # The rotation-aware map fits its gradients in the scaled coordinates:
+    # affine motions must stay exact there too
+    if _fn.__name__ in [
+        'box2D_affineMotionIsExactInside',
+        'sphere3D_generalAffineMotionIsExactInside',
+    ]:
+        TESTS.append(withCoeffs('graphScaleRotationAware',
+                                [('graphScale', GRAPH_SCALE),
+                                 ('mapping', 'rotationAware')], _fn))
 for _fn in list(TESTS):
     if _fn.__name__ in [
         'box2D_fixedGraphReturnsBitForBit',
