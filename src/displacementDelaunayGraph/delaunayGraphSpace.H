@@ -39,8 +39,9 @@ Description
     below 1 along a direction joins points across that direction, which
     then move together (the analogue of OpenFOAM's directional
     diffusivity). Vectors scale as points do, normals (covectors) by the
-    inverse factors. In 2D the plane's normal must be a coordinate axis,
-    unless the two in-plane factors are equal.
+    inverse factors. In 2D the scaling must keep the plane: its normal
+    along a coordinate axis, or one factor for every axis the normal has a
+    component along.
 
     Coordinates in the graph's space are flat arrays of doubles, nDim() per
     point, the layout of the CGAL core (delaunayGraph).
@@ -188,12 +189,6 @@ public:
         const labelList& pointToMapped() const
         {
             return pointToMapped_;
-        }
-
-        //- Factors of the graph's coordinates
-        const vector& scale() const
-        {
-            return scale_;
         }
 
         //- A point or vector in the graph's space (nDim() doubles)
