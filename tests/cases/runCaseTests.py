@@ -793,6 +793,60 @@ def box2D_dictionaryErrorsNameTheEntry(runDir):
 
 
 @test
+def box2D_graphEntriesChangedDuringTheRunRebuildTheGraph(runDir):
+    """graphScale changed in dynamicMeshDict while the run goes on
+    (runTimeModifiable; OpenFOAM's timeActivatedFileUpdate replaces it
+    after the first step): the control set and the graph are made again, so that with
+    graphUpdate fixed the later meshes are, to the bit, those of a run with
+    the new entry from the start, and not those of the old entry."""
+    def make(label, scale=None):
+        case = newCase('box2D', runDir, label)
+        if scale:
+            case.set('constant/dynamicMeshDict',
+                     'displacementDelaunayGraphCoeffs/graphScale', scale)
+        return case
+
+    scale = '(1 0.2 1)'
+    old, new = make('entryOld'), make('entryNew', scale)
+    changed = make('entryChanged')
+    changed.set('system/controlDict', 'runTimeModifiable', 'true')
+    changed.set('system/controlDict', 'OptimisationSwitches',
+                '{ fileModificationSkew 0; }')
+    # OpenFOAM's timeActivatedFileUpdate puts the new dictionary in place
+    # after the step to 0.25 (systemCall refuses to run as root)
+    dmd = changed.file('constant', 'dynamicMeshDict')
+    shutil.copy(dmd, dmd + '.old')
+    shutil.copy(new.file('constant', 'dynamicMeshDict'), dmd + '.new')
+    changed.set('system/controlDict', 'functions',
+                '{ edit { type timeActivatedFileUpdate; '
+                'libs (utilityFunctionObjects); writeControl timeStep; '
+                'writeInterval 1; fileToUpdate "<constant>/dynamicMeshDict"; '
+                'timeVsFile ((-1 "<constant>/dynamicMeshDict.old") '
+                '(0.2 "<constant>/dynamicMeshDict.new")); } }')
+    for case in [old, new]:
+        case.run('moveDynamicMesh')
+    log = changed.run('moveDynamicMesh')
+    sets = re.findall(r'^displacementDelaunayGraph: 2D graph of .*', log,
+                      re.M)
+    check(len(sets) == 2 and 'scaled' not in sets[0]
+          and re.search(r'coordinates scaled by \(1 0\.2', sets[1]),
+          'not one control set before the change and one with the new '
+          'entry after it:\n' + '\n'.join(sets))
+
+    first = changed.times()[1]
+    check(np.all(changed.points(first) == old.points(first)),
+          'the step before the change is not the old entry\'s')
+    later = changed.times()[2:]
+    for t in later:
+        check(np.all(changed.points(t) == new.points(t)),
+              'time %s differs from the run with the new entry' % t)
+    check(np.any(new.points('0.5') != old.points('0.5')),
+          'the scaling changed nothing: the test could not fail')
+    return 'seen after the first step; times %s equal the new entry\'s ' \
+        'to the bit' % ' '.join(later)
+
+
+@test
 def box2D_cornerPointPatches(runDir):
     case = newCase('box2D', runDir, 'corners')
     case.set('constant/dynamicMeshDict',
