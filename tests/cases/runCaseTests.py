@@ -52,6 +52,12 @@ class Failure(Exception):
     pass
 
 
+class Skipped(Exception):
+    """What a test needs is missing from this OpenFOAM build: not run, and
+    not counted as passed"""
+    pass
+
+
 def check(cond, msg):
     if not cond:
         raise Failure(msg)
@@ -826,6 +832,9 @@ def box2D_graphEntriesChangedDuringTheRunRebuildTheGraph(runDir):
     for case in [old, new]:
         case.run('moveDynamicMesh')
     log = changed.run('moveDynamicMesh')
+    if 'Unknown function type timeActivatedFileUpdate' in log:
+        raise Skipped("this OpenFOAM build has no timeActivatedFileUpdate "
+                      "(libutilityFunctionObjects did not load)")
     sets = re.findall(r'^displacementDelaunayGraph: 2D graph of .*', log,
                       re.M)
     check(len(sets) == 2 and 'scaled' not in sets[0]
@@ -2003,7 +2012,7 @@ def main():
     os.makedirs(runDir, exist_ok=True)
     print('case tests in', runDir)
 
-    passed = failed = 0
+    passed = failed = skipped = 0
     for fn in TESTS:
         if not re.search(args.k, fn.__name__):
             continue
@@ -2013,6 +2022,10 @@ def main():
             passed += 1
             print('PASS %-45s %5.1f s  %s' % (fn.__name__, time.time() - t0,
                                              what or ''))
+        except Skipped as e:
+            skipped += 1
+            print('SKIP %-45s %5.1f s  %s' % (fn.__name__, time.time() - t0,
+                                             e))
         except Exception as e:
             failed += 1
             print('FAIL %-45s %5.1f s' % (fn.__name__, time.time() - t0))
@@ -2021,7 +2034,8 @@ def main():
             print('    ' + msg.replace('\n', '\n    '))
         sys.stdout.flush()
 
-    print('case tests: %d passed, %d failed' % (passed, failed))
+    print('case tests: %d passed, %d failed%s'
+          % (passed, failed, ', %d skipped' % skipped if skipped else ''))
     return 1 if failed else 0
 
 
