@@ -1047,17 +1047,29 @@ MOVING_CONE = os.path.join('incompressible', 'pimpleFoam', 'laminar',
                            'movingCone')
 
 
-def movingCone(runDir, label, topCondition, endTime='0.003'):
-    """OpenFOAM's movingCone tutorial (wedge), copied from the OpenFOAM
-    source tree at run time, with our solver: the cone pushed towards the
-    fixed end (3 mm in the tutorial's 600 steps, 0.003 s), the top patches
-    with topCondition."""
+def movingConeTutorial(runDir, label, endTime):
+    """OpenFOAM's movingCone tutorial (wedge) as it is, copied from the
+    OpenFOAM source tree at run time, its mesh made, written every 40 steps
+    to endTime (the tutorial's 600 steps: 0.003 s)"""
     src = os.path.join(os.environ['FOAM_TUTORIALS'], MOVING_CONE)
     check(os.path.isdir(src), 'no OpenFOAM tutorial ' + src)
     dst = os.path.join(runDir, 'movingCone-' + label)
     shutil.rmtree(dst, ignore_errors=True)
     shutil.copytree(src, dst)
     case = Case(dst)
+    for entry, value in [('endTime', endTime), ('writeInterval', '40'),
+                         ('writeFormat', 'ascii'),
+                         ('writePrecision', '17'), ('functions', '{}')]:
+        case.set('system/controlDict', entry, value)
+    case.run('blockMesh')
+    return case
+
+
+def movingCone(runDir, label, topCondition, endTime='0.003', coeffs=''):
+    """OpenFOAM's movingCone tutorial with our solver (coefficients coeffs):
+    the cone pushed towards the fixed end (3 mm in the tutorial's 600
+    steps, 0.003 s), the top patches with topCondition."""
+    case = movingConeTutorial(runDir, label, endTime)
     os.remove(case.file('0', 'pointMotionUx'))
     case.write('0/pointDisplacement', """FoamFile
 {
@@ -1088,12 +1100,8 @@ boundaryField
 dynamicFvMesh       dynamicMotionSolverFvMesh;
 motionSolverLibs    (delaunayGraphMotion);
 motionSolver        displacementDelaunayGraph;
-""")
-    for entry, value in [('endTime', endTime), ('writeInterval', '40'),
-                         ('writeFormat', 'ascii'),
-                         ('writePrecision', '17'), ('functions', '{}')]:
-        case.set('system/controlDict', entry, value)
-    case.run('blockMesh')
+displacementDelaunayGraphCoeffs { %s }
+""" % coeffs)
     return case
 
 
@@ -1171,23 +1179,12 @@ def movingCone_graphScaleWithinThreeDegreesOfTheTutorial(runDir):
     and z shrunk tenfold, joins the cone to the top's images above it, so
     the columns over the cone move with it. Every step valid (checkMesh
     in moveDynamicMesh), the top and wedge points on their planes."""
-    src = os.path.join(os.environ['FOAM_TUTORIALS'], MOVING_CONE)
-    tut = Case(os.path.join(runDir, 'movingCone-tutorial'))
-    shutil.rmtree(tut.path, ignore_errors=True)
-    shutil.copytree(src, tut.path)
-    for entry, value in [('endTime', '0.003'), ('writeInterval', '200'),
-                         ('writeFormat', 'ascii'), ('functions', '{}')]:
-        tut.set('system/controlDict', entry, value)
-    tut.run('blockMesh')
+    tut = movingConeTutorial(runDir, 'tutorial', '0.003')
     stepsAllValid(tut.run('moveDynamicMesh'))
     theirs = checkMesh(tut, '0.003')['maxNonOrth']
 
-    case = movingCone(runDir, 'graphScale', 'type slip;')
-    dmd = open(case.file('constant', 'dynamicMeshDict')).read()
-    case.write('constant/dynamicMeshDict', dmd +
-               'displacementDelaunayGraphCoeffs\n{\n'
-               '    graphScale (1 0.1 0.1);\n'
-               '    mirrorSlipPatches true;\n}\n')
+    case = movingCone(runDir, 'graphScale', 'type slip;', '0.003',
+                      'graphScale (1 0.1 0.1); mirrorSlipPatches true;')
     log = case.run('moveDynamicMesh')
     check(re.search(r'coordinates scaled by \(1 0\.1', log),
           'the log does not name the scaling')
@@ -1218,12 +1215,7 @@ def movingConeParallel(runDir, label, coeffs=''):
     top = 'type fixedNormalSlip; n (0 1 0); value uniform (0 0 0);'
 
     def make(name):
-        case = movingCone(runDir, label + '-' + name, top, '0.001')
-        if coeffs:
-            pd = open(case.file('constant', 'dynamicMeshDict')).read()
-            case.write('constant/dynamicMeshDict', pd +
-                       'displacementDelaunayGraphCoeffs { %s }\n' % coeffs)
-        return case
+        return movingCone(runDir, label + '-' + name, top, '0.001', coeffs)
 
     serial = make('serial')
     slog = serial.run('moveDynamicMesh')
