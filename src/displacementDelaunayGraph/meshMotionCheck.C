@@ -314,6 +314,18 @@ void Foam::meshMotionCheck::buildExact() const
 }
 
 
+inline Foam::scalar Foam::meshMotionCheck::allowedResidual
+(
+    const label i,
+    const scalar pMax
+) const
+{
+    const vector& tau = marginTau_[i];
+    const scalar P = pMax + tau.z();
+    return marginEps_[i] - tau.x()*std::sqrt(P) - tau.y()*P;
+}
+
+
 void Foam::meshMotionCheck::computeMargins() const
 {
     // The margin test's distances at refPoints_ (the class description).
@@ -526,9 +538,7 @@ void Foam::meshMotionCheck::computeMargins() const
     {
         if (marginEps_[i] > 0)
         {
-            const vector& tau = marginTau_[i];
-            const scalar P = 2*marginPref_ + tau.z();
-            marginE_[i] = marginEps_[i] - tau.x()*std::sqrt(P) - tau.y()*P;
+            marginE_[i] = allowedResidual(i, 2*marginPref_);
         }
     }
 
@@ -561,9 +571,7 @@ inline bool Foam::meshMotionCheck::marginValid
     const scalar y0Max = cmptMax(cmptMag(y0));
     if (!(y0Max <= 2*marginPref_))
     {
-        const vector& tau = marginTau_[i];
-        const scalar P = y0Max + tau.z();
-        e = marginEps_[i] - tau.x()*std::sqrt(P) - tau.y()*P;
+        e = allowedResidual(i, y0Max);
     }
     if (!(e > 0))
     {

@@ -312,6 +312,11 @@ class meshMotionCheck
             const label* tet
         );
 
+        //- The residual margin cell i may take at coordinates up to pMax:
+        //  its exact-arithmetic one less its round-off margin
+        inline scalar allowedResidual(const label i, const scalar pMax)
+            const;
+
         //- The margins of the margin test's cells at refPoints_
         void computeMargins() const;
 
