@@ -480,12 +480,9 @@ def pointsDifference(serialCase, parallelCase):
     return float(numpy.max(numpy.abs(pts[0] - pts[1])))
 
 
-def scaling(out, small, bandwidthOut):
-    exe = os.path.join(project, 'build', 'bench', 'benchScaling')
-    args = [exe] + (['-max', '3e4', '-streamMB', '64'] if small else
-                    ['-max', '2.1e6'])
-    print('runBench: scaling', flush=True)
-    text = run(args, os.path.join(out, 'log.benchScaling'))
+def scalingRun(args, log):
+    """benchScaling's triad and its csv rows by dimension"""
+    text = run(args, log)
     triad = None
     data = {2: [], 3: []}
     for line in text.splitlines():
@@ -495,24 +492,45 @@ def scaling(out, small, bandwidthOut):
         if f[1] == 'triad':
             triad = float(f[2])
         else:
-            dim = int(f[1])
-            data[dim].append([float(x) for x in f[2:]])
-    rows = ['| dim | points | control points | graph elements | build (s) | '
-            'locate (s) | locate (s per million points) | graph check (s) | '
-            'map (s) | bandwidth bound (s) | map / bound |',
-            '|---|---|---|---|---|---|---|---|---|---|---|']
+            data[int(f[1])].append([float(x) for x in f[2:]])
+    return triad, data
+
+
+def scaling(out, small, bandwidthOut):
+    exe = os.path.join(project, 'build', 'bench', 'benchScaling')
+    nMax = '3e4' if small else '2.1e6'
+    args = [exe] + (['-max', nMax, '-streamMB', '64'] if small else
+                    ['-max', nMax])
+    print('runBench: scaling', flush=True)
+    triad, data = scalingRun(args, os.path.join(out, 'log.benchScaling'))
+    # The largest size again with the points numbered spatially: the map's
+    # gathers and the locate's writes follow the numbering
+    triadS, spatial = scalingRun(
+        args + ['-min', nMax, '-numbering', 'spatial'],
+        os.path.join(out, 'log.benchScaling.spatial'))
+    rows = ['| dim | points | numbering | control points | graph elements | '
+            'build (s) | locate (s) | locate (s per million points) | '
+            'graph check (s) | map (s) | bandwidth bound (s) | map / bound |',
+            '|---|---|---|---|---|---|---|---|---|---|---|---|']
     for dim in (2, 3):
-        for n, nc, ne, b, loc, chk, mp, bound in data[dim]:
-            rows.append('| %dD | %d | %d | %d | %s | %s | %.2f | %s | %s | '
-                        '%s | %.2f |'
-                        % (dim, n, nc, ne, fmt(b), fmt(loc), loc/n*1e6,
-                           fmt(chk), fmt(mp), fmt(bound), mp/bound))
+        for numbering, d, bw in (('layers', data[dim], triad),
+                                 ('spatial', spatial[dim], triadS)):
+            for n, nc, ne, b, loc, chk, mp, bound in d:
+                rows.append('| %dD | %d | %s | %d | %d | %s | %s | %.2f | %s '
+                            '| %s | %s | %.2f |'
+                            % (dim, n, numbering, nc, ne, fmt(b), fmt(loc),
+                               loc/n*1e6, fmt(chk), fmt(mp), fmt(bound),
+                               mp/bound))
     md = ('## Scaling: the core alone, a body in a far field (O-grid)\n\n'
-          'STREAM triad on one core, this run: **%.1f GB/s**. The map reads '
+          'STREAM triad on one core, this run: **%.1f GB/s** (%.1f in the '
+          'spatially numbered run). The map reads '
           'dim+1 indices (4 bytes) and weights (8 bytes) per point and reads '
           'and writes its dim displacements: the bound is those bytes over '
           'the triad rate. Build, locate and graph check once per graph; '
-          'the map once per step.\n\n' % (triad/1e9)
+          'the map once per step. Numbering "layers": layer by layer, each '
+          'layer along the Fibonacci lattice, consecutive points far apart '
+          '(as in a gmsh mesh); "spatial": the same points along a Morton '
+          'curve (the largest size only).\n\n' % (triad/1e9, triadS/1e9)
           + '\n'.join(rows) + '\n')
 
     try:

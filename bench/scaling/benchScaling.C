@@ -36,11 +36,19 @@ Description
     displacements (read and write): its bandwidth bound is those bytes over
     the triad's rate.
 
+    The points' numbering: -numbering layers (the default) numbers them
+    layer by layer, each layer's points along the Fibonacci lattice, whose
+    consecutive points are far apart (about as far as a gmsh mesh's: on the
+    Table 1 mesh consecutive points are 30 edge lengths apart at the
+    median, 49 in a random order); -numbering spatial numbers them along a
+    Morton curve, as a mesh numbered cell by cell in space would be. The
+    map's gathers and the locate's writes follow the numbering.
+
     Prints a table per dimension and a CSV line per size ("csv,").
 
 Usage
     \verbatim
-    benchScaling [-max N] [-min N] [-streamMB M]
+    benchScaling [-max N] [-min N] [-streamMB M] [-numbering layers|spatial]
     \endverbatim
     Sizes from -min (1e4) in steps of about sqrt(10), and -max (2e6);
     triad arrays of -streamMB (256) MB each.
@@ -52,10 +60,12 @@ Usage
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace delaunayGraph;
@@ -118,10 +128,68 @@ struct oGrid
 {
     int dim;
     std::size_t ns, nr;
-    std::vector<double> points;     // all, layer by layer
+    std::vector<double> points;     // all, in the numbering chosen
+    std::vector<std::size_t> body;  // the index of body point k in points
     std::vector<double> control;    // body and far field
     std::vector<double> moved;      // control points moved
 };
+
+
+//- Renumber the grid's points along a Morton curve on their bounding box
+void numberSpatially(oGrid& grid)
+{
+    const int dim = grid.dim;
+    const std::size_t n = grid.points.size()/dim;
+    double lo[3], hi[3];
+    for (int c = 0; c < dim; ++c)
+    {
+        lo[c] = 1e300;
+        hi[c] = -1e300;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            lo[c] = std::min(lo[c], grid.points[dim*i + c]);
+            hi[c] = std::max(hi[c], grid.points[dim*i + c]);
+        }
+    }
+    const int bits = 63/dim;
+    std::vector<std::pair<std::uint64_t, std::size_t>> key(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::uint64_t code = 0;
+        std::uint64_t u[3];
+        for (int c = 0; c < dim; ++c)
+        {
+            u[c] = std::uint64_t
+            (
+                (grid.points[dim*i + c] - lo[c])/(hi[c] - lo[c])
+               *double((std::uint64_t(1) << bits) - 1)
+            );
+        }
+        for (int b = bits - 1; b >= 0; --b)
+        {
+            for (int c = 0; c < dim; ++c)
+            {
+                code = code << 1 | ((u[c] >> b) & 1);
+            }
+        }
+        key[i] = {code, i};
+    }
+    std::sort(key.begin(), key.end());
+
+    std::vector<double> points(grid.points.size());
+    std::vector<std::size_t> newIndex(n);
+    for (std::size_t j = 0; j < n; ++j)
+    {
+        const std::size_t i = key[j].second;
+        newIndex[i] = j;
+        std::copy_n(&grid.points[dim*i], dim, &points[dim*j]);
+    }
+    grid.points.swap(points);
+    for (std::size_t& k : grid.body)
+    {
+        k = newIndex[k];
+    }
+}
 
 
 //- An O-grid of about n points: nr layers of ns points, cells of aspect
@@ -167,6 +235,10 @@ oGrid makeGrid(const int dim, const double n)
             d[0] = cb*x - sb*y;
             d[1] = sb*x + cb*y;
             d[2] = z;
+            if (j == 0)
+            {
+                grid.body.push_back(grid.points.size()/dim);
+            }
             for (int c = 0; c < dim; ++c)
             {
                 grid.points.push_back(r*d[c]);
@@ -245,8 +317,11 @@ timings run(const oGrid& grid, const int nRep)
         for (int c = 0; c < dim; ++c)
         {
             const double expected = grid.moved[dim*k + c] - grid.control[dim*k + c];
-            t.maxError =
-                std::max(t.maxError, std::abs(disp[dim*k + c] - expected));
+            t.maxError = std::max
+            (
+                t.maxError,
+                std::abs(disp[dim*grid.body[k] + c] - expected)
+            );
         }
     }
     return t;
@@ -258,12 +333,23 @@ timings run(const oGrid& grid, const int nRep)
 int main(int argc, char* argv[])
 {
     double nMin = 1e4, nMax = 2e6, streamMB = 256;
+    bool spatial = false;
     for (int i = 1; i + 1 < argc; i += 2)
     {
         if (!std::strcmp(argv[i], "-min")) nMin = std::atof(argv[i + 1]);
         else if (!std::strcmp(argv[i], "-max")) nMax = std::atof(argv[i + 1]);
         else if (!std::strcmp(argv[i], "-streamMB"))
             streamMB = std::atof(argv[i + 1]);
+        else if (!std::strcmp(argv[i], "-numbering"))
+        {
+            spatial = !std::strcmp(argv[i + 1], "spatial");
+            if (!spatial && std::strcmp(argv[i + 1], "layers"))
+            {
+                std::fprintf(stderr, "benchScaling: -numbering %s: "
+                    "layers or spatial\n", argv[i + 1]);
+                return 1;
+            }
+        }
         else
         {
             std::fprintf(stderr, "benchScaling: unknown option %s\n", argv[i]);
@@ -273,7 +359,9 @@ int main(int argc, char* argv[])
 
     const double bw =
         triadBandwidth(std::size_t(streamMB*1024*1024/8), 10);
-    std::printf("STREAM triad (one core): %.2f GB/s\n\n", bw/1e9);
+    std::printf("STREAM triad (one core): %.2f GB/s\n", bw/1e9);
+    std::printf("points numbered %s\n\n",
+        spatial ? "spatially (a Morton curve)" : "layer by layer");
     std::printf("csv,triad,%.6g\n", bw);
 
     int status = 0;
@@ -293,7 +381,11 @@ int main(int argc, char* argv[])
         sizes.push_back(nMax);
         for (const double n : sizes)
         {
-            const oGrid grid(makeGrid(dim, n));
+            oGrid grid(makeGrid(dim, n));
+            if (spatial)
+            {
+                numberSpatially(grid);
+            }
             const std::size_t np = grid.points.size()/dim;
             const std::size_t nc = grid.control.size()/dim;
             const int nRep = np < 300000 ? 3 : 1;
