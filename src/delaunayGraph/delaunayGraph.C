@@ -32,6 +32,10 @@ namespace delaunayGraph
 namespace
 {
 
+//- A count not yet computed
+constexpr std::size_t unknownCount = std::size_t(-1);
+
+
 template<int Dim>
 void mapIncrementDim
 (
@@ -407,7 +411,8 @@ void moveLevel
     const int forcedLevels,
     motionStats& stats,
     const combineFunction& combine,
-    const mapping& m
+    const mapping& m,
+    const std::size_t nInvertedAtY = unknownCount
 )
 {
     const int dim = g.dim();
@@ -419,7 +424,8 @@ void moveLevel
 
     // Moved graph valid: map and done
     stopwatch watch;
-    const std::size_t nBad = g.nInverted(Y, &w);
+    const std::size_t nBad =
+        nInvertedAtY == unknownCount ? g.nInverted(Y, &w) : nInvertedAtY;
     stats.mapTime += watch.seconds();
 
     if (nBad == 0 && level >= forcedLevels)
@@ -684,7 +690,8 @@ void move
     int maxLevels,
     motionStats& stats,
     const motionHooks& hooks,
-    const mapping& m
+    const mapping& m,
+    const bool validAtY
 )
 {
     if (w.size() != n)
@@ -696,6 +703,16 @@ void move
         throw error("move: one group per control point is needed");
     }
 
+    // The graph's elements that hold points at Y, once for every attempt
+    // (the caller may have checked them)
+    std::size_t nInvertedAtY = 0;
+    if (!validAtY)
+    {
+        const stopwatch watch;
+        nInvertedAtY = g.nInverted(Y, &w);
+        stats.mapTime += watch.seconds();
+    }
+
     // Work on a copy so that disp is untouched when the motion fails
     const std::size_t nd = g.dim()*n;
     for (int forced = 0; forced <= maxLevels; ++forced)
@@ -705,7 +722,7 @@ void move
         moveLevel
         (
             g, w, Y, P, n, result.data(), 0, maxLevels, forced, stats,
-            hooks.combineOccupied, m
+            hooks.combineOccupied, m, nInvertedAtY
         );
 
         // The rotation-aware map is not affine inside an element
@@ -733,7 +750,7 @@ void move
             moveLevel
             (
                 g, w, Y, P, n, result.data(), 0, maxLevels, forced, stats,
-                hooks.combineOccupied, rotating
+                hooks.combineOccupied, rotating, nInvertedAtY
             );
             const stopwatch watchRotating;
             const bool acceptedRotating = hooks.accept(result.data(), nullptr);

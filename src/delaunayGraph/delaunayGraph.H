@@ -273,6 +273,29 @@ public:
             const double* controlPoints,
             const pointWeights* located = nullptr
         ) const;
+
+        //- An element nInverted would count, nElements() if none: element
+        //  first is tried first (the one found last time: an inverted
+        //  graph is then known to be inverted at the cost of one element)
+        std::size_t firstInverted
+        (
+            const double* controlPoints,
+            const pointWeights* located,
+            std::size_t first
+        ) const;
+
+
+
+private:
+
+    // Private Member Functions
+
+        //- The occupancy of located, checked against this graph
+        const std::vector<char>* occupiedOf
+        (
+            const pointWeights* located,
+            const char* caller
+        ) const;
 };
 
 
@@ -434,7 +457,9 @@ std::unique_ptr<graph> buildAndLocate
 //  combines that of the graphs built here. With m.rotationAware the
 //  gradients are fitted on each graph used, relative to its build
 //  configuration, and hooks.accept gets no single location (the map is
-//  not affine inside an element).
+//  not affine inside an element). validAtY: the caller has found that no
+//  element of g that holds points inverts at Y (g.nInverted(Y, &w) is 0),
+//  which is then not computed again.
 void move
 (
     const graph& g,
@@ -446,7 +471,8 @@ void move
     int maxLevels,
     motionStats& stats,
     const motionHooks& hooks = motionHooks(),
-    const mapping& m = mapping()
+    const mapping& m = mapping(),
+    bool validAtY = false
 );
 
 

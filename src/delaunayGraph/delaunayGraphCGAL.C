@@ -827,18 +827,54 @@ public:
         const std::size_t nElem = flat_.size();
         for (std::size_t ei = 0; ei < nElem; ++ei)
         {
-            if (occupied && !(*occupied)[ei]) continue;
-            const double* v[nv];
-            for (int j = 0; j < nv; ++j)
-            {
-                v[j] = &y[Dim*elements_[nv*ei + j]];
-            }
-            if (!Cgal::positive(v))
-            {
-                nBad += !flat_[ei] || signedFlatness<Dim>(v) < -flatTolerance;
-            }
+            nBad += inverted(y, occupied, ei);
         }
         return nBad;
+    }
+
+    //- The first element nInverted counts, element first tried first;
+    //  nElements() if none
+    std::size_t firstInverted
+    (
+        const std::vector<double>& y,
+        const std::vector<char>* occupied,
+        const std::size_t first
+    ) const
+    {
+        const std::size_t nElem = flat_.size();
+        if (first < nElem && inverted(y, occupied, first))
+        {
+            return first;
+        }
+        for (std::size_t ei = 0; ei < nElem; ++ei)
+        {
+            if (inverted(y, occupied, ei))
+            {
+                return ei;
+            }
+        }
+        return nElem;
+    }
+
+private:
+
+    //- Whether nInverted counts element ei
+    bool inverted
+    (
+        const std::vector<double>& y,
+        const std::vector<char>* occupied,
+        const std::size_t ei
+    ) const
+    {
+        if (occupied && !(*occupied)[ei]) return false;
+        const double* v[nv];
+        for (int j = 0; j < nv; ++j)
+        {
+            v[j] = &y[Dim*elements_[nv*ei + j]];
+        }
+        return
+            !Cgal::positive(v)
+         && (!flat_[ei] || signedFlatness<Dim>(v) < -flatTolerance);
     }
 };
 
@@ -1068,11 +1104,7 @@ std::size_t graph::nInverted
 ) const
 {
     const std::vector<double> y(allPoints(controlPoints));
-    const std::vector<char>* occupied = located ? &located->occupied : nullptr;
-    if (occupied && occupied->size() != impl_->flat_.size())
-    {
-        throw error("nInverted: the points were not located in this graph");
-    }
+    const std::vector<char>* occupied = occupiedOf(located, "nInverted");
     if (impl_->dim() == 2)
     {
         return static_cast<const graphDim<2, cgal2>&>(*impl_)
@@ -1080,6 +1112,43 @@ std::size_t graph::nInverted
     }
     return static_cast<const graphDim<3, cgal3>&>(*impl_)
         .nInverted(y, occupied);
+}
+
+
+std::size_t graph::firstInverted
+(
+    const double* controlPoints,
+    const pointWeights* located,
+    const std::size_t first
+) const
+{
+    const std::vector<double> y(allPoints(controlPoints));
+    const std::vector<char>* occupied = occupiedOf(located, "firstInverted");
+    if (impl_->dim() == 2)
+    {
+        return static_cast<const graphDim<2, cgal2>&>(*impl_)
+            .firstInverted(y, occupied, first);
+    }
+    return static_cast<const graphDim<3, cgal3>&>(*impl_)
+        .firstInverted(y, occupied, first);
+}
+
+
+const std::vector<char>* graph::occupiedOf
+(
+    const pointWeights* located,
+    const char* caller
+) const
+{
+    const std::vector<char>* occupied = located ? &located->occupied : nullptr;
+    if (occupied && occupied->size() != impl_->flat_.size())
+    {
+        throw error
+        (
+            std::string(caller) + ": the points were not located in this graph"
+        );
+    }
+    return occupied;
 }
 
 

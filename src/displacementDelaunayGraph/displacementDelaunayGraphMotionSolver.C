@@ -508,11 +508,13 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     {
         try
         {
+            // fixedGraph has checked its graph at Y (valid keeps the
+            // answer): the motion does not count the inversions again
             delaunayGraph::move
             (
                 from->graph(), from->weights(), Y.data(),
                 from->points().data(), space_->mappedPoints().size(),
-                disp.data(), maxSubSteps_, stats, hooks, map
+                disp.data(), maxSubSteps_, stats, hooks, map, from->valid(Y)
             );
         }
         catch (const delaunayGraph::error& err)

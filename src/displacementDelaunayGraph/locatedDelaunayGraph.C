@@ -66,6 +66,24 @@ std::size_t Foam::locatedDelaunayGraph::nInverted
 }
 
 
+bool Foam::locatedDelaunayGraph::valid(const std::vector<double>& Y) const
+{
+    if (Y == invertedAt_)
+    {
+        return nInvertedAt_ == 0;
+    }
+    const std::size_t e = graph_->firstInverted(Y.data(), &weights_, witness_);
+    if (e < graph_->nElements())
+    {
+        witness_ = e;
+        return false;
+    }
+    invertedAt_ = Y;
+    nInvertedAt_ = 0;
+    return true;
+}
+
+
 const Foam::bitSet& Foam::locatedDelaunayGraph::straddlingCells
 (
     const polyMesh& mesh

@@ -99,6 +99,9 @@ class locatedDelaunayGraph
         mutable std::vector<double> invertedAt_;
         mutable std::size_t nInvertedAt_ = 0;
 
+        //- The inverted element valid found last, tried first next time
+        mutable std::size_t witness_ = 0;
+
 
     // Private Member Functions
 
@@ -165,11 +168,10 @@ public:
         std::size_t nInverted(const std::vector<double>& Y) const;
 
         //- Whether every element that holds points stays positive with the
-        //  control points at Y
-        bool valid(const std::vector<double>& Y) const
-        {
-            return nInverted(Y) == 0;
-        }
+        //  control points at Y: as nInverted(Y) == 0, but an inverted
+        //  graph is known from one element, the last one found inverted,
+        //  while it stays inverted (the graph on points0 after a rebuild)
+        bool valid(const std::vector<double>& Y) const;
 
         //- The cells whose points are not all in one element that holds
         //  points: those the map may deform beyond an affine motion

@@ -245,6 +245,66 @@ TEST_P(coreTest, zeroDisplacementReturnsEveryPointBitForBit)
 }
 
 
+TEST_P(coreTest, firstInvertedFindsAnElementNInvertedCounts)
+{
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 60, rng);
+    const field P = meshPoints(dim, 3000, rng);
+    const std::size_t nc = X.size()/dim, n = P.size()/dim;
+
+    const graph g(dim, X.data(), nc);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+    const std::size_t nElem = g.nElements();
+    EXPECT_EQ(g.firstInverted(X.data(), &w, 0), nElem) << "valid at build";
+
+    // The body turned by 150 degrees, the box fixed: inverted
+    double R[3][3];
+    rotation(150*M_PI/180, R);
+    const double zero[3] = {0, 0, 0};
+    field Y = affine(dim, X, R, zero);
+    std::copy(X.begin(), X.begin() + dim*(1 << dim), Y.begin());
+    ASSERT_GT(g.nInverted(Y.data(), &w), 0u);
+
+    // Whatever element is tried first: that one if nInverted counts it,
+    // else the first in order that it counts
+    const std::size_t first = g.firstInverted(Y.data(), &w, nElem);
+    ASSERT_LT(first, nElem);
+    pointWeights one(w);
+    std::size_t nCounted = 0;
+    for (std::size_t e = 0; e < nElem; ++e)
+    {
+        std::fill(one.occupied.begin(), one.occupied.end(), 0);
+        one.occupied[e] = w.occupied[e];
+        const bool counted = g.nInverted(Y.data(), &one) == 1;
+        nCounted += counted;
+        if (e < first)
+        {
+            ASSERT_FALSE(counted) << "element " << e << " before the first";
+        }
+        ASSERT_EQ(g.firstInverted(Y.data(), &w, e), counted ? e : first)
+            << "element " << e << " tried first";
+    }
+    EXPECT_EQ(nCounted, g.nInverted(Y.data(), &w));
+
+    // A motion the caller has found valid moves the points as one it has
+    // not: the same bits
+    rotation(2*M_PI/180, R);
+    Y = affine(dim, X, R, zero);
+    std::copy(X.begin(), X.begin() + dim*(1 << dim), Y.begin());
+    ASSERT_EQ(g.firstInverted(Y.data(), &w, 0), nElem);
+    field counted(P.size(), 0.0), known(P.size(), 0.0);
+    motionStats stats;
+    move(g, w, Y.data(), P.data(), n, counted.data(), 4, stats);
+    move
+    (
+        g, w, Y.data(), P.data(), n, known.data(), 4, stats, motionHooks(),
+        mapping(), true
+    );
+    EXPECT_EQ(counted, known);
+}
+
+
 TEST_P(coreTest, invertingMotionIsSubSteppedAndValid)
 {
     const int dim = GetParam();
