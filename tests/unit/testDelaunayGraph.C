@@ -112,6 +112,40 @@ void rotation(double a, double A[3][3])
 }
 
 
+//- The control points of controlPoints with the body turned about z by
+//  angle a and the box (its first 2^dim points) fixed
+field bodyTurned(int dim, const field& X, double a)
+{
+    double R[3][3];
+    rotation(a, R);
+    const double zero[3] = {0, 0, 0};
+    field Y = affine(dim, X, R, zero);
+    std::copy(X.begin(), X.begin() + dim*(1 << dim), Y.begin());
+    return Y;
+}
+
+
+//- A body of 60 control points in a box and 3000 mesh points located in
+//  their graph
+struct locatedBody
+{
+    const field X, P;
+    const std::size_t n;
+    const graph g;
+    pointWeights w;
+
+    locatedBody(int dim, std::mt19937& rng)
+    :
+        X(controlPoints(dim, 60, rng)),
+        P(meshPoints(dim, 3000, rng)),
+        n(P.size()/dim),
+        g(dim, X.data(), X.size()/dim)
+    {
+        g.locate(P.data(), n, w);
+    }
+};
+
+
 //- An affine motion x -> A x + b, named
 struct affineMotion
 {
@@ -248,57 +282,47 @@ TEST_P(coreTest, zeroDisplacementReturnsEveryPointBitForBit)
 TEST_P(coreTest, firstInvertedFindsAnElementNInvertedCounts)
 {
     const int dim = GetParam();
-    const field X = controlPoints(dim, 60, rng);
-    const field P = meshPoints(dim, 3000, rng);
-    const std::size_t nc = X.size()/dim, n = P.size()/dim;
-
-    const graph g(dim, X.data(), nc);
-    pointWeights w;
-    g.locate(P.data(), n, w);
+    const locatedBody L(dim, rng);
+    const graph& g = L.g;
     const std::size_t nElem = g.nElements();
-    EXPECT_EQ(g.firstInverted(X.data(), &w, 0), nElem) << "valid at build";
+    EXPECT_EQ(g.firstInverted(L.X.data(), &L.w, 0), nElem) << "valid at build";
 
     // The body turned by 150 degrees, the box fixed: inverted
-    double R[3][3];
-    rotation(150*M_PI/180, R);
-    const double zero[3] = {0, 0, 0};
-    field Y = affine(dim, X, R, zero);
-    std::copy(X.begin(), X.begin() + dim*(1 << dim), Y.begin());
-    ASSERT_GT(g.nInverted(Y.data(), &w), 0u);
+    field Y = bodyTurned(dim, L.X, 150*M_PI/180);
+    ASSERT_GT(g.nInverted(Y.data(), &L.w), 0u);
 
     // Whatever element is tried first: that one if nInverted counts it,
     // else the first in order that it counts
-    const std::size_t first = g.firstInverted(Y.data(), &w, nElem);
+    const std::size_t first = g.firstInverted(Y.data(), &L.w, nElem);
     ASSERT_LT(first, nElem);
-    pointWeights one(w);
+    pointWeights one(L.w);
     std::size_t nCounted = 0;
     for (std::size_t e = 0; e < nElem; ++e)
     {
         std::fill(one.occupied.begin(), one.occupied.end(), 0);
-        one.occupied[e] = w.occupied[e];
+        one.occupied[e] = L.w.occupied[e];
         const bool counted = g.nInverted(Y.data(), &one) == 1;
         nCounted += counted;
         if (e < first)
         {
             ASSERT_FALSE(counted) << "element " << e << " before the first";
         }
-        ASSERT_EQ(g.firstInverted(Y.data(), &w, e), counted ? e : first)
+        ASSERT_EQ(g.firstInverted(Y.data(), &L.w, e), counted ? e : first)
             << "element " << e << " tried first";
     }
-    EXPECT_EQ(nCounted, g.nInverted(Y.data(), &w));
+    EXPECT_EQ(nCounted, g.nInverted(Y.data(), &L.w));
 
     // A motion the caller has found valid moves the points as one it has
     // not: the same bits
-    rotation(2*M_PI/180, R);
-    Y = affine(dim, X, R, zero);
-    std::copy(X.begin(), X.begin() + dim*(1 << dim), Y.begin());
-    ASSERT_EQ(g.firstInverted(Y.data(), &w, 0), nElem);
-    field counted(P.size(), 0.0), known(P.size(), 0.0);
+    Y = bodyTurned(dim, L.X, 2*M_PI/180);
+    ASSERT_EQ(g.firstInverted(Y.data(), &L.w, 0), nElem);
+    field counted(L.P.size(), 0.0), known(L.P.size(), 0.0);
     motionStats stats;
-    move(g, w, Y.data(), P.data(), n, counted.data(), 4, stats);
+    move(g, L.w, Y.data(), L.P.data(), L.n, counted.data(), 4, stats);
     move
     (
-        g, w, Y.data(), P.data(), n, known.data(), 4, stats, motionHooks(),
+        g, L.w, Y.data(), L.P.data(), L.n, known.data(), 4, stats,
+        motionHooks(),
         mapping(), true
     );
     EXPECT_EQ(counted, known);
@@ -308,20 +332,15 @@ TEST_P(coreTest, firstInvertedFindsAnElementNInvertedCounts)
 TEST_P(coreTest, invertingMotionIsSubSteppedAndValid)
 {
     const int dim = GetParam();
-    const field X = controlPoints(dim, 60, rng);
-    const field P = meshPoints(dim, 3000, rng);
-    const std::size_t nc = X.size()/dim, n = P.size()/dim;
-
-    const graph g(dim, X.data(), nc);
-    pointWeights w;
-    g.locate(P.data(), n, w);
+    const locatedBody located(dim, rng);
+    const field& X = located.X;
+    const field& P = located.P;
+    const std::size_t nc = X.size()/dim, n = located.n;
+    const graph& g = located.g;
+    const pointWeights& w = located.w;
 
     // Rotate the body by 150 degrees in one step, box fixed
-    double R[3][3];
-    rotation(150*M_PI/180, R);
-    const double zero[3] = {0, 0, 0};
-    field Y = affine(dim, X, R, zero);
-    std::copy(X.begin(), X.begin() + dim*(1 << dim), Y.begin());
+    const field Y = bodyTurned(dim, X, 150*M_PI/180);
 
     ASSERT_GT(g.nInverted(Y.data()), 0u) << "the motion should invert";
 
@@ -1206,11 +1225,7 @@ TEST_P(coreTest, rotationAwareAcceptHookGetsNoSingleLocation)
     pointWeights w;
     g.locate(P.data(), n, w);
 
-    double R[3][3];
-    rotation(0.05, R);
-    const double zero[3] = {0, 0, 0};
-    field Y = affine(dim, X, R, zero);
-    std::copy(X.begin(), X.begin() + dim*(1 << dim), Y.begin());
+    const field Y = bodyTurned(dim, X, 0.05);
 
     for (const bool rotationAware : {false, true})
     {
