@@ -322,8 +322,7 @@ TEST_P(coreTest, firstInvertedFindsAnElementNInvertedCounts)
     move
     (
         g, L.w, Y.data(), L.P.data(), L.n, known.data(), 4, stats,
-        motionHooks(),
-        mapping(), true
+        motionHooks(), mapping(), true
     );
     EXPECT_EQ(counted, known);
 }
