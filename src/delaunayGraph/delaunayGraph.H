@@ -285,7 +285,6 @@ public:
         ) const;
 
 
-
 private:
 
     // Private Member Functions

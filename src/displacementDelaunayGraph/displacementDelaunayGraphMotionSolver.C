@@ -508,8 +508,9 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     {
         try
         {
-            // fixedGraph has checked its graph at Y (valid keeps the
-            // answer): the motion does not count the inversions again
+            // Whether the graph stays valid at Y, once: valid keeps the
+            // answer fixedGraph found (everyStep's new graph is checked
+            // here), and the motion does not count the inversions again
             delaunayGraph::move
             (
                 from->graph(), from->weights(), Y.data(),
