@@ -22,6 +22,8 @@ License
 #include "valuePointPatchFields.H"
 #include "fixedNormalSlipPointPatchField.H"
 #include "basicSymmetryPointPatchField.H"
+#include "zeroGradientPointPatchField.H"
+#include "wallPolyPatch.H"
 #include "wedgePolyPatch.H"
 #include "symmetryPlanePolyPatch.H"
 #include "processorPolyPatch.H"
@@ -169,6 +171,23 @@ bool boundingPlane
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * //
+
+bool Foam::displacementConstraints::slidesAlongItself
+(
+    const polyPatch& pp,
+    const pointPatchField<vector>& ppf
+)
+{
+    return
+        isA<basicSymmetryPointPatchField<vector>>(ppf)
+     || (
+            isA<wallPolyPatch>(pp)
+         && isA<zeroGradientPointPatchField<vector>>(ppf)
+        );
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::displacementConstraints::displacementConstraints
@@ -264,12 +283,12 @@ Foam::displacementConstraints::displacementConstraints
                 constraints[pointi].applyConstraint(n);
             }
         }
-        else if (isA<basicSymmetryPointPatchField<vector>>(ppf))
+        else if (slidesAlongItself(pp, ppf))
         {
             names.append(pp.name());
             addBoundingPlane(pp);
-            // slip, symmetry: the point normals at points0, summed over
-            // the processors that share a point
+            // slip, symmetry, a zeroGradient wall: the point normals at
+            // points0, summed over the processors that share a point
             vectorField sum(nPoints, Zero);
             for (const face& f : pp)
             {

@@ -24,12 +24,14 @@ Description
        slip, fixedNormalSlip, symmetry, wedge, ...), processor and cyclic
        synchronisation, points on several constraint patches;
     2. then every point of a sliding patch (wedge, symmetryPlane, symmetry,
-       slip, fixedNormalSlip) takes instead its unconstrained displacement
+       slip, fixedNormalSlip, and a wall with zeroGradient: how users of
+       displacementLaplacian let a wall's points follow the motion beside
+       them) takes instead its unconstrained displacement
        (the prescribed value on a fixed-value patch, else the mapped one)
        without its normal components, with normals that do not move: the
        plane's normal at points0 for wedge and symmetryPlane patches, the
        given normal for fixedNormalSlip, the point normal at points0 for
-       slip and symmetry patches, all of a point's sliding patches
+       slip, symmetry and zeroGradient walls, all of a point's sliding patches
        together (OpenFOAM's pointConstraint); then the points shared by
        processors are synchronised.
 
@@ -131,6 +133,18 @@ public:
             const pointVectorField& pointDisplacement,
             const pointField& points0,
             const bool findBoundingPlanes = false
+        );
+
+
+    // Static Member Functions
+
+        //- Whether the points of a patch with this condition slide along
+        //  the patch with their point normals at points0: slip, symmetry,
+        //  and a wall with zeroGradient
+        static bool slidesAlongItself
+        (
+            const polyPatch& pp,
+            const pointPatchField<vector>& ppf
         );
 
 

@@ -307,10 +307,42 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
         }
     }
 
+    // What another solver's set-up left in the case has no effect: a note,
+    // so that a user who changed only the solver's name knows
+    DynamicList<word> unread;
+    for (const entry& e : *this)
+    {
+        const word& key = e.keyword();
+        if
+        (
+            (
+                e.isDict()
+             && key != coeffsName
+             && key.size() > 6
+             && key.compare(key.size() - 6, 6, "Coeffs") == 0
+             && key != getOrDefault<word>("dynamicFvMesh", "") + "Coeffs"
+            )
+         || key == "diffusivity" || key == "regions"
+         || key == "distancePatches" || key == "frozenPointsZone"
+        )
+        {
+            unread.append(key);
+        }
+    }
+    if (unread.size())
+    {
+        Info<< typeName << ": " << flatOutput(unread) << " in " << name()
+            << " belong to other motion solvers and have no effect" << endl;
+    }
+
     // Patches that neither prescribe nor constrain the displacement (a
     // calculated or zeroGradient condition) follow the map: right for a
-    // free boundary, never for a body, whose points would silently not move
+    // free boundary, never for a body, whose points would silently not
+    // move. A zeroGradient wall slides along itself (displacementConstraints)
+    // as displacementLaplacian's users expect; a calculated one is a body
+    // moved by something else (a sixDoF solver's patch)
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+    DynamicList<word> slidingWalls;
     forAll(pbm, patchi)
     {
         const pointPatchField<vector>& ppf =
@@ -329,6 +361,12 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
             continue;
         }
 
+        if (displacementConstraints::slidesAlongItself(pbm[patchi], ppf))
+        {
+            slidingWalls.append(pbm[patchi].name());
+            continue;
+        }
+
         if (isA<wallPolyPatch>(pbm[patchi]))
         {
             FatalIOErrorInFunction(coeffDict())
@@ -340,7 +378,8 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
                 << "displacement (fixedValue for a fixed wall, "
                 << "uniformFixedValue, angularOscillatingDisplacement, "
                 << "sixDoFRigidBodyDisplacement for a body moved by the "
-                << "flow, ...), or slip if its points should slide."
+                << "flow, ...), or slip or zeroGradient if its points should "
+                << "slide along it."
                 << exit(FatalIOError);
         }
 
@@ -349,6 +388,14 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
             << "condition '" << ppf.type() << "': its points are no control "
             << "points and follow the map. If the patch moves or stays "
             << "fixed, give it a fixed-value condition." << endl;
+    }
+
+    if (slidingWalls.size())
+    {
+        Info<< typeName << ": the zeroGradient wall(s) "
+            << flatOutput(slidingWalls) << " slide along themselves (their "
+            << "points follow the map, less its normal part); give them "
+            << "fixedValue if they should stay fixed" << endl;
     }
 }
 

@@ -1987,6 +1987,124 @@ for _fn in list(TESTS):
 
 # -------------------------------------------------------------------- main
 
+# ----------------------------------------- drop-in: OpenFOAM's own cases
+
+MESH_QUALITY_TABLE = os.path.join(HERE, '..', '..', 'bin', 'meshQualityTable')
+
+WAVES = os.path.join('multiphase', 'interFoam', 'laminar', 'waves')
+
+
+@test
+def box2D_qualityTableRefusesRoundedPoints(runDir):
+    """bin/meshQualityTable, which makes every quality table of the
+    tutorials, refuses a case whose points were written rounded (ascii at
+    writePrecision 6, the coordinates near 4.8e6 m as SnakeRiverCanyon's)
+    and tabulates the same mesh written in binary or at 17 digits"""
+    results = {}
+    for fmt, precision in [('ascii', '6'), ('binary', '6'), ('ascii', '17')]:
+        case = newCase('box2D', runDir, 'write-%s%s' % (fmt, precision))
+        case.set('system/controlDict', 'writeFormat', fmt)
+        case.set('system/controlDict', 'writePrecision', precision)
+        case.run('transformPoints', '-translate', '(4.8e6 0 0)')
+        out = subprocess.run(
+            [sys.executable, MESH_QUALITY_TABLE, '-times', '0',
+             '-case', 'moved=' + case.path],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+            stdin=subprocess.DEVNULL, universal_newlines=True)
+        results[fmt + precision] = (out.returncode, out.stdout)
+    rc, text = results['ascii6']
+    check(rc == 2 and 'writePrecision 6' in text
+          and os.path.join('constant', 'polyMesh', 'points') in text,
+          'rounded points not refused (exit %d):\n%s' % (rc, text))
+    for key in ['binary6', 'ascii17']:
+        rc, text = results[key]
+        check(rc == 0 and re.search(r'^\| 0 \| moved \| \d', text, re.M),
+              '%s: no table (exit %d):\n%s' % (key, rc, text))
+    return 'ascii at 6 digits refused; binary and 17 digits tabulated'
+
+
+def openfoamTutorial(runDir, relPath, label):
+    """A copy of one of OpenFOAM's tutorials from its source tree (never
+    committed), its 0.orig as 0"""
+    src = os.path.join(os.environ['FOAM_TUTORIALS'], relPath)
+    check(os.path.isdir(src), 'no OpenFOAM tutorial ' + src)
+    dst = os.path.join(runDir, os.path.basename(relPath) + '-' + label)
+    shutil.rmtree(dst, ignore_errors=True)
+    shutil.copytree(src, dst)
+    case = Case(dst)
+    if os.path.isdir(case.file('0.orig')) and not os.path.isdir(case.file('0')):
+        shutil.copytree(case.file('0.orig'), case.file('0'))
+    return case
+
+
+def dropIn(case, solver='displacementDelaunayGraph'):
+    """What a user changes to try ours: the motion solver's name, and our
+    library in motionSolverLibs; nothing else of the case"""
+    path = case.file('constant', 'dynamicMeshDict')
+    text = open(path).read()
+    text, n = re.subn(r'^(\s*(?:motionSolver|solver)\s+)\w+\s*;',
+                      r'\g<1>' + solver + ';', text, count=1, flags=re.M)
+    check(n == 1, 'no motion solver in ' + path)
+    text, n = re.subn(r'^(\s*motionSolverLibs\s*\()',
+                      r'\1"libdelaunayGraphMotion.so" ', text, flags=re.M)
+    if n == 0:
+        text = re.sub(r'^(\s*dynamicFvMesh\s+\w+\s*;)',
+                      r'\1\nmotionSolverLibs ("libdelaunayGraphMotion.so");',
+                      text, count=1, flags=re.M)
+    open(path, 'w').write(text)
+
+
+@test
+def waveMakerPiston_zeroGradientWallsSlide(runDir):
+    """OpenFOAM's interFoam waveMakerPiston with only the solver's name
+    changed: its walls bottom1 and top are zeroGradient (how the
+    Laplacian's users let a wall's points follow the motion); ours slides
+    their points along them. 1 s of the piston (200 steps, moveMesh): the
+    walls' points keep their height to round-off, top's slide with the
+    piston, every written mesh valid, and the log names what the
+    Laplacian's coefficients left behind"""
+    case = openfoamTutorial(runDir, os.path.join(WAVES, 'waveMakerPiston'),
+                            'dropIn')
+    dropIn(case)
+    # moveMesh does not link the wave models as interFoam does
+    subprocess.check_call(
+        ['foamDictionary', '-entry', 'libs', '-add', '("libwaveModels.so")',
+         'system/controlDict'], cwd=case.path, stdout=subprocess.DEVNULL)
+    for entry, value in [('endTime', '1'), ('writeControl', 'timeStep'),
+                         ('writeInterval', '50'), ('writeFormat', 'ascii'),
+                         ('writePrecision', '17'),
+                         ('functions', '{}')]:
+        case.set('system/controlDict', entry, value)
+    case.run('blockMesh')
+    log = case.run('moveMesh')
+    check('slide along themselves' in log and '2(bottom1 top)' in log,
+          'no note of the sliding zeroGradient walls:\n' + log[-3000:])
+    check('1(displacementLaplacianCoeffs)' in log and 'no effect' in log,
+          'no note of the coefficients left unread:\n' + log[-3000:])
+    x0 = case.points()
+    # The vertical: the direction along which the flat bottom has no extent
+    bottom = readPatchPointLabels(case, 'bottom1')
+    top = readPatchPointLabels(case, 'top')
+    up = int(np.argmin(np.ptp(x0[bottom], axis=0)))
+    times = [t for t in case.times() if float(t) > 0]
+    check(len(times) >= 4, 'written times %s' % times)
+    worst = slid = piston = 0
+    for t in times:
+        checkMesh(case, t)
+        x = case.points(t)
+        for patch in (bottom, top):
+            worst = max(worst, np.max(np.abs(x[patch, up] - x0[patch, up])))
+        slid = max(slid, np.max(np.abs(x[top] - x0[top])))
+        piston = max(piston, np.max(np.abs(x - x0)))
+    scale = np.max(np.abs(x0))
+    check(worst <= 1e-12 * scale,
+          'wall points left their walls by %.3g' % worst)
+    check(slid > 0.5 * piston and piston > 1e-3,
+          'top slid %.3g m, the piston moved %.3g m' % (slid, piston))
+    return 'walls kept their height to %.1g m; top slid %.3g m with the ' \
+        'piston (%.3g m); %d meshes valid' % (worst, slid, piston, len(times))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[1])
     parser.add_argument('-k', default='', help='run tests matching this')
