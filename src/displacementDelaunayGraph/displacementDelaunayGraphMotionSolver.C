@@ -106,9 +106,11 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
     );
     motionCheck_.reset(new meshMotionCheck(mesh()));
 
-    // Sliding patches that cannot be mirrored: named, they keep the
-    // constraint after the map
-    if (mirrorSlipPatches_ && constraints_->boundingPlanes().empty())
+    // Sliding patches that cannot be mirrored: named where the user asked
+    // for images, they keep the constraint after the map
+    const bool askedForImages =
+        mirrorSlipPatches_ && coeffDict().found("mirrorSlipPatches");
+    if (askedForImages && constraints_->boundingPlanes().empty())
     {
         WarningInFunction
             << "mirrorSlipPatches true in " << coeffDict().name()
@@ -116,7 +118,7 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
             << "patch is flat and bounds the mesh (every point on the "
             << "inner side of its plane): no patch is mirrored." << endl;
     }
-    else if (constraints_->unboundingPatchNames().size())
+    else if (askedForImages && constraints_->unboundingPatchNames().size())
     {
         WarningInFunction
             << "mirrorSlipPatches true in " << coeffDict().name()

@@ -70,9 +70,12 @@ Description
     the check passes it, to the bit, and the rotation-aware map takes the
     steps it refuses (a body turning inside fans of thin layers).
 
-    With mirrorSlipPatches the control points' mirror images across the
-    flat slip and symmetry patches that bound the mesh join the graph, so
-    that those planes slide with the motion beside them.
+    By default (mirrorSlipPatches) the control points' mirror images
+    across the flat sliding patches that bound the mesh (slip, symmetry,
+    symmetryPlane, fixedNormalSlip, zeroGradient walls) join the graph, so
+    that those planes slide with the motion beside them; an affine motion
+    is then exact inside where it is symmetric about the planes, as a
+    motion that keeps them does.
 
     With graphScale the graph is the Delaunay graph of the control points
     with their coordinates scaled along x, y and z: the weights of a point
@@ -133,10 +136,10 @@ Usage
         // fewer rebuilds, lower quality beside the inverted elements
         graphInversion      subStep;
 
-        // Mirror the control points across the flat slip and symmetry
-        // patches that bound the mesh: their points slide with the motion
-        // beside them (exact for affine motions symmetric about them only)
-        mirrorSlipPatches   false;
+        // Mirror the control points across the flat sliding patches that
+        // bound the mesh: their points slide with the motion beside them
+        // (exact for affine motions symmetric about them only)
+        mirrorSlipPatches   true;
 
         // Factors of the coordinates the graph is triangulated in, along
         // x, y and z: below 1 joins points across that direction
@@ -164,7 +167,7 @@ Usage
         mapping            | barycentric or rotationAware   | no  | barycentric
         rotationAwareFallback | Rotation-aware where the check refuses | no | true
         graphInversion     | subStep or meshDecides         | no  | subStep
-        mirrorSlipPatches  | Images across flat bounding slip patches | no | false
+        mirrorSlipPatches  | Images across flat bounding slip patches | no | true
         graphScale         | Factors of the graph's coordinates | no | (1 1 1)
     \endtable
 

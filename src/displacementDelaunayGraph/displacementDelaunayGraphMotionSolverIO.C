@@ -193,8 +193,10 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     rotationAwareFallback_ =
         dict.getOrDefault<bool>("rotationAwareFallback", true);
 
+    // On by default: sliding walls slide with the motion beside them
+    // (OpenFOAM's oscillatingBox: 7.3 deg against 25.2 without images)
     mirrorSlipPatches_ =
-        dict.getOrDefault<bool>("mirrorSlipPatches", false);
+        dict.getOrDefault<bool>("mirrorSlipPatches", true);
 
     // Checked with the graph's space (delaunayGraphSpace), which knows a
     // 2D case's plane

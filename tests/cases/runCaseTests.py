@@ -1288,8 +1288,13 @@ def channel2D_symmetryPlaneAndCyclicStayValid(runDir):
     """A body in a channel periodic in x (cyclic), a symmetryPlane above:
     both constraints change the mapped displacement, and the moved mesh is
     checked after them. Valid at every step, the symmetryPlane points on
-    it, the cyclic sides periodic, back bit for bit at the end."""
+    it, the cyclic sides periodic, back bit for bit at the end. Without the
+    plane's images: with them (the default) the sides lie on the graph's
+    hull between fixed points and do not move, and the cyclic constraint
+    has nothing to change"""
     case = newCase('channel2D', runDir, 'outAndBack')
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/mirrorSlipPatches', 'false')
     log = case.run('moveDynamicMesh')
     check(len(stepLines(log)) == 4, 'expected 4 step lines')
     p0 = case.points()
@@ -1317,11 +1322,10 @@ def channel2D_constraintThatFoldsIsRefused(runDir):
     """The body heaved towards the symmetryPlane, which holds the top
     points: the constrained displacement would invert the cells below it
     (a check made before the constraints passed it, and the tangled mesh
-    was written). A FatalError at that time instead, nothing written."""
-    case = newCase('channel2D', runDir, 'folding')
-    pd = open(case.file('0', 'pointDisplacement')).read()
-    case.write('0/pointDisplacement',
-               pd.replace('(0.5  (0.4 0.2 0))', '(0.5  (0.3 0.3 0))'))
+    was written). A FatalError at that time instead, nothing written.
+    Without the plane's images, which let the plane slide (the default:
+    channel2D_mirroredSymmetryPlaneLetsTheBodyApproach)."""
+    case = channelFolding(runDir, 'folding', mirror=False)
     log = case.run('moveDynamicMesh', fail=True)
     check('FOAM FATAL ERROR' in log and 'at time 0.5' in log
           and 'inverts cells' in log, 'no clear error:\n' + log[-2000:])
