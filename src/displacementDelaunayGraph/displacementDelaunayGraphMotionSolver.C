@@ -352,6 +352,41 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
 }
 
 
+const Foam::IOdictionary&
+Foam::displacementDelaunayGraphMotionSolver::withDisplacement
+(
+    const polyMesh& mesh,
+    const IOdictionary& dict
+)
+{
+    const word time(mesh.time().timeName());
+    auto found = [&](const word& name)
+    {
+        return IOobject(name, time, mesh, IOobject::MUST_READ)
+            .typeHeaderOk<regIOobject>(false);
+    };
+
+    if (!found("pointDisplacement"))
+    {
+        for (const word name : {"pointMotionU", "pointMotionUx",
+                                "pointMotionUy", "pointMotionUz"})
+        {
+            if (found(name))
+            {
+                FatalErrorInFunction
+                    << "No pointDisplacement in " << mesh.time().timePath()
+                    << ", but " << name << ": this case is set up for "
+                    << "OpenFOAM's velocity solvers. Use motionSolver "
+                    << "velocityDelaunayGraph, which moves the mesh with "
+                    << "that velocity and its conditions."
+                    << exit(FatalError);
+            }
+        }
+    }
+    return dict;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::displacementDelaunayGraphMotionSolver::
@@ -361,7 +396,7 @@ displacementDelaunayGraphMotionSolver
     const IOdictionary& dict
 )
 :
-    displacementMotionSolver(mesh, dict, typeName)
+    displacementMotionSolver(mesh, withDisplacement(mesh, dict), typeName)
 {
     // The settings, with their defaults
     readCoeffs();

@@ -414,6 +414,15 @@ private:
             );
 
 
+        //- dict, after a check that the case gives a displacement: a case
+        //  of OpenFOAM's velocity solvers (pointMotionU, pointMotionUx, ...
+        //  and no pointDisplacement) is told to use velocityDelaunayGraph
+        static const IOdictionary& withDisplacement
+        (
+            const polyMesh& mesh,
+            const IOdictionary& dict
+        );
+
         //- No copy construct
         displacementDelaunayGraphMotionSolver
         (

@@ -324,7 +324,7 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
              && key.compare(key.size() - 6, 6, "Coeffs") == 0
              && key != getOrDefault<word>("dynamicFvMesh", "") + "Coeffs"
             )
-         || key == "diffusivity" || key == "regions"
+         || key == "diffusivity" || key == "regions" || key == "component"
          || key == "distancePatches" || key == "frozenPointsZone"
         )
         {

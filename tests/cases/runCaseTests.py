@@ -2109,6 +2109,51 @@ def waveMakerPiston_zeroGradientWallsSlide(runDir):
         'piston (%.3g m); %d meshes valid' % (worst, slid, piston, len(times))
 
 
+@test
+def movingCone_velocityComponentLaplacianDropIn(runDir):
+    """OpenFOAM's movingCone as shipped (velocityComponentLaplacian on
+    pointMotionUx) with only the solver's name changed, to
+    velocityDelaunayGraph: the boundary velocity integrated each step gives
+    the mesh of the same motion given as a displacement (uniformFixedValue
+    of t on the cone, slip top) to round-off at every written time, moved
+    along x only (to the constraints' round-off), valid. The name
+    displacementDelaunayGraph on it stops with an error that names
+    velocityDelaunayGraph."""
+    case = movingConeTutorial(runDir, 'velocity', '0.001')
+    dropIn(case, 'velocityDelaunayGraph')
+    log = case.run('moveDynamicMesh')
+    check('integrated from pointMotionUx' in log
+          and '2(component diffusivity)' in log,
+          'no notes of the velocity and the unread entries:\n' + log[-3000:])
+    ref = movingCone(runDir, 'velocityReference', 'type slip;', '0.001')
+    ref.run('moveDynamicMesh')
+    p0 = case.points()
+    times = [t for t in case.times() if float(t) > 0]
+    check(len(times) >= 4 and times == [t for t in ref.times()
+                                         if float(t) > 0],
+          'written times %s and %s' % (times, ref.times()))
+    worst = across = 0
+    for t in times:
+        checkMesh(case, t)
+        p = case.points(t)
+        worst = max(worst, np.abs(p - ref.points(t)).max())
+        across = max(across, np.abs(p[:, 1:] - p0[:, 1:]).max())
+    moved = np.abs(case.points(times[-1]) - p0)[:, 0].max()
+    check(abs(moved - float(times[-1])) < 1e-12,
+          'the cone moved %.17g at t = %s' % (moved, times[-1]))
+    check(worst < 1e-15, 'velocity and displacement apart by %.3g' % worst)
+    check(across < 1e-10, 'points moved across x by %.3g' % across)
+
+    wrong = movingConeTutorial(runDir, 'velocityWrongName', '0.00001')
+    dropIn(wrong)
+    log = wrong.run('moveDynamicMesh', fail=True)
+    check('pointMotionUx' in log and 'Use motionSolver velocityDelaunayGraph'
+          in log, 'no error naming velocityDelaunayGraph:\n' + log[-2000:])
+    return 'equal to the displacement case to %.1g at %d times, across x ' \
+        '%.1g; displacementDelaunayGraph on it names ' \
+        'velocityDelaunayGraph' % (worst, len(times), across)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[1])
     parser.add_argument('-k', default='', help='run tests matching this')

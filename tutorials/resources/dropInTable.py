@@ -57,7 +57,7 @@ def main():
     missed = []
     for case in args.cases:
         (theirs, tValid, tOrth, tSkew, tDet), \
-            (_, valid, orth, skew, det) = rows(case)
+            (ours, valid, orth, skew, det) = rows(case)
         shortfalls = []
         if valid != 'yes':
             shortfalls.append('invalid')
@@ -71,10 +71,10 @@ def main():
             'missed (%s)' % ', '.join(shortfalls)
         if shortfalls and os.path.basename(case) in args.require:
             missed.append('%s: %s' % (case, goal))
-        print('| %s | %s | the solver\'s name | %s | %.1f / %.1f | '
+        print('| %s | %s | the solver\'s name: %s | %s | %.1f / %.1f | '
               '%.3g / %.3g | %.3g / %.3g | %.3g / %.3g | %s |'
               % (os.path.basename(case), theirs.replace(' (shipped)', ''),
-                 valid, tOrth, orth, tSkew, skew, tDet, det,
+                 ours, valid, tOrth, orth, tSkew, skew, tDet, det,
                  secondsPerStep(os.path.join(case, 'shipped',
                                              'log.moveMesh')),
                  secondsPerStep(os.path.join(case, 'ours', 'log.moveMesh')),

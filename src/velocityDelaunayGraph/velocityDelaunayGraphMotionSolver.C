@@ -1,0 +1,317 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "velocityDelaunayGraphMotionSolver.H"
+#include "addToRunTimeSelectionTable.H"
+#include "fixedValuePointPatchFields.H"
+#include "valuePointPatchFields.H"
+#include "IStringStream.H"
+#include "OStringStream.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(velocityDelaunayGraphMotionSolver, 0);
+
+    addToRunTimeSelectionTable
+    (
+        motionSolver,
+        velocityDelaunayGraphMotionSolver,
+        dictionary
+    );
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The velocity field of the case: pointMotionU, or the one of
+//  pointMotionUx, y, z that exists (its component in cmpt), in the mesh's
+//  time
+Foam::word velocityName(const Foam::polyMesh& mesh, Foam::direction& cmpt)
+{
+    using namespace Foam;
+
+    const word time(mesh.time().timeName());
+    auto io = [&](const word& name)
+    {
+        return IOobject(name, time, mesh, IOobject::MUST_READ);
+    };
+
+    if (io("pointMotionU").typeHeaderOk<pointVectorField>(true))
+    {
+        cmpt = vector::nComponents;
+        return "pointMotionU";
+    }
+
+    DynamicList<word> found;
+    const char* names[] = {"x", "y", "z"};
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (io(word("pointMotionU") + names[d]).typeHeaderOk<pointScalarField>(true))
+        {
+            found.append(word("pointMotionU") + names[d]);
+            cmpt = d;
+        }
+    }
+
+    if (found.size() != 1)
+    {
+        FatalErrorInFunction
+            << "velocityDelaunayGraph moves the mesh with the boundary "
+            << "velocity of OpenFOAM's velocity solvers: it needs "
+            << "pointMotionU (velocityLaplacian) or one of pointMotionUx, "
+            << "pointMotionUy, pointMotionUz (velocityComponentLaplacian) in "
+            << mesh.time().timePath() << ", and found "
+            << flatOutput(found) << ". For a case with pointDisplacement use "
+            << "displacementDelaunayGraph." << exit(FatalError);
+    }
+    return found[0];
+}
+
+
+//- A patch condition of the displacement for the velocity condition ppf:
+//  fixedValue where the velocity prescribes a value, else the velocity's
+//  own condition (slip, fixedNormalSlip, zeroGradient, wedge, ...) without
+//  its values
+template<class Type>
+void displacementCondition
+(
+    const Foam::pointPatchField<Type>& ppf,
+    Foam::Ostream& os
+)
+{
+    using namespace Foam;
+
+    os  << ppf.patch().name() << nl << token::BEGIN_BLOCK << nl;
+    if (isA<valuePointPatchField<Type>>(ppf))
+    {
+        os  << "type fixedValue; value uniform (0 0 0);" << nl;
+    }
+    else
+    {
+        OStringStream written;
+        ppf.write(written);
+        IStringStream is(written.str());
+        dictionary dict(is);
+        dict.remove("value");
+        dict.write(os, false);
+    }
+    os  << token::END_BLOCK << nl;
+}
+
+
+template<class Type>
+Foam::tmp<Foam::pointVectorField> displacementOf
+(
+    const Foam::polyMesh& mesh,
+    const Foam::word& name
+)
+{
+    using namespace Foam;
+
+    // The velocity as read, not registered: its conditions' types
+    const GeometricField<Type, pointPatchField, pointMesh> U
+    (
+        IOobject
+        (
+            name,
+            mesh.time().timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        pointMesh::New(mesh)
+    );
+
+    OStringStream os;
+    os  << "dimensions [0 1 0 0 0 0 0];" << nl
+        << "internalField uniform (0 0 0);" << nl
+        << "boundaryField" << nl << token::BEGIN_BLOCK << nl;
+    for (const pointPatchField<Type>& ppf : U.boundaryField())
+    {
+        displacementCondition(ppf, os);
+    }
+    os  << token::END_BLOCK << nl;
+
+    IStringStream is(os.str());
+    const dictionary dict(is);
+
+    return tmp<pointVectorField>::New
+    (
+        IOobject
+        (
+            "pointDisplacement",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        pointMesh::New(mesh),
+        dict
+    );
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::tmp<Foam::pointVectorField>
+Foam::velocityDelaunayGraphMotionSolver::initialDisplacement
+(
+    const polyMesh& mesh
+)
+{
+    direction cmpt = 0;
+    const word name(velocityName(mesh, cmpt));
+
+    tmp<pointVectorField> tD
+    (
+        cmpt == vector::nComponents
+      ? displacementOf<vector>(mesh, name)
+      : displacementOf<scalar>(mesh, name)
+    );
+    pointVectorField& D = tD.ref();
+
+    // Where the mesh is now: a restart continues the trajectory
+    const pointIOField points0(points0MotionSolver::points0IO(mesh));
+    D.primitiveFieldRef() = mesh.points() - points0;
+    for (pointPatchField<vector>& ppf : D.boundaryFieldRef())
+    {
+        if (isA<fixedValuePointPatchField<vector>>(ppf))
+        {
+            refCast<fixedValuePointPatchField<vector>>(ppf) ==
+                vectorField(D.primitiveField(), ppf.patch().meshPoints());
+        }
+    }
+    return tD;
+}
+
+
+Foam::tmp<Foam::vectorField>
+Foam::velocityDelaunayGraphMotionSolver::patchVelocity
+(
+    const label patchi
+) const
+{
+    if (pointMotionU_)
+    {
+        return refCast<const valuePointPatchField<vector>>
+        (
+            pointMotionU_->boundaryField()[patchi]
+        );
+    }
+
+    const scalarField& Uc = refCast<const valuePointPatchField<scalar>>
+    (
+        pointMotionUc_->boundaryField()[patchi]
+    );
+    tmp<vectorField> tU(new vectorField(Uc.size(), Zero));
+    tU.ref().replace(component_, Uc);
+    return tU;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::velocityDelaunayGraphMotionSolver::velocityDelaunayGraphMotionSolver
+(
+    const polyMesh& mesh,
+    const IOdictionary& dict
+)
+:
+    displacementDelaunayGraphMotionSolver
+    (
+        mesh,
+        dict,
+        initialDisplacement(mesh)(),
+        pointIOField(points0MotionSolver::points0IO(mesh))
+    ),
+    component_(vector::nComponents),
+    timeIndex_(mesh.time().timeIndex())
+{
+    const word name(velocityName(mesh, component_));
+    const IOobject io
+    (
+        name,
+        mesh.time().timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    );
+    if (component_ == vector::nComponents)
+    {
+        pointMotionU_.reset(new pointVectorField(io, pointMesh::New(mesh)));
+    }
+    else
+    {
+        pointMotionUc_.reset(new pointScalarField(io, pointMesh::New(mesh)));
+    }
+
+    Info<< typeName << ": the displacement integrated from " << name
+        << " on the patches whose velocity is prescribed" << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::velocityDelaunayGraphMotionSolver::~velocityDelaunayGraphMotionSolver()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::velocityDelaunayGraphMotionSolver::solve()
+{
+    // Once a time step, as the velocity solvers move the points: the
+    // velocity's conditions at the new time, times the step
+    if (timeIndex_ != time().timeIndex())
+    {
+        timeIndex_ = time().timeIndex();
+
+        if (pointMotionU_)
+        {
+            pointMotionU_->correctBoundaryConditions();
+        }
+        else
+        {
+            pointMotionUc_->correctBoundaryConditions();
+        }
+
+        const scalar deltaT = time().deltaTValue();
+        for (pointPatchField<vector>& ppf : pointDisplacement().boundaryFieldRef())
+        {
+            if (isA<fixedValuePointPatchField<vector>>(ppf))
+            {
+                fixedValuePointPatchField<vector>& D =
+                    refCast<fixedValuePointPatchField<vector>>(ppf);
+                D == D + deltaT*patchVelocity(ppf.patch().index());
+            }
+        }
+    }
+
+    displacementDelaunayGraphMotionSolver::solve();
+}
+
+
+// ************************************************************************* //
