@@ -2,7 +2,9 @@
 cmake_minimum_required(VERSION 3.16)
 project(delaunayGraphTests CXX)
 
-set(CMAKE_CXX_STANDARD 14)
+# The core as the library builds it (Make/options): C++17, CGAL's
+# assertions off; -DDGM_CGAL_ASSERTIONS=ON keeps them (Alltest -sanitize)
+set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
     set(CMAKE_BUILD_TYPE RelWithDebInfo)
@@ -21,6 +23,10 @@ set_source_files_properties(${coreSources} ${testSources}
 
 add_executable(testDelaunayGraph ${testSources} ${coreSources})
 target_include_directories(testDelaunayGraph PRIVATE ${coreDir})
+option(DGM_CGAL_ASSERTIONS "CGAL's assertions on" OFF)
+if(NOT DGM_CGAL_ASSERTIONS)
+    target_compile_definitions(testDelaunayGraph PRIVATE CGAL_NDEBUG)
+endif()
 target_compile_options(testDelaunayGraph PRIVATE -frounding-math -Wall -Wextra
     ${DGM_SANITIZE_FLAGS})
 target_link_options(testDelaunayGraph PRIVATE ${DGM_SANITIZE_FLAGS})
