@@ -243,6 +243,30 @@ def withCoeffs(suffix, coeffs, fn):
     return variant
 
 
+# The variants of the invariants' tests: the coefficients each sets in
+# every case of the test. A scaled graph (graphScale, its factors unequal
+# so that the invariants see it, the 2D box's normal z allowed) and the
+# rotation-aware map, which fits its gradients in the scaled coordinates
+GRAPH_SCALE = '(1 0.3 0.5)'
+VARIANT_COEFFS = {
+    'graphScale': [('graphScale', GRAPH_SCALE)],
+    'graphScaleRotationAware': [('graphScale', GRAPH_SCALE),
+                                ('mapping', 'rotationAware')],
+    'rotationAware': [('mapping', 'rotationAware')],
+}
+
+
+def variants(*names):
+    """The test runs again with each of the named coefficient sets
+    (VARIANT_COEFFS), after every plain test"""
+    def mark(fn):
+        for name in names:
+            check(name in VARIANT_COEFFS, 'no variant ' + name)
+        fn.variants = names
+        return fn
+    return mark
+
+
 def overlayCase(name, runDir, label, overlay):
     """A new case of mesh name with the files of tests/cases/overlay on it
     (the fields and dictionaries of a flow solver)."""
@@ -310,11 +334,13 @@ def outAndBack(runDir, name, body):
 
 
 @test
+@variants('graphScale', 'rotationAware')
 def box2D_fixedGraphReturnsBitForBit(runDir):
     return outAndBack(runDir, 'box2D', 'body')
 
 
 @test
+@variants('graphScale', 'rotationAware')
 def sphere3D_fixedGraphReturnsBitForBit(runDir):
     return outAndBack(runDir, 'sphere3D', 'sphere')
 
@@ -353,12 +379,14 @@ def affineRotation(runDir, name, patches, axis, origin, graphUpdate='fixed'):
 
 
 @test
+@variants('graphScale', 'graphScaleRotationAware', 'rotationAware')
 def box2D_affineMotionIsExactInside(runDir):
     return affineRotation(runDir, 'box2D', ['body', 'farField'],
                           '(0 0 1)', '(0.1 -0.2 0)')
 
 
 @test
+@variants('rotationAware')
 def sphere3D_affineMotionIsExactInside(runDir):
     return affineRotation(runDir, 'sphere3D', ['sphere', 'farField'],
                           '(1 2 3)', '(0.1 -0.2 0.3)')
@@ -421,11 +449,13 @@ def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
 
 
 @test
+@variants('graphScale', 'rotationAware')
 def box2D_parallelMatchesSerial(runDir):
     return parallelMatchesSerial(runDir, 'box2D', 'simple', 'n (2 1 1);')
 
 
 @test
+@variants('rotationAware')
 def sphere3D_parallelMatchesSerial(runDir):
     return parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
                                  'n (1 2 1); order xyz;')
@@ -445,6 +475,7 @@ AFFINE = """
 
 
 @test
+@variants('graphScale', 'graphScaleRotationAware', 'rotationAware')
 def sphere3D_generalAffineMotionIsExactInside(runDir):
     """Stretch, rotation and translation of the whole boundary
     (affineMotionDisplacement): the inside follows exactly."""
@@ -473,6 +504,7 @@ def sphere3D_generalAffineMotionIsExactInside(runDir):
 
 
 @test
+@variants('rotationAware')
 def sphere3D_subSteppedParallelMatchesSerial(runDir):
     """A large turn of the body in one step: sub-steps and rebuilt graphs,
     decided alike on every processor."""
@@ -570,6 +602,7 @@ def sphere3D_threeProcessorsMatchSerial(runDir):
 
 
 @test
+@variants('graphScale', 'rotationAware')
 def sphere3D_fourProcessorsMatchSerial(runDir):
     return parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
                                  'n (2 2 1); order xyz;', nProcs=4)
@@ -608,6 +641,7 @@ def restartContinues(runDir, name, nProcs):
 
 
 @test
+@variants('rotationAware')
 def box2D_restartContinuesTheTrajectory(runDir):
     return restartContinues(runDir, 'box2D', 1)
 
@@ -618,12 +652,14 @@ def sphere3D_decomposedRestartContinuesTheTrajectory(runDir):
 
 
 @test
+@variants('graphScale', 'rotationAware')
 def box2D_everyStepAffineMotionIsExactInside(runDir):
     return affineRotation(runDir, 'box2D', ['body', 'farField'],
                           '(0 0 1)', '(0.1 -0.2 0)', 'everyStep')
 
 
 @test
+@variants('rotationAware')
 def sphere3D_everyStepAffineMotionIsExactInside(runDir):
     return affineRotation(runDir, 'sphere3D', ['sphere', 'farField'],
                           '(1 2 3)', '(0.1 -0.2 0.3)', 'everyStep')
@@ -1944,49 +1980,10 @@ def aerofoil2D_qualityTable(runDir):
     return 'table in ' + os.path.join(runDir, 'aerofoil2D-quality.md')
 
 
-# The invariants again with the rotation-aware map: exact return, affine
-# motions exact inside (both graph policies), parallel equal to serial,
-# restart; and with a scaled graph (graphScale: other elements, the same
-# invariants; in 2D the factor of the box's normal z must be allowed)
-GRAPH_SCALE = '(1 0.3 0.5)'
+# Every variant a test declares, after the plain tests
 for _fn in list(TESTS):
-    if _fn.__name__ in [
-        'box2D_fixedGraphReturnsBitForBit',
-        'sphere3D_fixedGraphReturnsBitForBit',
-        'box2D_affineMotionIsExactInside',
-        'sphere3D_generalAffineMotionIsExactInside',
-        'box2D_everyStepAffineMotionIsExactInside',
-        'box2D_parallelMatchesSerial',
-        'sphere3D_fourProcessorsMatchSerial',
-    ]:
-        TESTS.append(withCoeffs('graphScale',
-                                [('graphScale', GRAPH_SCALE)], _fn))
-    # The rotation-aware map fits its gradients in the scaled coordinates:
-    # affine motions must stay exact there too
-    if _fn.__name__ in [
-        'box2D_affineMotionIsExactInside',
-        'sphere3D_generalAffineMotionIsExactInside',
-    ]:
-        TESTS.append(withCoeffs('graphScaleRotationAware',
-                                [('graphScale', GRAPH_SCALE),
-                                 ('mapping', 'rotationAware')], _fn))
-for _fn in list(TESTS):
-    if _fn.__name__ in [
-        'box2D_fixedGraphReturnsBitForBit',
-        'sphere3D_fixedGraphReturnsBitForBit',
-        'box2D_affineMotionIsExactInside',
-        'sphere3D_affineMotionIsExactInside',
-        'sphere3D_generalAffineMotionIsExactInside',
-        'box2D_everyStepAffineMotionIsExactInside',
-        'sphere3D_everyStepAffineMotionIsExactInside',
-        'box2D_parallelMatchesSerial',
-        'sphere3D_parallelMatchesSerial',
-        'sphere3D_subSteppedParallelMatchesSerial',
-        'sphere3D_fourProcessorsMatchSerial',
-        'box2D_restartContinuesTheTrajectory',
-    ]:
-        TESTS.append(withCoeffs('rotationAware',
-                                [('mapping', 'rotationAware')], _fn))
+    for _name in getattr(_fn, 'variants', ()):
+        TESTS.append(withCoeffs(_name, VARIANT_COEFFS[_name], _fn))
 
 
 # -------------------------------------------------------------------- main
