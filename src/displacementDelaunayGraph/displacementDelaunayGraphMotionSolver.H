@@ -151,10 +151,11 @@ Usage
     fixed-value pointDisplacement condition is a control patch. A
     misspelt dictionary name (a sub-dictionary whose name begins with
     displacementDelaunayGraph but is not displacementDelaunayGraphCoeffs)
-    is a FatalIOError; so is a wall patch whose condition neither
-    prescribes nor constrains the displacement (calculated: a body that
-    would silently not move), and any other such patch is named in a
-    warning.
+    is a FatalIOError; so is a wall patch whose condition is calculated (a
+    body that would silently not move). A zeroGradient wall slides along
+    itself, as slip; any other patch whose condition neither prescribes nor
+    constrains the displacement is named in a warning. A case of the
+    velocity solvers (pointMotionU...) is told to use velocityDelaunayGraph.
 
     \table
         Property           | Description                   | Required | Default
