@@ -63,7 +63,9 @@ Foam::delaunayGraphControls::delaunayGraphControls
     const labelHashSet& controlPatches,
     const labelHashSet& cornerPatches,
     const UList<plane>& mirrorPlanes,
-    const dictionary& dict
+    const dictionary& dict,
+    const bitSet* zone,
+    const labelUList& heldPoints
 )
 :
     space_(space)
@@ -71,16 +73,28 @@ Foam::delaunayGraphControls::delaunayGraphControls
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
     const label nd = space.nDim();
 
-    // Points of the control patches, once each, with the lowest patch
+    // Points of the control patches (in the zone), once each, with the
+    // lowest patch; then the zone's held points
     labelList patchOf(points0.size(), -1);
     for (const label patchi : controlPatches.sortedToc())
     {
         for (const label pointi : pbm[patchi].meshPoints())
         {
-            if (patchOf[pointi] < 0 && space.inLayer(pointi))
+            if
+            (
+                patchOf[pointi] < 0 && space.inLayer(pointi)
+             && (!zone || zone->test(pointi))
+            )
             {
                 patchOf[pointi] = patchi;
             }
+        }
+    }
+    for (const label pointi : heldPoints)
+    {
+        if (patchOf[pointi] < 0 && space.inLayer(pointi))
+        {
+            patchOf[pointi] = pbm.size();
         }
     }
 

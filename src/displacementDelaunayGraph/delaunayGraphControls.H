@@ -66,6 +66,7 @@ SourceFiles
 #include "delaunayGraphSpace.H"
 #include "HashSet.H"
 #include "plane.H"
+#include "bitSet.H"
 
 #include <vector>
 
@@ -130,6 +131,9 @@ public:
         //  patches, then add their images across the mirror planes (which
         //  must bound the mesh); dict (the coefficients) for the errors. A
         //  reduction: every processor constructs it.
+        //  With zone (a motion solver of one cell zone), only the control
+        //  patches' points in the zone, and the zone's held points too
+        //  (its boundary where it ends), in a group after the patches'.
         delaunayGraphControls
         (
             const polyMesh& mesh,
@@ -138,7 +142,9 @@ public:
             const labelHashSet& controlPatches,
             const labelHashSet& cornerPatches,
             const UList<plane>& mirrorPlanes,
-            const dictionary& dict
+            const dictionary& dict,
+            const bitSet* zone = nullptr,
+            const labelUList& heldPoints = labelList()
         );
 
 

@@ -25,6 +25,9 @@ Description
 #include "addToRunTimeSelectionTable.H"
 #include "foamCompat.H"
 #include "mapPolyMesh.H"
+#include "cyclicAMIPolyPatch.H"
+#include "valuePointPatchFields.H"
+#include "syncTools.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -81,9 +84,116 @@ void combineOverProcessors(std::vector<char>& occupied)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+void Foam::displacementDelaunayGraphMotionSolver::makeZone
+(
+    DynamicList<label>& heldPoints
+)
+{
+    zoneCells_.clear();
+    zonePoints_.clear();
+    heldAtRest_.clear();
+    if (cellZoneName_.empty())
+    {
+        return;
+    }
+
+    const polyMesh& m = mesh();
+    const label zonei = m.cellZones().findZoneID(cellZoneName_);
+    if (zonei < 0)
+    {
+        FatalIOErrorInFunction(*this)
+            << "Unknown cellZone '" << cellZoneName_ << "' in " << name()
+            << ". The cell zones of this mesh are "
+            << flatOutput(m.cellZones().names()) << exit(FatalIOError);
+    }
+
+    // The zone's points as dynamicMultiMotionSolverFvMesh takes them (of
+    // its cells' faces), and those of the other cells
+    zoneCells_.resize(m.nCells());
+    zoneCells_.set(m.cellZones()[zonei]);
+    zonePoints_.resize(m.nPoints());
+    bitSet others(m.nPoints());
+    const cellList& cells = m.cells();
+    forAll(cells, celli)
+    {
+        bitSet& points = zoneCells_.test(celli) ? zonePoints_ : others;
+        for (const label facei : cells[celli])
+        {
+            points.set(m.faces()[facei]);
+        }
+    }
+
+    // Held: where the zone meets other cells, and its points on cyclicAMI
+    // patches (not point-coupled: the other side moves with another zone)
+    bitSet held(m.nPoints());
+    forAll(others, pointi)
+    {
+        if (others.test(pointi) && zonePoints_.test(pointi))
+        {
+            held.set(pointi);
+        }
+    }
+    for (const polyPatch& pp : m.boundaryMesh())
+    {
+        if (isA<cyclicAMIPolyPatch>(pp))
+        {
+            for (const label pointi : pp.meshPoints())
+            {
+                if (zonePoints_.test(pointi))
+                {
+                    held.set(pointi);
+                }
+            }
+        }
+    }
+    syncTools::syncPointList(m, zonePoints_, orEqOp<unsigned int>(), 0u);
+    syncTools::syncPointList(m, held, orEqOp<unsigned int>(), 0u);
+
+    // At rest unless a condition prescribes them
+    bitSet prescribed(m.nPoints());
+    for (const pointPatchField<vector>& ppf : pointDisplacement_.boundaryField())
+    {
+        if (isA<valuePointPatchField<vector>>(ppf))
+        {
+            prescribed.set(ppf.patch().meshPoints());
+        }
+    }
+    DynamicList<label> atRest;
+    for (const label pointi : held)
+    {
+        heldPoints.append(pointi);
+        if (!prescribed.test(pointi))
+        {
+            atRest.append(pointi);
+        }
+    }
+    heldAtRest_.transfer(atRest);
+
+    Info<< typeName << ": cellZone " << cellZoneName_ << ", "
+        << returnReduce(label(zonePoints_.count()), sumOp<label>())
+        << " points, " << returnReduce(heldPoints.size(), sumOp<label>())
+        << " of them held where it ends" << endl;
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::holdAtRest
+(
+    vectorField& U
+) const
+{
+    for (const label pointi : heldAtRest_)
+    {
+        U[pointi] = Zero;
+    }
+}
+
+
 void Foam::displacementDelaunayGraphMotionSolver::makeControls()
 {
     clearGraphs();
+
+    DynamicList<label> heldPoints;
+    makeZone(heldPoints);
 
     space_.reset
     (
@@ -101,7 +211,8 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
         new delaunayGraphControls
         (
             mesh(), *space_, points0(), controlPatches_, cornerPatches_,
-            constraints_->boundingPlanes(), coeffDict()
+            constraints_->boundingPlanes(), coeffDict(),
+            zonePoints_.size() ? &zonePoints_ : nullptr, heldPoints
         )
     );
     motionCheck_.reset(new meshMotionCheck(mesh()));
@@ -292,6 +403,7 @@ Foam::displacementDelaunayGraphMotionSolver::constrain(const double* disp)
 
     vectorField U(tmapped());
     displacementConstraints::prescribe(pointDisplacement_, U);
+    holdAtRest(U);
     pointDisplacement_.primitiveFieldRef() = U;
     constraints_->apply(pointDisplacement_, U);
 
@@ -342,13 +454,21 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
             motionCheck_->addPointCells(moved, cells);
         }
 
+        if (zoneCells_.size())
+        {
+            cells &= zoneCells_;
+        }
         if (returnReduce(label(cells.count()), sumOp<label>()) <= nAll/3)
         {
             return !motionCheck_->invalid(newPoints, cells);
         }
     }
 
-    return !motionCheck_->invalid(newPoints);
+    // A zone's solver: its cells alone (the others' points are not its)
+    return
+        zoneCells_.size()
+      ? !motionCheck_->invalid(newPoints, zoneCells_)
+      : !motionCheck_->invalid(newPoints);
 }
 
 
@@ -432,7 +552,22 @@ Foam::tmp<Foam::pointField>
 Foam::displacementDelaunayGraphMotionSolver::curPoints() const
 {
     // No twoDCorrectPoints: delaunayGraphSpace moves both layers alike
-    return points0() + pointDisplacement_.primitiveField();
+    tmp<pointField> tnewPoints(points0() + pointDisplacement_.primitiveField());
+
+    // A zone's solver moves its points only
+    if (zonePoints_.size())
+    {
+        pointField& newPoints = tnewPoints.ref();
+        const pointField& current = mesh().points();
+        forAll(newPoints, pointi)
+        {
+            if (!zonePoints_.test(pointi))
+            {
+                newPoints[pointi] = current[pointi];
+            }
+        }
+    }
+    return tnewPoints;
 }
 
 
@@ -455,6 +590,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     // what OpenFOAM's constraint patches make of them where they meet
     vectorField prescribed(oldDisp);
     displacementConstraints::prescribe(pointDisplacement_, prescribed);
+    holdAtRest(prescribed);
     const std::vector<double> Y(controls_->positions(prescribed));
 
     delaunayGraph::motionStats stats;

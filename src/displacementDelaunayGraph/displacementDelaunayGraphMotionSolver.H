@@ -299,6 +299,11 @@ private:
             //  maps the step still if the moved mesh passes the check
             bool meshDecides_;
 
+            //- The cell zone this solver moves (cellZone, as
+            //  dynamicMultiMotionSolverFvMesh gives it), else empty: the
+            //  whole mesh
+            word cellZoneName_;
+
 
         // Made at the first step, again after a topology change
 
@@ -313,6 +318,14 @@ private:
 
             //- The check of the moved mesh
             std::unique_ptr<meshMotionCheck> motionCheck_;
+
+            //- With a cell zone: its cells (the check's), its points (the
+            //  moved ones), and its held points that no condition
+            //  prescribes (where it meets other cells or a cyclicAMI
+            //  patch): control points that do not move
+            bitSet zoneCells_;
+            bitSet zonePoints_;
+            labelList heldAtRest_;
 
 
         // Graphs (graphUpdate fixed)
@@ -396,6 +409,12 @@ private:
                 delaunayGraph::motionStats& stats,
                 const delaunayGraph::combineFunction& combine
             );
+
+            //- With a cell zone: its cells, points and held points
+            void makeZone(DynamicList<label>& heldPoints);
+
+            //- The held points that no condition prescribes at rest in U
+            void holdAtRest(vectorField& U) const;
 
             //- Put the mapped displacement (nDim per mapped point) into
             //  pointDisplacement_, back in 3D, with the prescribed values

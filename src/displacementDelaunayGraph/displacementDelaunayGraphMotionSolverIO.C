@@ -184,6 +184,10 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
             << "sub-steps), from 0 to 20." << exit(FatalIOError);
     }
 
+    // dynamicMultiMotionSolverFvMesh's zone: in the solver's dictionary,
+    // beside motionSolver
+    cellZoneName_ = getOrDefault<word>("cellZone", word::null);
+
     writeGraph_ = dict.getOrDefault<bool>("writeGraph", false);
     checkMeshMotion_ = dict.getOrDefault<bool>("checkMeshMotion", true);
     rotationAware_ =

@@ -750,6 +750,83 @@ dynamicMultiMotionSolverFvMeshCoeffs
 
 
 @test
+def box2D_cellZoneOfMultiMotionSolver(runDir):
+    """The solver of one zone of dynamicMultiMotionSolverFvMesh, a zone
+    around the body smaller than the mesh: the zone's points move, those of
+    the other cells (the zone's boundary among them) stay to the bit, the
+    body moves as prescribed, the zone's cells are valid and it returns bit
+    for bit. An unknown zone is a FatalIOError naming the zones."""
+    case = newCase('box2D', runDir, 'cellZone')
+    case.write('system/topoSetDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object topoSetDict;
+}
+actions
+(
+    { name zone; type cellSet; action new; source boxToCell;
+      sourceInfo { box (-1.2 -1.2 -1) (1.2 1.2 1); } }
+    { name zone; type cellZoneSet; action new; source setToCellZone;
+      sourceInfo { set zone; } }
+);
+""")
+    case.run('topoSet')
+
+    def multi(zone):
+        case.write('constant/dynamicMeshDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object dynamicMeshDict;
+}
+dynamicFvMesh dynamicMultiMotionSolverFvMesh;
+dynamicMultiMotionSolverFvMeshCoeffs
+{
+    body
+    {
+        cellZone            %s;
+        motionSolverLibs    (delaunayGraphMotion);
+        motionSolver        displacementDelaunayGraph;
+    }
+}
+""" % zone)
+    multi('zone')
+    log = case.run('moveDynamicMesh')
+    m = re.search(r'cellZone zone, (\d+) points, (\d+) of them held', log)
+    check(m is not None, 'no zone line in the log:\n' + log[-2000:])
+    p0 = case.points()
+    nPoints = len(p0)
+    check(0 < int(m.group(1)) < nPoints, 'the zone has %s of %d points'
+          % (m.group(1), nPoints))
+    body = readPatchPointLabels(case, 'body')
+    moved = 0
+    for t in ['0.25', '0.5', '0.75']:
+        checkMesh(case, t)
+        d = case.points(t) - p0
+        moving = np.any(d != 0, axis=1)
+        moved = max(moved, int(moving.sum()))
+    dBody = case.points('0.5')[body] - p0[body]
+    check(np.abs(dBody - np.array([0.3, 0.2, 0])).max() < 1e-15,
+          'the body moved by %s' % dBody[0])
+    # At most the zone's points less those held where it ends
+    check(moved <= int(m.group(1)) - int(m.group(2)),
+          '%d points moved, the zone has %s, %s held'
+          % (moved, m.group(1), m.group(2)))
+    far = readPatchPointLabels(case, 'farField')
+    check(np.all(case.points('0.5')[far] == p0[far]),
+          'the far field moved')
+    check(np.all(case.points('1') == p0), 'did not return bit for bit')
+
+    multi('noSuchZone')
+    for t in case.times():
+        if float(t) > 0:
+            shutil.rmtree(case.file(t))
+    log = case.run('moveDynamicMesh', fail=True)
+    check("Cannot find cellZone named noSuchZone" in log
+          or "Unknown cellZone 'noSuchZone'" in log, log[-1500:])
+    return '%d of %d points moved (the zone %s, %s held), the rest to ' \
+        'the bit; body exact, returned bit for bit' \
+        % (moved, nPoints, m.group(1), m.group(2))
+
+
+@test
 def box2D_invalidMotionStopsBeforeWriting(runDir):
     case = newCase('box2D', runDir, 'invalid')
     pd = open(case.file('0', 'pointDisplacement')).read()
