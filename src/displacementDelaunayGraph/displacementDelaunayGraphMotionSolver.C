@@ -423,7 +423,8 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
     const vectorField& mapped = tmapped();
     const vectorField& D = pointDisplacement_.primitiveField();
 
-    const pointField newPoints(points0() + D);
+    const tmp<pointField> tnewPoints(movedPoints(D));
+    const pointField& newPoints = tnewPoints();
 
     // One map of one valid graph (barycentric): a cell inside one element
     // moves by one positive affine map, unless the constraints moved one of
@@ -516,7 +517,22 @@ displacementDelaunayGraphMotionSolver
     const IOdictionary& dict
 )
 :
-    displacementMotionSolver(mesh, withDisplacement(mesh, dict), typeName)
+    displacementDelaunayGraphMotionSolver(mesh, dict, typeName, wordList())
+{}
+
+
+Foam::displacementDelaunayGraphMotionSolver::
+displacementDelaunayGraphMotionSolver
+(
+    const polyMesh& mesh,
+    const IOdictionary& dict,
+    const word& type,
+    const wordList& extraEntries
+)
+:
+    displacementMotionSolver(mesh, withDisplacement(mesh, dict), type),
+    coeffsName_(type + "Coeffs"),
+    extraEntries_(extraEntries)
 {
     // The settings, with their defaults
     readCoeffs();
@@ -532,7 +548,8 @@ displacementDelaunayGraphMotionSolver
     const pointIOField& points0
 )
 :
-    displacementMotionSolver(mesh, dict, pointDisplacement, points0, typeName)
+    displacementMotionSolver(mesh, dict, pointDisplacement, points0, typeName),
+    coeffsName_(typeName + "Coeffs")
 {
     // The settings, with their defaults
     readCoeffs();
@@ -549,10 +566,20 @@ Foam::displacementDelaunayGraphMotionSolver::
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::tmp<Foam::pointField>
+Foam::displacementDelaunayGraphMotionSolver::movedPoints
+(
+    const vectorField& D
+) const
+{
+    return points0() + D;
+}
+
+
+Foam::tmp<Foam::pointField>
 Foam::displacementDelaunayGraphMotionSolver::curPoints() const
 {
     // No twoDCorrectPoints: delaunayGraphSpace moves both layers alike
-    tmp<pointField> tnewPoints(points0() + pointDisplacement_.primitiveField());
+    tmp<pointField> tnewPoints(movedPoints(pointDisplacement_));
 
     // A zone's solver moves its points only
     if (zonePoints_.size())

@@ -258,6 +258,12 @@ private:
 
     // Private data
 
+        //- The coefficients' dictionary name: <type>Coeffs
+        const word coeffsName_;
+
+        //- Entries of a derived solver's coefficients beside ours
+        const wordList extraEntries_;
+
         // Settings
 
             //- Control patches with all their points
@@ -451,6 +457,29 @@ private:
 
         //- No copy assignment
         void operator=(const displacementDelaunayGraphMotionSolver&) = delete;
+
+
+protected:
+
+    // Protected Member Functions
+
+        //- The points moved by displacement D: points0 + D
+        virtual tmp<pointField> movedPoints(const vectorField& D) const;
+
+
+    // Protected Constructors
+
+        //- Construct for a derived solver of the given type, whose
+        //  coefficients (<type>Coeffs) may hold extraEntries besides ours
+        //  (and, with solidBodyMotionFunction among them, the function's
+        //  <function>Coeffs)
+        displacementDelaunayGraphMotionSolver
+        (
+            const polyMesh& mesh,
+            const IOdictionary& dict,
+            const word& type,
+            const wordList& extraEntries
+        );
 
 
 public:

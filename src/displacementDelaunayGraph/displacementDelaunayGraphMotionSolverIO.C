@@ -149,14 +149,23 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     const dictionary& dict = coeffDict();
 
     // A misspelt keyword is an error, not a silent default
-    if (found(typeName + "Coeffs"))
+    if (found(coeffsName_))
     {
-        const wordList valid
+        DynamicList<word> valid
         ({
             "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps",
             "writeGraph", "checkMeshMotion", "mapping", "graphInversion",
             "mirrorSlipPatches", "rotationAwareFallback", "graphScale"
         });
+        valid.append(extraEntries_);
+        if
+        (
+            extraEntries_.found("solidBodyMotionFunction")
+         && dict.found("solidBodyMotionFunction")
+        )
+        {
+            valid.append(dict.get<word>("solidBodyMotionFunction") + "Coeffs");
+        }
 
         for (const entry& e : dict)
         {
@@ -294,7 +303,7 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
 void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
 {
     // A misspelt coefficients dictionary would run the defaults silently
-    const word coeffsName(typeName + "Coeffs");
+    const word& coeffsName = coeffsName_;
     for (const entry& e : *this)
     {
         if
@@ -306,8 +315,8 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
         {
             FatalIOErrorInFunction(*this)
                 << "Dictionary '" << e.keyword() << "' in " << name()
-                << " is not read: the coefficients of " << typeName
-                << " are read from '" << coeffsName << "' only. Rename it "
+                << " is not read: the coefficients are read from '"
+                << coeffsName << "' only. Rename it "
                 << "'" << coeffsName << "' (or remove it for the defaults)."
                 << exit(FatalIOError);
         }
@@ -324,6 +333,11 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
             (
                 e.isDict()
              && key != coeffsName
+             && !(
+                    // A derived solver's solid-body motion read from there
+                    extraEntries_.found("solidBodyMotionFunction")
+                 && e.dict().found("solidBodyMotionFunction")
+                 )
              && key.size() > 6
              && key.compare(key.size() - 6, 6, "Coeffs") == 0
              && key != getOrDefault<word>("dynamicFvMesh", "") + "Coeffs"

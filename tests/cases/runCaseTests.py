@@ -757,19 +757,7 @@ def box2D_cellZoneOfMultiMotionSolver(runDir):
     body moves as prescribed, the zone's cells are valid and it returns bit
     for bit. An unknown zone is a FatalIOError naming the zones."""
     case = newCase('box2D', runDir, 'cellZone')
-    case.write('system/topoSetDict', """FoamFile
-{
-    version 2.0; format ascii; class dictionary; object topoSetDict;
-}
-actions
-(
-    { name zone; type cellSet; action new; source boxToCell;
-      sourceInfo { box (-1.2 -1.2 -1) (1.2 1.2 1); } }
-    { name zone; type cellZoneSet; action new; source setToCellZone;
-      sourceInfo { set zone; } }
-);
-""")
-    case.run('topoSet')
+    zoneAroundTheBody(case)
 
     def multi(zone):
         case.write('constant/dynamicMeshDict', """FoamFile
@@ -824,6 +812,106 @@ dynamicMultiMotionSolverFvMeshCoeffs
     return '%d of %d points moved (the zone %s, %s held), the rest to ' \
         'the bit; body exact, returned bit for bit' \
         % (moved, nPoints, m.group(1), m.group(2))
+
+
+def zoneAroundTheBody(case):
+    """box2D with cellZone 'zone', the cells within 1.2 of the centre"""
+    case.write('system/topoSetDict', """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object topoSetDict;
+}
+actions
+(
+    { name zone; type cellSet; action new; source boxToCell;
+      sourceInfo { box (-1.2 -1.2 -1) (1.2 1.2 1); } }
+    { name zone; type cellZoneSet; action new; source setToCellZone;
+      sourceInfo { set zone; } }
+);
+""")
+    case.run('topoSet')
+
+
+MULTI_ZONE = """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object dynamicMeshDict;
+}
+dynamicFvMesh dynamicMultiMotionSolverFvMesh;
+dynamicMultiMotionSolverFvMeshCoeffs
+{
+    body
+    {
+        cellZone            %(zone)s;
+        motionSolverLibs    (delaunayGraphMotion);
+        solver              %(solver)s;
+        %(coeffs)s
+    }
+}
+"""
+
+# A slow turn: the zone's boundary turns with it (where it meets the other
+# cells, without an AMI) and shears the cells outside, valid at 3 deg
+ZONE_TURN = """solidBodyMotionFunction rotatingMotion;
+        rotatingMotionCoeffs
+        {
+            origin (0 0 0); axis (0 0 1); omega 0.05;
+        }"""
+
+
+@test
+def box2D_solidBodyZoneAsOpenFOAMsSolidBody(runDir):
+    """solidBodyDisplacementDelaunayGraph on a zone of
+    dynamicMultiMotionSolverFvMesh, the zone turning (rotatingMotion) as
+    with OpenFOAM's solidBodyDisplacementLaplacian: with the body at rest
+    every point is where OpenFOAM's solidBody solver puts it, to the bit;
+    with the body moving, the zone's held points (where it meets the other
+    cells) still are, the cells outside stay, the zone's cells are valid.
+    The solid-body motion read from solidBodyDisplacementLaplacianCoeffs
+    (only the solver's name changed) gives the same points."""
+    def run(label, solver, coeffs, bodyAtRest):
+        case = newCase('box2D', runDir, label)
+        zoneAroundTheBody(case)
+        case.write('constant/dynamicMeshDict', MULTI_ZONE % dict(
+            zone='zone', solver=solver, coeffs=coeffs))
+        if bodyAtRest:
+            pd = open(case.file('0', 'pointDisplacement')).read()
+            case.write('0/pointDisplacement', re.sub(
+                r'(\n    body\n    \{).*?\n    \}',
+                r'\1 type fixedValue; value uniform (0 0 0); }', pd,
+                flags=re.S))
+        case.run('moveDynamicMesh')
+        for t in ['0.25', '0.5', '0.75', '1']:
+            checkMesh(case, t)
+        return case
+
+    ours = 'solidBodyDisplacementDelaunayGraph'
+    coeffs = '%sCoeffs { %s }' % (ours, ZONE_TURN)
+    rigid = run('solidBodyRigid', 'solidBody',
+                'solidBodyCoeffs { %s }' % ZONE_TURN, True)
+    atRest = run('solidBodyAtRest', ours, coeffs, True)
+    moving = run('solidBodyMoving', ours, coeffs, False)
+    laplacians = run('solidBodyLaplaciansCoeffs', ours,
+                     'solidBodyDisplacementLaplacianCoeffs { %s '
+                     'diffusivity uniform; }' % ZONE_TURN, False)
+    p0 = rigid.points()
+    body = readPatchPointLabels(rigid, 'body')
+    worst = 0
+    for t in ['0.25', '0.5', '0.75', '1']:
+        r = rigid.points(t)
+        check(np.all(atRest.points(t) == r),
+              'body at rest: not the solid body at %s' % t)
+        m = moving.points(t)
+        check(np.all(laplacians.points(t) == m),
+              'the motion from solidBodyDisplacementLaplacianCoeffs differs '
+              'at %s' % t)
+        # Where the solid body leaves points (outside the zone, and the
+        # zone's held points) ours does too
+        same = np.all(m == r, axis=1)
+        turned = np.any(r != p0, axis=1)
+        check(np.sum(same & turned) > 0, 'no held point at %s' % t)
+        worst = max(worst, np.abs(m[body] - r[body]).max())
+    check(worst > 0.1, 'the body did not move in the turning zone')
+    return 'at rest the solid body to the bit; moving, the zone held ' \
+        'where it ends, the body %.2f off the rigid turn' % worst
 
 
 @test
@@ -2115,21 +2203,16 @@ def openfoamTutorial(runDir, relPath, label):
     return case
 
 
-def dropIn(case, solver='displacementDelaunayGraph'):
-    """What a user changes to try ours: the motion solver's name, and our
-    library in motionSolverLibs; nothing else of the case"""
-    path = case.file('constant', 'dynamicMeshDict')
-    text = open(path).read()
-    text, n = re.subn(r'^(\s*(?:motionSolver|solver)\s+)\w+\s*;',
-                      r'\g<1>' + solver + ';', text, count=1, flags=re.M)
-    check(n == 1, 'no motion solver in ' + path)
-    text, n = re.subn(r'^(\s*motionSolverLibs\s*\()',
-                      r'\1"libdelaunayGraphMotion.so" ', text, flags=re.M)
-    if n == 0:
-        text = re.sub(r'^(\s*dynamicFvMesh\s+\w+\s*;)',
-                      r'\1\nmotionSolverLibs ("libdelaunayGraphMotion.so");',
-                      text, count=1, flags=re.M)
-    open(path, 'w').write(text)
+DROP_IN = os.path.join(HERE, '..', '..', 'bin', 'dropInMotionSolver')
+
+
+def dropIn(case):
+    """What a user changes to try ours (bin/dropInMotionSolver): the
+    motion solver's name, and our library in motionSolverLibs; nothing
+    else of the case. The [(shipped, ours)] it replaced."""
+    out = subprocess.check_output([sys.executable, DROP_IN, '-case',
+                                   case.path], universal_newlines=True)
+    return [tuple(line.split()) for line in out.splitlines()]
 
 
 @test
@@ -2143,7 +2226,8 @@ def waveMakerPiston_zeroGradientWallsSlide(runDir):
     Laplacian's coefficients left behind"""
     case = openfoamTutorial(runDir, os.path.join(WAVES, 'waveMakerPiston'),
                             'dropIn')
-    dropIn(case)
+    check(dropIn(case) == [('displacementLaplacian',
+                            'displacementDelaunayGraph')], 'not replaced')
     # moveMesh does not link the wave models as interFoam does
     subprocess.check_call(
         ['foamDictionary', '-entry', 'libs', '-add', '("libwaveModels.so")',
@@ -2194,7 +2278,9 @@ def movingCone_velocityComponentLaplacianDropIn(runDir):
     displacementDelaunayGraph on it stops with an error that names
     velocityDelaunayGraph."""
     case = movingConeTutorial(runDir, 'velocity', '0.001')
-    dropIn(case, 'velocityDelaunayGraph')
+    replaced = dropIn(case)
+    check(replaced == [('velocityComponentLaplacian', 'velocityDelaunayGraph')],
+          'replaced %s' % replaced)
     log = case.run('moveDynamicMesh')
     check('integrated from pointMotionUx' in log
           and '2(component diffusivity)' in log,
@@ -2220,6 +2306,9 @@ def movingCone_velocityComponentLaplacianDropIn(runDir):
 
     wrong = movingConeTutorial(runDir, 'velocityWrongName', '0.00001')
     dropIn(wrong)
+    path = wrong.file('constant', 'dynamicMeshDict')
+    open(path, 'w').write(open(path).read().replace(
+        'velocityDelaunayGraph', 'displacementDelaunayGraph'))
     log = wrong.run('moveDynamicMesh', fail=True)
     check('pointMotionUx' in log and 'Use motionSolver velocityDelaunayGraph'
           in log, 'no error naming velocityDelaunayGraph:\n' + log[-2000:])

@@ -9,8 +9,8 @@ determinant at least 0.8 times.
 
     dropInTable.py [-require CASE ...] CASE...
 
-Each CASE is a folder with quality.md, shipped/log.moveMesh and
-ours/log.moveMesh. Writes the table to standard output; exits 1 if a case
+Each CASE is a folder with quality.md and the logs of moveMesh (or
+moveDynamicMesh) in shipped/ and ours/. Writes the table to standard output; exits 1 if a case
 of -require misses the goal.
 """
 import argparse
@@ -32,10 +32,15 @@ def rows(case):
     return out
 
 
-def secondsPerStep(log):
-    """moveMesh's ExecutionTime over its steps (start-up included)"""
-    if not os.path.exists(log):
+def secondsPerStep(caseDir):
+    """moveMesh's (or moveDynamicMesh's) ExecutionTime over its steps
+    (start-up included)"""
+    logs = [os.path.join(caseDir, 'log.' + app)
+            for app in ('moveMesh', 'moveDynamicMesh')]
+    logs = [log for log in logs if os.path.exists(log)]
+    if not logs:
         return float('nan')
+    log = logs[0]
     text = open(log).read()
     steps = len(re.findall(r'^Time = ', text, re.M))
     t = re.findall(r'ExecutionTime = ([\d.eE+-]+) s', text)
@@ -52,7 +57,7 @@ def main():
     print('| case | shipped solver | what changed | ours valid at every '
           'written time | worst max non-orth (deg): shipped / ours | worst '
           'max skewness: shipped / ours | lowest min determinant: shipped / '
-          'ours | moveMesh s a step: shipped / ours | goal |')
+          'ours | s a step: shipped / ours | goal |')
     print('|---|---|---|---|---|---|---|---|---|')
     missed = []
     for case in args.cases:
@@ -75,9 +80,8 @@ def main():
               '%.3g / %.3g | %.3g / %.3g | %.3g / %.3g | %s |'
               % (os.path.basename(case), theirs.replace(' (shipped)', ''),
                  ours, valid, tOrth, orth, tSkew, skew, tDet, det,
-                 secondsPerStep(os.path.join(case, 'shipped',
-                                             'log.moveMesh')),
-                 secondsPerStep(os.path.join(case, 'ours', 'log.moveMesh')),
+                 secondsPerStep(os.path.join(case, 'shipped')),
+                 secondsPerStep(os.path.join(case, 'ours')),
                  goal))
     if missed:
         sys.stderr.write('dropInTable: the goal missed:\n    '
