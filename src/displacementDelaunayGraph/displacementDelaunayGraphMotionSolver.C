@@ -242,9 +242,24 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
 
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
 
+    // The control patches that give points (a zone's: those in it)
+    DynamicList<word> patchNames;
+    for (const label patchi : controlPatches_.sortedToc())
+    {
+        bool inZone = zonePoints_.empty();
+        for (const label pointi : pbm[patchi].meshPoints())
+        {
+            inZone = inZone || zonePoints_.test(pointi);
+        }
+        if (returnReduce(inZone, orOp<bool>()))
+        {
+            patchNames.append(pbm[patchi].name());
+        }
+    }
+
     Info<< typeName << ": " << space_->nDim() << "D graph of "
         << controls_->size() << " control points from patches "
-        << flatOutput(wordList(pbm.names(), controlPatches_.sortedToc()));
+        << flatOutput(patchNames);
     if (cornerPatches_.size())
     {
         Info<< ", corners of "
