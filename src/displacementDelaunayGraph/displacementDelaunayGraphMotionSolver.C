@@ -518,6 +518,20 @@ Foam::displacementDelaunayGraphMotionSolver::withDisplacement
                     << exit(FatalError);
             }
         }
+        for (const word name : {"pointDisplacementx", "pointDisplacementy",
+                                "pointDisplacementz"})
+        {
+            if (found(name))
+            {
+                FatalErrorInFunction
+                    << "No pointDisplacement in " << mesh.time().timePath()
+                    << ", but " << name << ": this case is set up for "
+                    << "OpenFOAM's displacementComponentLaplacian. Use "
+                    << "motionSolver displacementComponentDelaunayGraph, "
+                    << "which moves the mesh with that component and its "
+                    << "conditions." << exit(FatalError);
+            }
+        }
     }
     return dict;
 }

@@ -42,10 +42,15 @@ namespace Foam
 namespace
 {
 
-//- The velocity field of the case: pointMotionU, or the one of
-//  pointMotionUx, y, z that exists (its component in cmpt), in the mesh's
+//- The field of the case: <base> (a vector; pointMotionU only), or the one
+//  of <base>x, y, z that exists (its component in cmpt), in the mesh's
 //  time
-Foam::word velocityName(const Foam::polyMesh& mesh, Foam::direction& cmpt)
+Foam::word inputName
+(
+    const Foam::polyMesh& mesh,
+    const Foam::word& base,
+    Foam::direction& cmpt
+)
 {
     using namespace Foam;
 
@@ -55,19 +60,20 @@ Foam::word velocityName(const Foam::polyMesh& mesh, Foam::direction& cmpt)
         return IOobject(name, time, mesh, IOobject::MUST_READ);
     };
 
-    if (io("pointMotionU").typeHeaderOk<pointVectorField>(true))
+    const bool velocity = (base == "pointMotionU");
+    if (velocity && io(base).typeHeaderOk<pointVectorField>(true))
     {
         cmpt = vector::nComponents;
-        return "pointMotionU";
+        return base;
     }
 
     DynamicList<word> found;
     const char* names[] = {"x", "y", "z"};
     for (direction d = 0; d < vector::nComponents; ++d)
     {
-        if (io(word("pointMotionU") + names[d]).typeHeaderOk<pointScalarField>(true))
+        if (io(base + names[d]).typeHeaderOk<pointScalarField>(true))
         {
-            found.append(word("pointMotionU") + names[d]);
+            found.append(base + names[d]);
             cmpt = d;
         }
     }
@@ -75,11 +81,19 @@ Foam::word velocityName(const Foam::polyMesh& mesh, Foam::direction& cmpt)
     if (found.size() != 1)
     {
         FatalErrorInFunction
-            << "velocityDelaunayGraph moves the mesh with the boundary "
-            << "velocity of OpenFOAM's velocity solvers: it needs "
-            << "pointMotionU (velocityLaplacian) or one of pointMotionUx, "
-            << "pointMotionUy, pointMotionUz (velocityComponentLaplacian) in "
-            << mesh.time().timePath() << ", and found "
+            << (
+                   velocity
+                 ? "velocityDelaunayGraph moves the mesh with the boundary "
+                   "velocity of OpenFOAM's velocity solvers: it needs "
+                   "pointMotionU (velocityLaplacian) or one of pointMotionUx, "
+                   "pointMotionUy, pointMotionUz (velocityComponentLaplacian)"
+                 : "displacementComponentDelaunayGraph moves the mesh with "
+                   "the boundary displacement of one component, as "
+                   "displacementComponentLaplacian: it needs one of "
+                   "pointDisplacementx, pointDisplacementy, "
+                   "pointDisplacementz"
+               )
+            << " in " << mesh.time().timePath() << ", and found "
             << flatOutput(found) << ". For a case with pointDisplacement use "
             << "displacementDelaunayGraph." << exit(FatalError);
     }
@@ -179,11 +193,12 @@ Foam::tmp<Foam::pointVectorField> displacementOf
 Foam::tmp<Foam::pointVectorField>
 Foam::velocityDelaunayGraphMotionSolver::initialDisplacement
 (
-    const polyMesh& mesh
+    const polyMesh& mesh,
+    const word& base
 )
 {
     direction cmpt = 0;
-    const word name(velocityName(mesh, cmpt));
+    const word name(inputName(mesh, base, cmpt));
 
     tmp<pointVectorField> tD
     (
@@ -240,17 +255,29 @@ Foam::velocityDelaunayGraphMotionSolver::velocityDelaunayGraphMotionSolver
     const IOdictionary& dict
 )
 :
+    velocityDelaunayGraphMotionSolver(mesh, dict, "pointMotionU")
+{}
+
+
+Foam::velocityDelaunayGraphMotionSolver::velocityDelaunayGraphMotionSolver
+(
+    const polyMesh& mesh,
+    const IOdictionary& dict,
+    const word& base
+)
+:
     displacementDelaunayGraphMotionSolver
     (
         mesh,
         dict,
-        initialDisplacement(mesh)(),
+        initialDisplacement(mesh, base)(),
         pointIOField(points0MotionSolver::points0IO(mesh))
     ),
+    integrate_(base == "pointMotionU"),
     component_(vector::nComponents),
     timeIndex_(mesh.time().timeIndex())
 {
-    const word name(velocityName(mesh, component_));
+    const word name(inputName(mesh, base, component_));
     const IOobject io
     (
         name,
@@ -268,8 +295,9 @@ Foam::velocityDelaunayGraphMotionSolver::velocityDelaunayGraphMotionSolver
         pointMotionUc_.reset(new pointScalarField(io, pointMesh::New(mesh)));
     }
 
-    Info<< typeName << ": the displacement integrated from " << name
-        << " on the patches whose velocity is prescribed" << endl;
+    Info<< typeName << ": the displacement "
+        << (integrate_ ? "integrated from " : "of ") << name
+        << " on the patches where it is prescribed" << endl;
 }
 
 
@@ -298,6 +326,7 @@ void Foam::velocityDelaunayGraphMotionSolver::solve()
             pointMotionUc_->correctBoundaryConditions();
         }
 
+        // A velocity: the step's displacement; a displacement: itself
         const scalar deltaT = time().deltaTValue();
         for (pointPatchField<vector>& ppf : pointDisplacement().boundaryFieldRef())
         {
@@ -305,7 +334,15 @@ void Foam::velocityDelaunayGraphMotionSolver::solve()
             {
                 fixedValuePointPatchField<vector>& D =
                     refCast<fixedValuePointPatchField<vector>>(ppf);
-                D == D + deltaT*patchVelocity(ppf.patch().index());
+                const label patchi = ppf.patch().index();
+                if (integrate_)
+                {
+                    D == D + deltaT*patchVelocity(patchi);
+                }
+                else
+                {
+                    D == patchVelocity(patchi);
+                }
             }
         }
     }

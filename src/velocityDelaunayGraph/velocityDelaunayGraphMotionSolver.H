@@ -97,8 +97,13 @@ class velocityDelaunayGraphMotionSolver
         autoPtr<pointVectorField> pointMotionU_;
 
         //- The component velocity of a velocityComponentLaplacian case
-        //  (pointMotionUx, y or z), else null
+        //  (pointMotionUx, y or z), or the component displacement of a
+        //  displacementComponentLaplacian case (pointDisplacementx, y or
+        //  z), else null
         autoPtr<pointScalarField> pointMotionUc_;
+
+        //- Integrate the field (a velocity), or take it (a displacement)
+        const bool integrate_;
 
         //- Its component
         direction component_;
@@ -109,9 +114,14 @@ class velocityDelaunayGraphMotionSolver
 
     // Private Member Functions
 
-        //- The displacement field of the velocity's conditions, at the
-        //  mesh's points less points0
-        static tmp<pointVectorField> initialDisplacement(const polyMesh&);
+        //- The displacement field of the conditions of the field named
+        //  base (pointMotionU, pointDisplacement) or base plus a
+        //  component, at the mesh's points less points0
+        static tmp<pointVectorField> initialDisplacement
+        (
+            const polyMesh&,
+            const word& base
+        );
 
         //- The velocity of a patch point field (vector), at the new time
         tmp<vectorField> patchVelocity(const label patchi) const;
@@ -124,6 +134,20 @@ class velocityDelaunayGraphMotionSolver
 
         //- No copy assignment
         void operator=(const velocityDelaunayGraphMotionSolver&) = delete;
+
+
+protected:
+
+    // Protected Constructors
+
+        //- Construct on the field named base (pointMotionU: a velocity,
+        //  integrated; pointDisplacement: a component displacement)
+        velocityDelaunayGraphMotionSolver
+        (
+            const polyMesh& mesh,
+            const IOdictionary& dict,
+            const word& base
+        );
 
 
 public:

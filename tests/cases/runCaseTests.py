@@ -2206,6 +2206,14 @@ def openfoamTutorial(runDir, relPath, label):
 DROP_IN = os.path.join(HERE, '..', '..', 'bin', 'dropInMotionSolver')
 
 
+def replaceIn(path, old, new):
+    """The file with old replaced by new, which must be there"""
+    text = open(path).read()
+    check(old in text, 'no %s in %s' % (old, path))
+    with open(path, 'w') as f:
+        f.write(text.replace(old, new))
+
+
 def dropIn(case):
     """What a user changes to try ours (bin/dropInMotionSolver): the
     motion solver's name, and our library in motionSolverLibs; nothing
@@ -2274,7 +2282,9 @@ def movingCone_velocityComponentLaplacianDropIn(runDir):
     velocityDelaunayGraph: the boundary velocity integrated each step gives
     the mesh of the same motion given as a displacement (uniformFixedValue
     of t on the cone, slip top) to round-off at every written time, moved
-    along x only (to the constraints' round-off), valid. The name
+    along x only (to the constraints' round-off), valid; given as
+    pointDisplacementx (displacementComponentLaplacian's field, renamed to
+    displacementComponentDelaunayGraph) the same mesh to the bit. The name
     displacementDelaunayGraph on it stops with an error that names
     velocityDelaunayGraph."""
     case = movingConeTutorial(runDir, 'velocity', '0.001')
@@ -2304,17 +2314,37 @@ def movingCone_velocityComponentLaplacianDropIn(runDir):
     check(worst < 1e-15, 'velocity and displacement apart by %.3g' % worst)
     check(across < 1e-10, 'points moved across x by %.3g' % across)
 
+    # The same motion as one component of the displacement
+    # (displacementComponentLaplacian's pointDisplacementx): the points of
+    # the displacement case, to the bit
+    comp = movingConeTutorial(runDir, 'displacementComponent', '0.001')
+    ux = open(comp.file('0', 'pointMotionUx')).read()
+    os.remove(comp.file('0', 'pointMotionUx'))
+    comp.write('0/pointDisplacementx', ux.replace(
+        'pointMotionUx', 'pointDisplacementx').replace(
+        'uniformValue    constant 1;',
+        'uniformValue    table ((0 0) (1 1));'))
+    replaceIn(comp.file('constant', 'dynamicMeshDict'),
+              'velocityComponentLaplacian', 'displacementComponentLaplacian')
+    check(dropIn(comp) == [('displacementComponentLaplacian',
+                            'displacementComponentDelaunayGraph')],
+          'displacementComponentLaplacian not replaced')
+    log = comp.run('moveDynamicMesh')
+    check('the displacement of pointDisplacementx' in log, log[-2000:])
+    for t in times:
+        check(np.all(comp.points(t) == ref.points(t)),
+              'the component displacement differs at %s' % t)
+
     wrong = movingConeTutorial(runDir, 'velocityWrongName', '0.00001')
     dropIn(wrong)
-    path = wrong.file('constant', 'dynamicMeshDict')
-    open(path, 'w').write(open(path).read().replace(
-        'velocityDelaunayGraph', 'displacementDelaunayGraph'))
+    replaceIn(wrong.file('constant', 'dynamicMeshDict'),
+              'velocityDelaunayGraph', 'displacementDelaunayGraph')
     log = wrong.run('moveDynamicMesh', fail=True)
     check('pointMotionUx' in log and 'Use motionSolver velocityDelaunayGraph'
           in log, 'no error naming velocityDelaunayGraph:\n' + log[-2000:])
     return 'equal to the displacement case to %.1g at %d times, across x ' \
-        '%.1g; displacementDelaunayGraph on it names ' \
-        'velocityDelaunayGraph' % (worst, len(times), across)
+        '%.1g; as pointDisplacementx to the bit; displacementDelaunayGraph ' \
+        'on it names velocityDelaunayGraph' % (worst, len(times), across)
 
 
 def main():
