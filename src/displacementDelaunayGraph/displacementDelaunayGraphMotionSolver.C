@@ -29,6 +29,8 @@ Description
 #include "valuePointPatchFields.H"
 #include "syncTools.H"
 
+#include <utility>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -123,6 +125,9 @@ void Foam::displacementDelaunayGraphMotionSolver::makeZone
         }
     }
 
+    syncTools::syncPointList(m, zonePoints_, orEqOp<unsigned int>(), 0u);
+    syncTools::syncPointList(m, others, orEqOp<unsigned int>(), 0u);
+
     // Held: where the zone meets other cells, and its points on cyclicAMI
     // patches (not point-coupled: the other side moves with another zone)
     bitSet held(m.nPoints());
@@ -146,7 +151,6 @@ void Foam::displacementDelaunayGraphMotionSolver::makeZone
             }
         }
     }
-    syncTools::syncPointList(m, zonePoints_, orEqOp<unsigned int>(), 0u);
     syncTools::syncPointList(m, held, orEqOp<unsigned int>(), 0u);
 
     // At rest unless a condition prescribes them
@@ -502,34 +506,31 @@ Foam::displacementDelaunayGraphMotionSolver::withDisplacement
             .typeHeaderOk<regIOobject>(false);
     };
 
+    // The fields of OpenFOAM's other displacement and velocity solvers, and
+    // ours that read them
+    const std::pair<const char*, const char*> inputs[] =
+    {
+        {"pointMotionU", "velocityDelaunayGraph"},
+        {"pointMotionUx", "velocityDelaunayGraph"},
+        {"pointMotionUy", "velocityDelaunayGraph"},
+        {"pointMotionUz", "velocityDelaunayGraph"},
+        {"pointDisplacementx", "displacementComponentDelaunayGraph"},
+        {"pointDisplacementy", "displacementComponentDelaunayGraph"},
+        {"pointDisplacementz", "displacementComponentDelaunayGraph"},
+    };
     if (!found("pointDisplacement"))
     {
-        for (const word name : {"pointMotionU", "pointMotionUx",
-                                "pointMotionUy", "pointMotionUz"})
+        for (const auto& input : inputs)
         {
-            if (found(name))
+            if (found(input.first))
             {
                 FatalErrorInFunction
                     << "No pointDisplacement in " << mesh.time().timePath()
-                    << ", but " << name << ": this case is set up for "
-                    << "OpenFOAM's velocity solvers. Use motionSolver "
-                    << "velocityDelaunayGraph, which moves the mesh with "
-                    << "that velocity and its conditions."
+                    << ", but " << input.first << ": this case is set up "
+                    << "for another of OpenFOAM's motion solvers. Use "
+                    << "motionSolver " << input.second << ", which moves "
+                    << "the mesh with that field and its conditions."
                     << exit(FatalError);
-            }
-        }
-        for (const word name : {"pointDisplacementx", "pointDisplacementy",
-                                "pointDisplacementz"})
-        {
-            if (found(name))
-            {
-                FatalErrorInFunction
-                    << "No pointDisplacement in " << mesh.time().timePath()
-                    << ", but " << name << ": this case is set up for "
-                    << "OpenFOAM's displacementComponentLaplacian. Use "
-                    << "motionSolver displacementComponentDelaunayGraph, "
-                    << "which moves the mesh with that component and its "
-                    << "conditions." << exit(FatalError);
             }
         }
     }

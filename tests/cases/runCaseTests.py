@@ -755,7 +755,8 @@ def box2D_cellZoneOfMultiMotionSolver(runDir):
     around the body smaller than the mesh: the zone's points move, those of
     the other cells (the zone's boundary among them) stay to the bit, the
     body moves as prescribed, the zone's cells are valid and it returns bit
-    for bit. An unknown zone is a FatalIOError naming the zones."""
+    for bit; 2 processors give the serial points. An unknown zone is a
+    FatalIOError naming the zones."""
     case = newCase('box2D', runDir, 'cellZone')
     zoneAroundTheBody(case)
 
@@ -802,6 +803,19 @@ dynamicMultiMotionSolverFvMeshCoeffs
           'the far field moved')
     check(np.all(case.points('1') == p0), 'did not return bit for bit')
 
+    # Decomposed (the zone's boundary across the processors): the serial
+    # points
+    par = newCase('box2D', runDir, 'cellZoneParallel')
+    zoneAroundTheBody(par)
+    par.write('constant/dynamicMeshDict',
+              open(case.file('constant', 'dynamicMeshDict')).read())
+    decompose(par, 2, 'n (2 1 1);')
+    par.run('moveDynamicMesh', np_=2)
+    par.run('reconstructPar')
+    apart = max(np.abs(par.points(t) - case.points(t)).max()
+                for t in ['0.25', '0.5', '0.75', '1'])
+    check(apart < 1e-15, 'parallel differs from serial by %.3g' % apart)
+
     multi('noSuchZone')
     for t in case.times():
         if float(t) > 0:
@@ -810,8 +824,8 @@ dynamicMultiMotionSolverFvMeshCoeffs
     check("Cannot find cellZone named noSuchZone" in log
           or "Unknown cellZone 'noSuchZone'" in log, log[-1500:])
     return '%d of %d points moved (the zone %s, %s held), the rest to ' \
-        'the bit; body exact, returned bit for bit' \
-        % (moved, nPoints, m.group(1), m.group(2))
+        'the bit; body exact, returned bit for bit; 2 processors to %.1g' \
+        % (moved, nPoints, m.group(1), m.group(2), apart)
 
 
 def zoneAroundTheBody(case):
