@@ -278,6 +278,10 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
     if (graphScale_ != vector::one)
     {
         Info<< ", coordinates scaled by " << graphScale_;
+        if (graphScaleFromDiffusivity_)
+        {
+            Info<< " (1/sqrt of the diffusivity's directional factors)";
+        }
     }
     Info<< ", graphUpdate " << graphUpdateTypeNames[graphUpdate_]
         << ", mapping " << (rotationAware_ ? "rotationAware" : "barycentric");

@@ -301,6 +301,10 @@ private:
             //  and z
             vector graphScale_;
 
+            //- No graphScale given: the factors came from a directional
+            //  diffusivity left by a Laplacian solver
+            bool graphScaleFromDiffusivity_;
+
             //- graphInversion meshDecides: a fixed graph that would invert
             //  maps the step still if the moved mesh passes the check
             bool meshDecides_;
@@ -350,6 +354,14 @@ private:
 
             //- Read and check the coefficients
             void readCoeffs();
+
+            //- The diffusivity entry a Laplacian solver would read, or
+            //  nullptr
+            const entry* findDiffusivity() const;
+
+            //- graphScale from 'diffusivity directional (kx ky kz)':
+            //  1/sqrt(k_i), relative; (1 1 1) without one
+            vector directionalDiffusivityScale() const;
 
             //- Patch set from a coefficient entry, with checks
             labelHashSet readPatchSet(const word& key) const;

@@ -144,6 +144,79 @@ Foam::displacementDelaunayGraphMotionSolver::readPatchSet
 }
 
 
+const Foam::entry*
+Foam::displacementDelaunayGraphMotionSolver::findDiffusivity() const
+{
+    // Where the Laplacian solvers read it: their coefficients (the top
+    // level, or an old <solver>Coeffs dictionary left in the case)
+    const entry* ep = coeffDict().findEntry("diffusivity", keyType::LITERAL);
+    if (!ep)
+    {
+        ep = findEntry("diffusivity", keyType::LITERAL);
+    }
+    for (const entry& e : *this)
+    {
+        const word& key = e.keyword();
+        if
+        (
+            !ep && e.isDict() && key != coeffsName_ && key.size() > 6
+         && key.compare(key.size() - 6, 6, "Coeffs") == 0
+        )
+        {
+            ep = e.dict().findEntry("diffusivity", keyType::LITERAL);
+        }
+    }
+    return ep;
+}
+
+
+Foam::vector
+Foam::displacementDelaunayGraphMotionSolver::directionalDiffusivityScale()
+const
+{
+    // A directional diffusivity left by a Laplacian solver is the user's
+    // anisotropy (OpenFOAM's movingCone: directional (1 200 0), columns of
+    // cells moved as one). The Laplacian with diffusivity diag(k) is the
+    // isotropic one in the coordinates x_i/sqrt(k_i): the graph is
+    // triangulated in those. A zero k_i has no faces to act on (a wedge's
+    // or a 2D case's normal) and takes the factor of the largest k, which
+    // keeps a wedge's plane
+    const entry* ep = findDiffusivity();
+    if (!ep || !ep->isStream())
+    {
+        return vector::one;
+    }
+
+    ITstream& is = ep->stream();
+    const word type(is);
+    if (type != "directional")
+    {
+        return vector::one;
+    }
+
+    const vector k(is);
+    is.rewind();
+    if (cmptMin(k) < 0 || !(cmptMax(k) > 0))
+    {
+        return vector::one;
+    }
+
+    const scalar kMax = cmptMax(k);
+    scalar kMin = kMax;
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (k[d] > 0) kMin = min(kMin, k[d]);
+    }
+
+    vector scale;
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        scale[d] = Foam::sqrt(kMin/(k[d] > 0 ? k[d] : kMax));
+    }
+    return scale;
+}
+
+
 void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
 {
     const dictionary& dict = coeffDict();
@@ -214,6 +287,12 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     // Checked with the graph's space (delaunayGraphSpace), which knows a
     // 2D case's plane
     graphScale_ = dict.getOrDefault<vector>("graphScale", vector::one);
+    graphScaleFromDiffusivity_ = false;
+    if (!dict.found("graphScale"))
+    {
+        graphScale_ = directionalDiffusivityScale();
+        graphScaleFromDiffusivity_ = graphScale_ != vector::one;
+    }
 
     // The mesh may decide only where the check guarantees it: graphUpdate
     // fixed with checkMeshMotion. Not the default: the cells beside an
@@ -342,7 +421,8 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
              && key.compare(key.size() - 6, 6, "Coeffs") == 0
              && key != getOrDefault<word>("dynamicFvMesh", "") + "Coeffs"
             )
-         || key == "diffusivity" || key == "regions" || key == "component"
+         || (key == "diffusivity" && !graphScaleFromDiffusivity_)
+         || key == "regions" || key == "component"
          || key == "distancePatches" || key == "frozenPointsZone"
         )
         {

@@ -2295,7 +2295,9 @@ def movingCone_velocityComponentLaplacianDropIn(runDir):
     pointMotionUx) with only the solver's name changed, to
     velocityDelaunayGraph: the boundary velocity integrated each step gives
     the mesh of the same motion given as a displacement (uniformFixedValue
-    of t on the cone, slip top) to round-off at every written time, moved
+    of t on the cone, slip top; the tutorial's diffusivity directional
+    (1 200 0) read as graphScale 1/sqrt(k), the displacement case given
+    those factors) to round-off at every written time, moved
     along x only (to the constraints' round-off), valid; given as
     pointDisplacementx (displacementComponentLaplacian's field, renamed to
     displacementComponentDelaunayGraph) the same mesh to the bit. The name
@@ -2307,9 +2309,16 @@ def movingCone_velocityComponentLaplacianDropIn(runDir):
           'replaced %s' % replaced)
     log = case.run('moveDynamicMesh')
     check('integrated from pointMotionUx' in log
-          and '2(component diffusivity)' in log,
+          and '1(component)' in log,
           'no notes of the velocity and the unread entries:\n' + log[-3000:])
-    ref = movingCone(runDir, 'velocityReference', 'type slip;', '0.001')
+    check(re.search(r"coordinates scaled by \(1 0\.07071\d* 0\.07071\d*\) "
+                    r'\(1/sqrt of the diffusivity', log),
+          "the tutorial's directional (1 200 0) not read as graphScale:\n"
+          + log[-3000:])
+    # The diffusivity's factors, as the solver computes them
+    f = repr(math.sqrt(1/200))
+    ref = movingCone(runDir, 'velocityReference', 'type slip;', '0.001',
+                     'graphScale (1 %s %s);' % (f, f))
     ref.run('moveDynamicMesh')
     p0 = case.points()
     times = [t for t in case.times() if float(t) > 0]
