@@ -404,6 +404,7 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
     // What another solver's set-up left in the case has no effect: a note,
     // so that a user who changed only the solver's name knows
     DynamicList<word> unread;
+    const word meshCoeffs(getOrDefault<word>("dynamicFvMesh", "") + "Coeffs");
     for (const entry& e : *this)
     {
         const word& key = e.keyword();
@@ -419,7 +420,7 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
                  )
              && key.size() > 6
              && key.compare(key.size() - 6, 6, "Coeffs") == 0
-             && key != getOrDefault<word>("dynamicFvMesh", "") + "Coeffs"
+             && key != meshCoeffs
             )
          || (key == "diffusivity" && !graphScaleFromDiffusivity_)
          || key == "regions" || key == "component"
