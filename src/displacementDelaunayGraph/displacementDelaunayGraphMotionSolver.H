@@ -82,11 +82,15 @@ Description
     in an element do not change under the scaling, only which control
     points the graph joins. A factor below 1 joins points across its
     direction into elements that move them together, as OpenFOAM's
-    directional diffusivity does (OpenFOAM's movingCone, a body pushed
-    along x under a slip top: graphScale (1 0.1 0.1) with
-    mirrorSlipPatches moves the columns of cells above it as one, as the
-    tutorial's velocityComponentLaplacian with directional (1 200 0)
-    does). Affine motions stay exact, zero motion moves nothing.
+    directional diffusivity does. Without graphScale, a 'diffusivity
+    directional (kx ky kz)' left in the case by a Laplacian solver gives
+    the factors 1/sqrt(k) (relative; a zero k takes the largest k's): the
+    Laplacian with diffusivity diag(k) is the isotropic one in those
+    coordinates. OpenFOAM's movingCone (a body pushed along x under a slip
+    top, directional (1 200 0)) with only the solver's name changed moves
+    the columns of cells above the cone as one, as the tutorial's
+    velocityComponentLaplacian does. Affine motions stay exact, zero motion
+    moves nothing.
 
     Decomposed runs gather the control points on every processor (sorted
     and merged by coordinates), so that each builds the same graph as the
@@ -169,7 +173,7 @@ Usage
         rotationAwareFallback | Rotation-aware where the check refuses | no | true
         graphInversion     | subStep or meshDecides         | no  | subStep
         mirrorSlipPatches  | Images across flat bounding slip patches | no | true
-        graphScale         | Factors of the graph's coordinates | no | (1 1 1)
+        graphScale         | Factors of the graph's coordinates | no | from diffusivity directional, else (1 1 1)
     \endtable
 
     With graphUpdate fixed the graph is built once on points0 and each step
