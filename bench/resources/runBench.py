@@ -663,7 +663,8 @@ def snakeRiverCanyon(out, small):
     shutil.copytree(src, base)
     for entry, value in [('endTime', str(steps)),
                          ('writeInterval', str(steps)),
-                         ('writeFormat', 'ascii'), ('functions', '{}'),
+                         ('writeFormat', 'ascii'), ('writePrecision', '17'),
+                         ('functions', '{}'),
                          ('libs', '(delaunayGraphMotion)')]:
         run(['foamDictionary', '-entry', entry, '-set', value,
              'system/controlDict'], os.path.join(base, 'log.foamDictionary'),
@@ -872,7 +873,7 @@ def wingMotion(out, small):
     shutil.move(os.path.join(flow, '0', 'pointDisplacement.unmapped'),
                 os.path.join(flow, '0', 'pointDisplacement'))
     for entry, value in [('endTime', endTime), ('writeInterval', endTime),
-                         ('functions', '{}')]:
+                         ('writePrecision', '17'), ('functions', '{}')]:
         run(['foamDictionary', '-entry', entry, '-set', value,
              'system/controlDict'], os.path.join(flow, 'log.foamDict'),
             cwd=flow)
