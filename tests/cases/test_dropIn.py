@@ -1,0 +1,220 @@
+"""
+Case tests: OpenFOAM's own tutorials with only the motion solver's name
+changed (bin/dropInMotionSolver): waveMakerPiston's zeroGradient walls,
+movingCone's velocityComponentLaplacian; and bin/meshQualityTable, which
+makes the tutorials' quality tables, refusing rounded points.
+"""
+
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+from caseTestLib import (Case, HERE, check, checkMesh, movingCone,
+                         movingConeTutorial, newCase, readPatchPointLabels,
+                         test)
+
+
+MESH_QUALITY_TABLE = os.path.join(HERE, '..', '..', 'bin', 'meshQualityTable')
+
+WAVES = os.path.join('multiphase', 'interFoam', 'laminar', 'waves')
+
+
+@test
+def box2D_qualityTableRefusesRoundedPoints(runDir):
+    """bin/meshQualityTable, which makes every quality table of the
+    tutorials, refuses a case whose points were written rounded (ascii at
+    writePrecision 6, the coordinates near 4.8e6 m as SnakeRiverCanyon's)
+    and tabulates the same mesh written in binary or at 17 digits"""
+    results = {}
+    for fmt, precision in [('ascii', '6'), ('binary', '6'), ('ascii', '17')]:
+        case = newCase('box2D', runDir, 'write-%s%s' % (fmt, precision))
+        case.set('system/controlDict', 'writeFormat', fmt)
+        case.set('system/controlDict', 'writePrecision', precision)
+        case.run('transformPoints', '-translate', '(4.8e6 0 0)')
+        out = subprocess.run(
+            [sys.executable, MESH_QUALITY_TABLE, '-times', '0',
+             '-case', 'moved=' + case.path],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+            stdin=subprocess.DEVNULL, universal_newlines=True)
+        results[fmt + precision] = (out.returncode, out.stdout)
+    rc, text = results['ascii6']
+    check(rc == 2 and 'writePrecision 6' in text
+          and os.path.join('constant', 'polyMesh', 'points') in text,
+          'rounded points not refused (exit %d):\n%s' % (rc, text))
+    for key in ['binary6', 'ascii17']:
+        rc, text = results[key]
+        check(rc == 0 and re.search(r'^\| 0 \| moved \| \d', text, re.M),
+              '%s: no table (exit %d):\n%s' % (key, rc, text))
+    return 'ascii at 6 digits refused; binary and 17 digits tabulated'
+
+
+def openfoamTutorial(runDir, relPath, label):
+    """A copy of one of OpenFOAM's tutorials from its source tree (never
+    committed), its 0.orig as 0"""
+    src = os.path.join(os.environ['FOAM_TUTORIALS'], relPath)
+    check(os.path.isdir(src), 'no OpenFOAM tutorial ' + src)
+    dst = os.path.join(runDir, os.path.basename(relPath) + '-' + label)
+    shutil.rmtree(dst, ignore_errors=True)
+    shutil.copytree(src, dst)
+    case = Case(dst)
+    if os.path.isdir(case.file('0.orig')) and not os.path.isdir(case.file('0')):
+        shutil.copytree(case.file('0.orig'), case.file('0'))
+    return case
+
+
+DROP_IN = os.path.join(HERE, '..', '..', 'bin', 'dropInMotionSolver')
+
+
+def replaceIn(path, old, new):
+    """The file with old replaced by new, which must be there"""
+    text = open(path).read()
+    check(old in text, 'no %s in %s' % (old, path))
+    with open(path, 'w') as f:
+        f.write(text.replace(old, new))
+
+
+def dropIn(case):
+    """What a user changes to try ours (bin/dropInMotionSolver): the
+    motion solver's name, and our library in motionSolverLibs; nothing
+    else of the case. The [(shipped, ours)] it replaced."""
+    out = subprocess.check_output([sys.executable, DROP_IN, '-case',
+                                   case.path], universal_newlines=True)
+    return [tuple(line.split()) for line in out.splitlines()]
+
+
+@test
+def waveMakerPiston_zeroGradientWallsSlide(runDir):
+    """OpenFOAM's interFoam waveMakerPiston with only the solver's name
+    changed: its walls bottom1 and top are zeroGradient (how the
+    Laplacian's users let a wall's points follow the motion); ours slides
+    their points along them. 1 s of the piston (200 steps, moveMesh): the
+    walls' points keep their height to round-off, top's slide with the
+    piston, every written mesh valid, and the log names what the
+    Laplacian's coefficients left behind"""
+    case = openfoamTutorial(runDir, os.path.join(WAVES, 'waveMakerPiston'),
+                            'dropIn')
+    check(dropIn(case) == [('displacementLaplacian',
+                            'displacementDelaunayGraph')], 'not replaced')
+    # moveMesh does not link the wave models as interFoam does
+    subprocess.check_call(
+        ['foamDictionary', '-entry', 'libs', '-add', '("libwaveModels.so")',
+         'system/controlDict'], cwd=case.path, stdout=subprocess.DEVNULL)
+    for entry, value in [('endTime', '1'), ('writeControl', 'timeStep'),
+                         ('writeInterval', '50'), ('writeFormat', 'ascii'),
+                         ('writePrecision', '17'),
+                         ('functions', '{}')]:
+        case.set('system/controlDict', entry, value)
+    case.run('blockMesh')
+    log = case.run('moveMesh')
+    check('slide along themselves' in log and '2(bottom1 top)' in log,
+          'no note of the sliding zeroGradient walls:\n' + log[-3000:])
+    check('1(displacementLaplacianCoeffs)' in log and 'no effect' in log,
+          'no note of the coefficients left unread:\n' + log[-3000:])
+    x0 = case.points()
+    # The vertical: the direction along which the flat bottom has no extent
+    bottom = readPatchPointLabels(case, 'bottom1')
+    top = readPatchPointLabels(case, 'top')
+    up = int(np.argmin(np.ptp(x0[bottom], axis=0)))
+    times = [t for t in case.times() if float(t) > 0]
+    check(len(times) >= 4, 'written times %s' % times)
+    worst = slid = piston = 0
+    for t in times:
+        checkMesh(case, t)
+        x = case.points(t)
+        for patch in (bottom, top):
+            worst = max(worst, np.max(np.abs(x[patch, up] - x0[patch, up])))
+        slid = max(slid, np.max(np.abs(x[top] - x0[top])))
+        piston = max(piston, np.max(np.abs(x - x0)))
+    scale = np.max(np.abs(x0))
+    check(worst <= 1e-12 * scale,
+          'wall points left their walls by %.3g' % worst)
+    check(slid > 0.5 * piston and piston > 1e-3,
+          'top slid %.3g m, the piston moved %.3g m' % (slid, piston))
+    return 'walls kept their height to %.1g m; top slid %.3g m with the ' \
+        'piston (%.3g m); %d meshes valid' % (worst, slid, piston, len(times))
+
+
+@test
+def movingCone_velocityComponentLaplacianDropIn(runDir):
+    """OpenFOAM's movingCone as shipped (velocityComponentLaplacian on
+    pointMotionUx) with only the solver's name changed, to
+    velocityDelaunayGraph: the boundary velocity integrated each step gives
+    the mesh of the same motion given as a displacement (uniformFixedValue
+    of t on the cone, slip top; the tutorial's diffusivity directional
+    (1 200 0) read as graphScale 1/sqrt(k), the displacement case given
+    those factors) to round-off at every written time, moved
+    along x only (to the constraints' round-off), valid; given as
+    pointDisplacementx (displacementComponentLaplacian's field, renamed to
+    displacementComponentDelaunayGraph) the same mesh to the bit. The name
+    displacementDelaunayGraph on it stops with an error that names
+    velocityDelaunayGraph."""
+    case = movingConeTutorial(runDir, 'velocity', '0.001')
+    replaced = dropIn(case)
+    check(replaced == [('velocityComponentLaplacian', 'velocityDelaunayGraph')],
+          'replaced %s' % replaced)
+    log = case.run('moveDynamicMesh')
+    check('integrated from pointMotionUx' in log
+          and '1(component)' in log,
+          'no notes of the velocity and the unread entries:\n' + log[-3000:])
+    check(re.search(r"coordinates scaled by \(1 0\.07071\d* 0\.07071\d*\) "
+                    r'\(1/sqrt of the diffusivity', log),
+          "the tutorial's directional (1 200 0) not read as graphScale:\n"
+          + log[-3000:])
+    # The diffusivity's factors, as the solver computes them
+    f = repr(math.sqrt(1/200))
+    ref = movingCone(runDir, 'velocityReference', 'type slip;', '0.001',
+                     'graphScale (1 %s %s);' % (f, f))
+    ref.run('moveDynamicMesh')
+    p0 = case.points()
+    times = [t for t in case.times() if float(t) > 0]
+    check(len(times) >= 4 and times == [t for t in ref.times()
+                                         if float(t) > 0],
+          'written times %s and %s' % (times, ref.times()))
+    worst = across = 0
+    for t in times:
+        checkMesh(case, t)
+        p = case.points(t)
+        worst = max(worst, np.abs(p - ref.points(t)).max())
+        across = max(across, np.abs(p[:, 1:] - p0[:, 1:]).max())
+    moved = np.abs(case.points(times[-1]) - p0)[:, 0].max()
+    check(abs(moved - float(times[-1])) < 1e-12,
+          'the cone moved %.17g at t = %s' % (moved, times[-1]))
+    check(worst < 1e-15, 'velocity and displacement apart by %.3g' % worst)
+    check(across < 1e-10, 'points moved across x by %.3g' % across)
+
+    # The same motion as one component of the displacement
+    # (displacementComponentLaplacian's pointDisplacementx): the points of
+    # the displacement case, to the bit
+    comp = movingConeTutorial(runDir, 'displacementComponent', '0.001')
+    ux = open(comp.file('0', 'pointMotionUx')).read()
+    os.remove(comp.file('0', 'pointMotionUx'))
+    comp.write('0/pointDisplacementx', ux.replace(
+        'pointMotionUx', 'pointDisplacementx').replace(
+        'uniformValue    constant 1;',
+        'uniformValue    table ((0 0) (1 1));'))
+    replaceIn(comp.file('constant', 'dynamicMeshDict'),
+              'velocityComponentLaplacian', 'displacementComponentLaplacian')
+    check(dropIn(comp) == [('displacementComponentLaplacian',
+                            'displacementComponentDelaunayGraph')],
+          'displacementComponentLaplacian not replaced')
+    log = comp.run('moveDynamicMesh')
+    check('the displacement of pointDisplacementx' in log, log[-2000:])
+    for t in times:
+        check(np.all(comp.points(t) == ref.points(t)),
+              'the component displacement differs at %s' % t)
+
+    wrong = movingConeTutorial(runDir, 'velocityWrongName', '0.00001')
+    dropIn(wrong)
+    replaceIn(wrong.file('constant', 'dynamicMeshDict'),
+              'velocityDelaunayGraph', 'displacementDelaunayGraph')
+    log = wrong.run('moveDynamicMesh', fail=True)
+    check('pointMotionUx' in log and 'Use motionSolver velocityDelaunayGraph'
+          in log, 'no error naming velocityDelaunayGraph:\n' + log[-2000:])
+    return 'equal to the displacement case to %.1g at %d times, across x ' \
+        '%.1g; as pointDisplacementx to the bit; displacementDelaunayGraph ' \
+        'on it names velocityDelaunayGraph' % (worst, len(times), across)

@@ -1,0 +1,398 @@
+"""
+Case tests: the invariants, on box2D and sphere3D. A fixed graph returns
+the points bit for bit after an out-and-back motion; a rigid rotation or a
+general affine motion of the whole boundary is reproduced inside (graph
+fixed and rebuilt every step); decomposed runs (2, 3, 4 processors, sub-steps
+decided alike, processors without a control point) give the serial points;
+graphInversion meshDecides; a restart continues the trajectory. Most of
+them also run in the variants (VARIANT_COEFFS: a scaled graph, the
+rotation-aware map).
+"""
+
+import math
+import re
+
+import numpy as np
+
+from caseTestLib import (check, checkMesh, checkMeshAllTimes, decompose,
+                         newCase, readPatchPointLabels, rotationMatrix,
+                         stepLines, test, variants)
+
+
+ANGULAR = """
+    {{
+        type            angularOscillatingDisplacement;
+        axis            {axis};
+        origin          {origin};
+        angle0          0;
+        amplitude       {amp};
+        omega           6.283185307179586;
+        value           uniform (0 0 0);
+    }}
+"""
+
+
+def outAndBack(runDir, name, body):
+    """Body out and back (table to exactly zero at t = 1), graph fixed."""
+    case = newCase(name, runDir, 'outAndBack')
+    log = case.run('moveDynamicMesh')
+    lines = stepLines(log)
+    check(len(lines) == 4, 'expected 4 step log lines, got %d' % len(lines))
+    check('1 sub-step(s) (1 build(s),' in lines[0], lines[0])
+    check(all('(0 build(s),' in l for l in lines[1:]),
+          'fixed graph rebuilt: ' + '\n'.join(lines))
+
+    p0 = case.points()
+    for t in ['0.25', '0.5', '0.75']:
+        checkMesh(case, t)
+    pHalf = case.points('0.5')
+    check(np.abs(pHalf - p0).max() > 0.1, 'the mesh did not move')
+
+    # Body points moved exactly as prescribed
+    bodyPts = readPatchPointLabels(case, body)
+    expected = np.array([0.3, 0.2, 0.1 if name == 'sphere3D' else 0.0])
+    err = np.abs(pHalf[bodyPts] - p0[bodyPts] - expected).max()
+    check(err < 1e-14, 'body points off their prescribed motion by %g' % err)
+
+    p1 = case.points('1')
+    nDiff = int(np.sum(np.any(p1 != p0, axis=1)))
+    check(nDiff == 0, '%d points differ from the original after the full '
+          'oscillation (graphUpdate fixed must return bit for bit)' % nDiff)
+    return 'checkMesh OK at 3 times; returned bit for bit'
+
+
+@test
+@variants('graphScale', 'rotationAware')
+def box2D_fixedGraphReturnsBitForBit(runDir):
+    return outAndBack(runDir, 'box2D', 'body')
+
+
+@test
+@variants('graphScale', 'rotationAware')
+def sphere3D_fixedGraphReturnsBitForBit(runDir):
+    return outAndBack(runDir, 'sphere3D', 'sphere')
+
+
+def affineRotation(runDir, name, patches, axis, origin, graphUpdate='fixed'):
+    """Every boundary rotates rigidly: the inside must rotate exactly."""
+    case = newCase(name, runDir, 'affine-' + graphUpdate)
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/graphUpdate', graphUpdate)
+    pd = open(case.file('0', 'pointDisplacement')).read()
+    for patch in patches:
+        pd = re.sub(r'(\n    %s\n)    \{.*?\n    \}\n' % patch,
+                    r'\1' + ANGULAR.format(axis=axis, origin=origin,
+                                           amp=0.6).replace('\\', r'\\')[1:],
+                    pd, flags=re.S)
+    case.write('0/pointDisplacement', pd)
+    case.set('system/controlDict', 'endTime', '0.5')
+    log = case.run('moveDynamicMesh')
+    check(len(stepLines(log)) == 2, 'expected 2 step log lines')
+
+    p0 = case.points()
+    o = np.array([float(v) for v in origin.strip('()').split()])
+    ax = [float(v) for v in axis.strip('()').split()]
+    L = np.abs(p0).max()
+    err = 0
+    for t in [0.25, 0.5]:
+        p = case.points('%g' % t)
+        R = rotationMatrix(ax, 0.6*math.sin(2*math.pi*t))
+        expected = (p0 - o) @ R.T + o
+        err = max(err, np.abs(p - expected).max()/L)
+        checkMesh(case, '%g' % t)
+    check(err < 1e-12, 'affine invariant: max error %.3g of the domain size'
+          % err)
+    return 'rotation (%s) reproduced to %.2g of the domain size' \
+        % (graphUpdate, err)
+
+
+@test
+@variants('graphScale', 'graphScaleRotationAware', 'rotationAware')
+def box2D_affineMotionIsExactInside(runDir):
+    return affineRotation(runDir, 'box2D', ['body', 'farField'],
+                          '(0 0 1)', '(0.1 -0.2 0)')
+
+
+@test
+@variants('rotationAware')
+def sphere3D_affineMotionIsExactInside(runDir):
+    return affineRotation(runDir, 'sphere3D', ['sphere', 'farField'],
+                          '(1 2 3)', '(0.1 -0.2 0.3)')
+
+
+def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
+                          corners=False, bodyCondition=None):
+    """Decomposed runs give the serial points (reconstructPar)."""
+    label = '%s%d%s%s' % (method, nProcs, '-corners' if corners else '',
+                          '-body' if bodyCondition else '')
+    serial = newCase(name, runDir, 'serial-' + label)
+    par = newCase(name, runDir, 'parallel-' + label)
+    for case in (serial, par):
+        case.set('system/controlDict', 'endTime', '0.5')
+        if bodyCondition:
+            pd = open(case.file('0', 'pointDisplacement')).read()
+            pd = re.sub(r'(\n    (body|sphere)\n)    \{.*?\n    \}\n',
+                        r'\1' + bodyCondition, pd, flags=re.S)
+            case.write('0/pointDisplacement', pd)
+        if corners:
+            # Only the body and the far field's corners: most processors
+            # hold no control point
+            case.set('constant/dynamicMeshDict',
+                     'displacementDelaunayGraphCoeffs/cornerPointPatches',
+                     '(farField)')
+    slog = serial.run('moveDynamicMesh')
+    nSub = max(int(v) for v in re.findall(r'(\d+) sub-step\(s\)', slog))
+
+    decompose(par, nProcs, coeffs, method)
+    log = par.run('moveDynamicMesh', np_=nProcs)
+    check(len(stepLines(log)) == 2, 'expected 2 step lines in parallel')
+    check(re.findall(r'(\d+) sub-step', log) == re.findall(r'(\d+) sub-step',
+                                                            slog),
+          'parallel sub-stepped unlike serial')
+    par.run('reconstructPar')
+
+    worst = 0
+    for t in ['0.25', '0.5']:
+        ps, pp = serial.points(t), par.points(t)
+        check(ps.shape == pp.shape, 'point counts differ')
+        worst = max(worst, np.abs(ps - pp).max()/np.abs(ps).max())
+    check(worst < 1e-12, 'parallel differs from serial by %.3g' % worst)
+    checkMesh(par, '0.5')
+    return '%d processors (%s%s) match serial to %.2g (%d sub-steps)' \
+        % (nProcs, method, ', corners only' if corners else '', worst, nSub)
+
+
+@test
+@variants('graphScale', 'rotationAware')
+def box2D_parallelMatchesSerial(runDir):
+    return parallelMatchesSerial(runDir, 'box2D', 'simple', 'n (2 1 1);')
+
+
+@test
+@variants('rotationAware')
+def sphere3D_parallelMatchesSerial(runDir):
+    return parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
+                                 'n (1 2 1); order xyz;')
+
+
+AFFINE = """
+    {
+        type            affineMotionDisplacement;
+        origin          (0.1 -0.2 0.3);
+        axis            (1 2 3);
+        angle           table ((0 0) (1 40));
+        scale           table ((0 (1 1 1)) (1 (1.3 0.8 1.1)));
+        translation     table ((0 (0 0 0)) (1 (0.2 -0.1 0.3)));
+        value           uniform (0 0 0);
+    }
+"""
+
+
+@test
+@variants('graphScale', 'graphScaleRotationAware', 'rotationAware')
+def sphere3D_generalAffineMotionIsExactInside(runDir):
+    """Stretch, rotation and translation of the whole boundary
+    (affineMotionDisplacement): the inside follows exactly."""
+    case = newCase('sphere3D', runDir, 'generalAffine')
+    pd = open(case.file('0', 'pointDisplacement')).read()
+    for patch in ['sphere', 'farField']:
+        pd = re.sub(r'(\n    %s\n)    \{.*?\n    \}\n' % patch,
+                    r'\1' + AFFINE[1:], pd, flags=re.S)
+    case.write('0/pointDisplacement', pd)
+    case.set('system/controlDict', 'endTime', '0.5')
+    case.run('moveDynamicMesh')
+
+    p0 = case.points()
+    o = np.array([0.1, -0.2, 0.3])
+    L = np.abs(p0).max()
+    err = 0
+    for t in [0.25, 0.5]:
+        R = rotationMatrix([1, 2, 3], math.radians(40*t))
+        S = np.diag(1 + t*(np.array([1.3, 0.8, 1.1]) - 1))
+        T = t*np.array([0.2, -0.1, 0.3])
+        expected = (p0 - o) @ (R @ S).T + o + T
+        err = max(err, np.abs(case.points('%g' % t) - expected).max()/L)
+        checkMesh(case, '%g' % t)
+    check(err < 1e-12, 'affine invariant: max error %.3g' % err)
+    return 'stretch + rotation + translation reproduced to %.2g' % err
+
+
+@test
+@variants('rotationAware')
+def sphere3D_subSteppedParallelMatchesSerial(runDir):
+    """A large turn of the body in one step: sub-steps and rebuilt graphs,
+    decided alike on every processor."""
+    return parallelMatchesSerial(runDir, 'sphere3D', 'simple', 'n (2 2 1);',
+                                 nProcs=4, bodyCondition="""    {
+        type            affineMotionDisplacement;
+        origin          (0 0 0);
+        axis            (0 0 1);
+        angle           table ((0 0) (0.25 45));
+        value           uniform (0 0 0);
+    }
+""")
+
+
+def graphBuilds(log):
+    return sum(int(n) for n in re.findall(r'\((\d+) build\(s\)', log))
+
+
+@test
+def sphere3D_graphInversionMeshDecides(runDir):
+    """graphInversion meshDecides: the body turned 40 deg and back in 24
+    steps, graph fixed. Where the graph on points0 inverts, its map is
+    kept if the moved mesh passes the check: fewer graphs than subStep,
+    every mesh valid, back at zero bit for bit, 2 processors as serial."""
+    turn = """    {
+        type            affineMotionDisplacement;
+        origin          (0 0 0);
+        axis            (0.3 0.4 1);
+        angle           table ((0 0) (0.5 40) (1 0));
+        value           uniform (0 0 0);
+    }
+"""
+    cases = {}
+    for policy in ['subStep', 'meshDecides', 'meshDecidesPar']:
+        case = newCase('sphere3D', runDir, 'graphInversion-' + policy)
+        case.set('system/controlDict', 'deltaT', '%.17g' % (1/24))
+        case.set('system/controlDict', 'writeInterval', '4')
+        pd = open(case.file('0', 'pointDisplacement')).read()
+        pd = re.sub(r'(\n    (body|sphere)\n)    \{.*?\n    \}\n',
+                    r'\1' + turn, pd, flags=re.S)
+        case.write('0/pointDisplacement', pd)
+        case.set('constant/dynamicMeshDict',
+                 'displacementDelaunayGraphCoeffs/graphInversion',
+                 policy.replace('Par', ''))
+        cases[policy] = case
+
+    logs = {p: cases[p].run('moveDynamicMesh')
+            for p in ['subStep', 'meshDecides']}
+    par = cases['meshDecidesPar']
+    decompose(par, 2)
+    logs['meshDecidesPar'] = par.run('moveDynamicMesh', np_=2)
+    par.run('reconstructPar')
+
+    nKept = len(re.findall(r'element\(s\) inverted, the mesh valid',
+                           logs['meshDecides']))
+    check(nKept > 0, 'the graph never inverted: the test shows nothing')
+    check('element(s) inverted' not in logs['subStep'],
+          'subStep kept an inverted graph')
+    builds = {p: graphBuilds(logs[p]) for p in logs}
+    check(builds['meshDecides'] < builds['subStep'],
+          'meshDecides built %(meshDecides)d graphs, subStep %(subStep)d'
+          % builds)
+    check(stepLines(logs['meshDecidesPar']) and
+          [l.split(';')[0] for l in stepLines(logs['meshDecidesPar'])]
+          == [l.split(';')[0] for l in stepLines(logs['meshDecides'])],
+          'parallel decided unlike serial')
+
+    quality = {}
+    for p in ['subStep', 'meshDecides']:
+        figs = checkMeshAllTimes(cases[p])
+        check(len(figs) >= 6 and all(f['valid'] for f in figs.values()),
+              '%s: an invalid mesh among %s' % (p, sorted(figs)))
+        quality[p] = max(f['maxNonOrth'] for f in figs.values())
+
+    p0 = cases['meshDecides'].points()
+    p1 = cases['meshDecides'].points('1')
+    nDiff = int(np.sum(np.any(p1 != p0, axis=1)))
+    check(nDiff == 0, '%d points not back at zero bit for bit' % nDiff)
+    worst = 0
+    for t in cases['meshDecides'].times()[1:]:
+        ps, pp = cases['meshDecides'].points(t), par.points(t)
+        worst = max(worst, np.abs(ps - pp).max())
+    check(worst == 0, 'parallel differs from serial by %.3g' % worst)
+    return ('%d steps kept an inverted graph; graphs built %d (subStep %d); '
+            'max non-orth %.1f (subStep %.1f); back bit for bit; 2 '
+            'processors equal serial'
+            % (nKept, builds['meshDecides'], builds['subStep'],
+               quality['meshDecides'], quality['subStep']))
+
+
+@test
+def sphere3D_threeProcessorsMatchSerial(runDir):
+    return parallelMatchesSerial(runDir, 'sphere3D', 'simple',
+                                 'n (3 1 1);', nProcs=3)
+
+
+@test
+@variants('graphScale', 'rotationAware')
+def sphere3D_fourProcessorsMatchSerial(runDir):
+    return parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
+                                 'n (2 2 1); order xyz;', nProcs=4)
+
+
+@test
+def box2D_fourProcessorsWithoutControlPointsMatchSerial(runDir):
+    return parallelMatchesSerial(runDir, 'box2D', 'simple', 'n (4 1 1);',
+                                 nProcs=4, corners=True)
+
+
+def restartContinues(runDir, name, nProcs):
+    """Stopping at 0.5 and restarting gives the uninterrupted run's points."""
+    whole = newCase(name, runDir, 'whole-%d' % nProcs)
+    whole.run('moveDynamicMesh')
+    parts = newCase(name, runDir, 'restart-%d' % nProcs)
+    parts.set('system/controlDict', 'endTime', '0.5')
+    if nProcs > 1:
+        decompose(parts, nProcs)
+    parts.run('moveDynamicMesh', np_=nProcs, log='log.first')
+    parts.set('system/controlDict', 'startFrom', 'latestTime')
+    parts.set('system/controlDict', 'endTime', '1')
+    log = parts.run('moveDynamicMesh', np_=nProcs, log='log.second')
+    # v1912: 'Create mesh for time', v2412: 'Create dynamic mesh for time'
+    check(re.search(r'Create (dynamic )?mesh for time = 0\.5\b', log),
+          'did not restart from 0.5')
+    if nProcs > 1:
+        parts.run('reconstructPar')
+    worst = 0
+    for t in ['0.75', '1']:
+        worst = max(worst, np.abs(whole.points(t) - parts.points(t)).max())
+    check(worst < 1e-12*np.abs(whole.points()).max(),
+          'restart differs by %.3g' % worst)
+    return 'restart at 0.5 continues the trajectory (%d processor(s)): ' \
+        'max difference %.2g' % (nProcs, worst)
+
+
+@test
+@variants('rotationAware')
+def box2D_restartContinuesTheTrajectory(runDir):
+    return restartContinues(runDir, 'box2D', 1)
+
+
+@test
+def sphere3D_decomposedRestartContinuesTheTrajectory(runDir):
+    return restartContinues(runDir, 'sphere3D', 2)
+
+
+@test
+@variants('graphScale', 'rotationAware')
+def box2D_everyStepAffineMotionIsExactInside(runDir):
+    return affineRotation(runDir, 'box2D', ['body', 'farField'],
+                          '(0 0 1)', '(0.1 -0.2 0)', 'everyStep')
+
+
+@test
+@variants('rotationAware')
+def sphere3D_everyStepAffineMotionIsExactInside(runDir):
+    return affineRotation(runDir, 'sphere3D', ['sphere', 'farField'],
+                          '(1 2 3)', '(0.1 -0.2 0.3)', 'everyStep')
+
+
+@test
+def box2D_everyStepGraph(runDir):
+    case = newCase('box2D', runDir, 'everyStep')
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/graphUpdate', 'everyStep')
+    log = case.run('moveDynamicMesh')
+    lines = stepLines(log)
+    check(len(lines) == 4 and all('(1 build(s),' in l for l in lines),
+          'everyStep must rebuild each step:\n' + '\n'.join(lines))
+    for t in case.times()[1:]:
+        checkMesh(case, t)
+    # Path-dependent by design: the mesh need not return, but the body does
+    p0, p1 = case.points(), case.points('1')
+    bodyPts = readPatchPointLabels(case, 'body')
+    check(np.all(p1[bodyPts] == p0[bodyPts]), 'body did not return')
+    return 'rebuilt every step, checkMesh OK, interior drift %.2g' \
+        % np.abs(p1 - p0).max()
