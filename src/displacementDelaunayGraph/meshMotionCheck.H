@@ -87,7 +87,9 @@ Description
     of tetrahedra that pass the four-point test never needs them.
 
     In a decomposed run every processor must call it (coupled faces
-    exchange cell centres). After a topology change call updateMesh().
+    exchange cell centres). The topology is the mesh's at the first check:
+    after a topology change construct a new one (the solver does, in its
+    updateMesh).
 
 Usage
     \verbatim
@@ -104,6 +106,10 @@ Usage
 
 SourceFiles
     meshMotionCheck.C
+    meshMotionCheckTopology.C
+    meshMotionCheckMargins.C
+    meshMotionCheckExact.C
+    meshMotionCheckI.H
 
 \*---------------------------------------------------------------------------*/
 
@@ -141,8 +147,7 @@ class meshMotionCheck
         //  OMP_NUM_THREADS is set)
         const int nThreads_;
 
-        //- Whether the flat topology is built (at the first check, after
-        //  updateMesh)
+        //- Whether the flat topology is built (at the first check)
         mutable bool built_;
 
         //- Face points: of face f, facePoints_[facePointStart_[f] ...
@@ -352,6 +357,22 @@ class meshMotionCheck
             const UList<point>& neiCentres
         ) const;
 
+        //- Select the cells of the exact path into exactList_: the fast
+        //  tetrahedra failing the four-point test, the margin cells
+        //  failing the margin test (all, without margins) and the cells
+        //  with a coupled face, of all cells (cells null) or the given
+        //  ones. Returns the margin cells that failed
+        label selectExact
+        (
+            const pointField& newPoints,
+            const bitSet* cells,
+            const bool margins
+        ) const;
+
+        //- Whether a cell of exactList_ fails on the exact path, over all
+        //  processors (every processor must call it)
+        bool exactInvalid(const pointField& newPoints) const;
+
         //- The check of all cells (cells null) or of the given ones
         bool check
         (
@@ -376,10 +397,6 @@ public:
 
 
     // Member Functions
-
-        //- The topology changed (points, faces or cells renumbered, added
-        //  or removed): the flat arrays are built again at the next check
-        void updateMesh();
 
         //- Whether newPoints make the mesh invalid by checkMeshMotion's
         //  criteria (the decision of mesh.checkMeshMotion(newPoints)), over
