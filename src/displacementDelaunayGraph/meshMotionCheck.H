@@ -104,6 +104,10 @@ Usage
     invalid(newPoints, cells) checks the given cells only (their faces,
     against their neighbours' centres), as the older interface did.
 
+    Tests and benchmarks reach the margin test's switches and counters
+    (private) through the friend class meshMotionCheckTest
+    (tests/apps/include/meshMotionCheckTest.H).
+
 SourceFiles
     meshMotionCheck.C
     meshMotionCheckTopology.C
@@ -381,6 +385,62 @@ class meshMotionCheck
         ) const;
 
 
+    // Private Member Functions for tests and benchmarks
+    // (through meshMotionCheckTest)
+
+        //- Set in cells the cells the margin test passes at newPoints
+        //  against the current reference (each must pass the exact path)
+        void marginPassedCells
+        (
+            const pointField& newPoints,
+            bitSet& cells
+        ) const;
+
+        //- How many times the reference moved
+        label nReferenceMoves() const
+        {
+            return nReferenceMoves_;
+        }
+
+        //- Multiply the allowed residuals (1, the default). Only for a
+        //  test's proof that it catches a wrong bound: above 1 the margin
+        //  test may pass invalid cells
+        void marginScale(const scalar scale)
+        {
+            marginScale_ = scale;
+            margins_ = false;
+        }
+
+        //- Use the margin test (the default) or not: the same decisions,
+        //  for measuring it
+        void marginTest(const bool use)
+        {
+            marginTest_ = use;
+        }
+
+        //- Cells that get the margin test (neither fast tetrahedra nor
+        //  with a coupled face); builds the topology
+        label nMarginCells() const
+        {
+            build();
+            return marginCells_.size();
+        }
+
+        //- Tetrahedra that may be decided from their four points; builds
+        //  the topology
+        label nFast() const
+        {
+            build();
+            return fastCells_.size();
+        }
+
+
+    // Friends
+
+        //- Tests' and benchmarks' access to the functions above
+        friend class meshMotionCheckTest;
+
+
 public:
 
     // Constructors
@@ -423,52 +483,6 @@ public:
         label nMarginPassed() const
         {
             return nMarginPassed_;
-        }
-
-        //- Set in cells the cells the margin test passes at newPoints
-        //  against the current reference (for tests: each must pass the
-        //  exact path)
-        void marginPassedCells
-        (
-            const pointField& newPoints,
-            bitSet& cells
-        ) const;
-
-        //- How many times the reference moved
-        label nReferenceMoves() const
-        {
-            return nReferenceMoves_;
-        }
-
-        //- Multiply the allowed residuals (1, the default). Only for a
-        //  test's proof that it catches a wrong bound: above 1 the margin
-        //  test may pass invalid cells
-        void marginScale(const scalar scale)
-        {
-            marginScale_ = scale;
-            margins_ = false;
-        }
-
-        //- Use the margin test (the default) or not: the same decisions,
-        //  for measuring it
-        void marginTest(const bool use)
-        {
-            marginTest_ = use;
-        }
-
-        //- Cells that get the margin test (neither fast tetrahedra nor
-        //  with a coupled face)
-        label nMarginCells() const
-        {
-            build();
-            return marginCells_.size();
-        }
-
-        //- Tetrahedra that may be decided from their four points
-        label nFast() const
-        {
-            build();
-            return fastCells_.size();
         }
 };
 

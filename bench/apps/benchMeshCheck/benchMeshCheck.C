@@ -36,7 +36,7 @@ Usage
 
 #include "fvCFD.H"
 #include "motionSolver.H"
-#include "meshMotionCheck.H"
+#include "meshMotionCheckTest.H"
 #include "clockTime.H"
 
 #include <algorithm>
@@ -89,11 +89,12 @@ int main(int argc, char *argv[])
     // The flat topology is built at the first use
     const meshMotionCheck check(mesh);
     const clockTime watch;
-    const label nFast = check.nFast();
+    const label nFast = meshMotionCheckTest::nFast(check);
     const double tBuild = watch.elapsedTime();
     Info<< "benchMeshCheck: cells " << mesh.nCells() << ", tetrahedra decided"
         << " from their points " << nFast << ", with the margin test "
-        << check.nMarginCells() << ", topology " << tBuild << " s"
+        << meshMotionCheckTest::nMarginCells(check) << ", topology " << tBuild
+        << " s"
         << endl;
 
     // The margin test's reference follows the accepted steps, so a second
@@ -104,10 +105,10 @@ int main(int argc, char *argv[])
     forAll(checks, i)
     {
         checks.set(i, new meshMotionCheck(mesh));
-        checks[i].nFast();
+        meshMotionCheckTest::nFast(checks[i]);
         exactChecks.set(i, new meshMotionCheck(mesh));
-        exactChecks[i].marginTest(false);
-        exactChecks[i].nFast();
+        meshMotionCheckTest::marginTest(exactChecks[i], false);
+        meshMotionCheckTest::nFast(exactChecks[i]);
     }
 
     autoPtr<motionSolver> motionPtr = motionSolver::New(mesh);
@@ -163,7 +164,8 @@ int main(int argc, char *argv[])
         << " s, meshMotionCheck " << median(tOurs) << " s, exact path only "
         << median(tExact) << " s, exact " << median(nExact)
         << " cells, margin test passed " << median(nPassed)
-        << " cells, reference moves " << checks[0].nReferenceMoves()
+        << " cells, reference moves "
+        << meshMotionCheckTest::nReferenceMoves(checks[0])
         << ", disagree " << nDisagree << endl;
 
     Info<< "End\n" << endl;

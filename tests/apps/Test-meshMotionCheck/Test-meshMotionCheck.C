@@ -36,7 +36,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
-#include "meshMotionCheck.H"
+#include "meshMotionCheckTest.H"
 #include "Random.H"
 #include "quaternion.H"
 #include "unitConversion.H"
@@ -62,12 +62,13 @@ int main(int argc, char *argv[])
 
     const meshMotionCheck check(mesh);
     Info<< "Cells " << mesh.nCells() << ", tetrahedra decided from their "
-        << "points " << check.nFast() << ", with the margin test "
-        << check.nMarginCells() << endl;
+        << "points " << meshMotionCheckTest::nFast(check)
+        << ", with the margin test " << meshMotionCheckTest::nMarginCells(check)
+        << endl;
 
     // The exact path alone: the cells the margin test passes must pass it
     meshMotionCheck exactOnly(mesh);
-    exactOnly.marginTest(false);
+    meshMotionCheckTest::marginTest(exactOnly, false);
 
     label nAgree = 0, nValid = 0, nInvalid = 0, nDisagree = 0;
     label nExact = 0, nPassed = 0, nWrongPass = 0;
@@ -87,7 +88,7 @@ int main(int argc, char *argv[])
         const bool all = checker.invalid(p, bitSet(mesh.nCells(), true));
         const bool exact = exactOnly.invalid(p);
         bitSet passed(mesh.nCells());
-        checker.marginPassedCells(p, passed);
+        meshMotionCheckTest::marginPassedCells(checker, p, passed);
         const label n = returnReduce(label(passed.count()), sumOp<label>());
         const bool wrong = exactOnly.invalid(p, passed);
         const bool mine = checker.invalid(p);
@@ -162,7 +163,10 @@ int main(int argc, char *argv[])
     const boundBox bb(p0, true);
     Random rigid(4321);
     const label nMargin =
-        returnReduce(check.nMarginCells(), sumOp<label>());
+        returnReduce
+        (
+            meshMotionCheckTest::nMarginCells(check), sumOp<label>()
+        );
     label nRigidPassed = 0, nRigid = 0;
     for (label trial = 0; trial < 6; ++trial)
     {
@@ -218,7 +222,10 @@ int main(int argc, char *argv[])
         );
     }
     const label nMoves =
-        returnReduce(stepped.nReferenceMoves(), maxOp<label>());
+        returnReduce
+        (
+            meshMotionCheckTest::nReferenceMoves(stepped), maxOp<label>()
+        );
 
     // The check of the passed cells has teeth: with the residuals allowed
     // a hundred times too large, the margin test passes invalid cells
@@ -226,7 +233,7 @@ int main(int argc, char *argv[])
     label nCaught = 0;
     {
         meshMotionCheck loose(mesh);
-        loose.marginScale(100);
+        meshMotionCheckTest::marginScale(loose, 100);
         Random rnd2(99);
         for (const scalar amplitude : {0.3, 0.6, 1.0})
         {
@@ -239,7 +246,7 @@ int main(int argc, char *argv[])
                     p[pointi] += amplitude*hMin[pointi]*d/(mag(d) + VSMALL);
                 }
                 bitSet passed(mesh.nCells());
-                loose.marginPassedCells(p, passed);
+                meshMotionCheckTest::marginPassedCells(loose, p, passed);
                 nCaught += exactOnly.invalid(p, passed);
             }
         }
