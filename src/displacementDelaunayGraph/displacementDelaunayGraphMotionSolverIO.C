@@ -187,7 +187,9 @@ const
         return vector::one;
     }
 
-    ITstream& is = ep->stream();
+    // A copy: the entry's own stream stays at its start for other readers
+    ITstream is(ep->stream());
+    is.rewind();
     const word type(is);
     if (type != "directional")
     {
@@ -195,7 +197,6 @@ const
     }
 
     const vector k(is);
-    is.rewind();
     if (cmptMin(k) < 0 || !(cmptMax(k) > 0))
     {
         return vector::one;
