@@ -1,7 +1,8 @@
 """
 Case tests: OpenFOAM's own tutorials with only the motion solver's name
 changed (bin/dropInMotionSolver): waveMakerPiston's zeroGradient walls,
-movingCone's velocityComponentLaplacian; and bin/meshQualityTable, which
+movingCone's velocityComponentLaplacian, a directional diffusivity read as
+the graph's scaling; and bin/meshQualityTable, which
 makes the tutorials' quality tables, refusing rounded points.
 """
 
@@ -218,3 +219,43 @@ def movingCone_velocityComponentLaplacianDropIn(runDir):
     return 'equal to the displacement case to %.1g at %d times, across x ' \
         '%.1g; as pointDisplacementx to the bit; displacementDelaunayGraph ' \
         'on it names velocityDelaunayGraph' % (worst, len(times), across)
+
+
+@test
+def box2D_directionalDiffusivityScalesTheGraph(runDir):
+    """A 'diffusivity directional (kx ky kz)' left by a Laplacian solver
+    (at the top level, beside our coefficients' dictionary) is the graph's
+    scaling 1/sqrt(k) relative, a zero k taking the largest k's factor:
+    (4 1 0) gives (0.5 1 0.5). Another diffusivity scales nothing and is
+    noted as having no effect; a graphScale given wins."""
+    scaled = re.compile(r'coordinates scaled by \(([^)]*)\)( \(1/sqrt of '
+                        r"the diffusivity's directional factors\))?")
+    says = {}
+    for label, diffusivity, coeffs in [
+            ('directional', 'directional (4 1 0)', None),
+            ('uniform', 'uniform', None),
+            ('given', 'directional (4 1 0)', '(1 0.5 1)')]:
+        case = newCase('box2D', runDir, 'diffusivity-' + label)
+        case.set('system/controlDict', 'endTime', '0.25')
+        case.set('constant/dynamicMeshDict', 'diffusivity', diffusivity)
+        if coeffs:
+            case.set('constant/dynamicMeshDict',
+                     'displacementDelaunayGraphCoeffs/graphScale', coeffs)
+        log = case.run('moveDynamicMesh')
+        check('Mesh OK' in log, '%s: the moved mesh not OK' % label)
+        m = scaled.search(log)
+        says[label] = (m.group(1).split() if m else None,
+                       bool(m and m.group(2)),
+                       '1(diffusivity)' in log)
+    factors, fromDiffusivity, unread = says['directional']
+    check(factors is not None and np.allclose(
+        [float(f) for f in factors], [0.5, 1, 0.5], rtol=0, atol=1e-15)
+          and fromDiffusivity and not unread,
+          'directional (4 1 0): %s' % (says['directional'],))
+    check(says['uniform'] == (None, False, True),
+          'uniform: %s' % (says['uniform'],))
+    factors, fromDiffusivity, unread = says['given']
+    check(factors == ['1', '0.5', '1'] and not fromDiffusivity and unread,
+          'graphScale given: %s' % (says['given'],))
+    return 'directional (4 1 0) scales by (0.5 1 0.5); uniform scales ' \
+        'nothing and is noted; a graphScale given wins'
