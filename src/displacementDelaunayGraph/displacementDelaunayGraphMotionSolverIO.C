@@ -65,6 +65,13 @@ std::string formatSeconds(double t)
     return os.str();
 }
 
+
+//- Whether key names a coefficients dictionary (<name>Coeffs)
+bool isCoeffsName(const Foam::word& key)
+{
+    return key.size() > 6 && key.compare(key.size() - 6, 6, "Coeffs") == 0;
+}
+
 } // End anonymous namespace
 
 
@@ -156,12 +163,9 @@ Foam::displacementDelaunayGraphMotionSolver::findDiffusivity() const
     }
     for (const entry& e : *this)
     {
+        if (ep) break;
         const word& key = e.keyword();
-        if
-        (
-            !ep && e.isDict() && key != coeffsName_ && key.size() > 6
-         && key.compare(key.size() - 6, 6, "Coeffs") == 0
-        )
+        if (e.isDict() && key != coeffsName_ && isCoeffsName(key))
         {
             ep = e.dict().findEntry("diffusivity", keyType::LITERAL);
         }
@@ -419,8 +423,7 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
                     extraEntries_.found("solidBodyMotionFunction")
                  && e.dict().found("solidBodyMotionFunction")
                  )
-             && key.size() > 6
-             && key.compare(key.size() - 6, 6, "Coeffs") == 0
+             && isCoeffsName(key)
              && key != meshCoeffs
             )
          || (key == "diffusivity" && !graphScaleFromDiffusivity_)
