@@ -51,11 +51,6 @@ SOLVERS = [
      'graphUpdate fixed;', ['delaunayGraphMotion'], True),
     ('delaunayGraph everyStep', 'displacementDelaunayGraph',
      'graphUpdate everyStep;', ['delaunayGraphMotion'], True),
-    # A fixed graph kept where it inverts if the moved mesh is valid
-    ('delaunayGraph fixed, graphInversion meshDecides',
-     'displacementDelaunayGraph',
-     'graphUpdate fixed; graphInversion meshDecides;',
-     ['delaunayGraphMotion'], False),
     # The rotation-aware map (issue: its cost beside the barycentric one's)
     ('delaunayGraph fixed, rotation-aware', 'displacementDelaunayGraph',
      'graphUpdate fixed; mapping rotationAware;', ['delaunayGraphMotion'],
@@ -631,9 +626,6 @@ def pictures(out, mesh, results):
 SNAKE_SOLVERS = [
     # label, motionSolver, coefficients (None: the tutorial's dictionary)
     ('delaunayGraph fixed', 'displacementDelaunayGraph', 'graphUpdate fixed;'),
-    ('delaunayGraph fixed, graphInversion meshDecides',
-     'displacementDelaunayGraph',
-     'graphUpdate fixed; graphInversion meshDecides;'),
     ("displacementSBRStress (the tutorial's)", None, None),
     ('displacementLaplacian', 'displacementLaplacian',
      'diffusivity quadratic inverseDistance (minZ);'),

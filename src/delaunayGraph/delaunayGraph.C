@@ -25,6 +25,7 @@ Description
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 namespace delaunayGraph
 {
@@ -34,6 +35,22 @@ namespace
 
 //- A count not yet computed
 constexpr std::size_t unknownCount = std::size_t(-1);
+
+
+//- f(std::integral_constant<int, Dim>()) for Dim = dim (2 or 3): the
+//  templates on the dimension are chosen here only
+template<class Function>
+void withDim(const int dim, Function&& f)
+{
+    if (dim == 2)
+    {
+        f(std::integral_constant<int, 2>());
+    }
+    else
+    {
+        f(std::integral_constant<int, 3>());
+    }
+}
 
 
 template<int Dim>
@@ -397,8 +414,9 @@ void mapRotationAwareDim
 }
 
 
-//- Recursive halving: see move()
-void moveLevel
+//- Recursive halving: see move(). Returns whether the motion was one map
+//  of g
+bool moveLevel
 (
     const graph& g,
     const pointWeights& w,
@@ -431,7 +449,7 @@ void moveLevel
     if (nBad == 0 && level >= forcedLevels)
     {
         watch.restart();
-        if (m.rotationAware)
+        if (m.rotationAware())
         {
             mapIncrement(g, w, Y, P, disp, m);
         }
@@ -441,7 +459,7 @@ void moveLevel
         }
         stats.mapTime += watch.seconds();
         ++stats.nSubSteps;
-        return;
+        return true;
     }
 
     // First the same configuration, triangulated nudged towards Y: the
@@ -459,7 +477,7 @@ void moveLevel
             *gN, wN, Y, P, n, disp, level, maxLevels, forcedLevels, stats,
             combine, m
         );
-        return;
+        return false;
     }
 
     if (level >= maxLevels)
@@ -514,6 +532,7 @@ void moveLevel
     {
         disp[i] += half[i];
     }
+    return false;
 }
 
 } // End anonymous namespace
@@ -573,14 +592,10 @@ void mapIncrement
         inc[i] -= x[i];
     }
 
-    if (dim == 2)
+    withDim(dim, [&](auto d)
     {
-        mapIncrementDim<2>(w, inc.data(), disp);
-    }
-    else
-    {
-        mapIncrementDim<3>(w, inc.data(), disp);
-    }
+        mapIncrementDim<decltype(d)::value>(w, inc.data(), disp);
+    });
 }
 
 
@@ -595,14 +610,10 @@ const std::vector<double>& graph::fitMoments(const int* groups) const
       : fitGroups_.empty();
     if (fitMoments_.empty() || !same)
     {
-        if (dim() == 2)
+        withDim(dim(), [&](auto d)
         {
-            fitMomentsDim<2>(*this, groups, fitMoments_);
-        }
-        else
-        {
-            fitMomentsDim<3>(*this, groups, fitMoments_);
-        }
+            fitMomentsDim<decltype(d)::value>(*this, groups, fitMoments_);
+        });
         fitGroups_.assign(groups, groups ? groups + nc : groups);
     }
     return fitMoments_;
@@ -620,14 +631,13 @@ std::vector<double> fitGradients
     double hullGradient[9];
     const std::vector<double> y(g.allPoints(Y, hullGradient));
     std::vector<double> grad(dim*dim*(y.size()/dim));
-    if (dim == 2)
+    withDim(dim, [&](auto d)
     {
-        fitGradientsDim<2>(g, y, groups, hullGradient, grad.data());
-    }
-    else
-    {
-        fitGradientsDim<3>(g, y, groups, hullGradient, grad.data());
-    }
+        fitGradientsDim<decltype(d)::value>
+        (
+            g, y, groups, hullGradient, grad.data()
+        );
+    });
     return grad;
 }
 
@@ -642,7 +652,7 @@ void mapIncrement
     const mapping& m
 )
 {
-    if (!m.rotationAware)
+    if (!m.rotationAware())
     {
         mapIncrement(g, w, Y, disp);
         return;
@@ -668,33 +678,23 @@ void mapIncrement
         inc[i] -= x[i];
     }
 
-    if (dim == 2)
+    withDim(dim, [&](auto d)
     {
-        mapRotationAwareDim<2>(w, x.data(), inc.data(), grad.data(), P, disp);
-    }
-    else
-    {
-        mapRotationAwareDim<3>(w, x.data(), inc.data(), grad.data(), P, disp);
-    }
+        mapRotationAwareDim<decltype(d)::value>
+        (
+            w, x.data(), inc.data(), grad.data(), P, disp
+        );
+    });
 }
 
 
-void move
-(
-    const graph& g,
-    const pointWeights& w,
-    const double* Y,
-    const double* P,
-    std::size_t n,
-    double* disp,
-    int maxLevels,
-    motionStats& stats,
-    const motionHooks& hooks,
-    const mapping& m,
-    const bool validAtY
-)
+motionResult move(const motion& mv, const double* disp0, motionStats& stats)
 {
-    if (w.size() != n)
+    const graph& g = mv.g;
+    const mapping& m = mv.map;
+    const motionHooks& hooks = mv.hooks;
+
+    if (mv.w.size() != mv.n)
     {
         throw error("move: the points were not located in this graph");
     }
@@ -706,60 +706,68 @@ void move
     // The graph's elements that hold points at Y, once for every attempt
     // (the caller may have checked them)
     std::size_t nInvertedAtY = 0;
-    if (!validAtY)
+    if (!mv.validAtY)
     {
         const stopwatch watch;
-        nInvertedAtY = g.nInverted(Y, &w);
+        nInvertedAtY = g.nInverted(mv.Y, &mv.w);
         stats.mapTime += watch.seconds();
     }
 
-    // Work on a copy so that disp is untouched when the motion fails
-    const std::size_t nd = g.dim()*n;
-    for (int forced = 0; forced <= maxLevels; ++forced)
+    // The rotation-aware map at the same sub-steps, before halving
+    mapping rotating(m);
+    rotating.kind = mapping::type::rotationAware;
+    const bool fallback =
+        m.kind == mapping::type::adaptive && bool(hooks.accept);
+
+    const std::size_t nd = g.dim()*mv.n;
+    motionResult result;
+    for (int forced = 0; forced <= mv.maxLevels; ++forced)
     {
-        std::vector<double> result(disp, disp + nd);
-        const int nBuilds = stats.nGraphBuilds, nSubSteps = stats.nSubSteps;
-        moveLevel
-        (
-            g, w, Y, P, n, result.data(), 0, maxLevels, forced, stats,
-            hooks.combineOccupied, m, nInvertedAtY
-        );
+        result.disp.assign(disp0, disp0 + nd);
+        const bool single =
+            moveLevel
+            (
+                g, mv.w, mv.Y, mv.P, mv.n, result.disp.data(), 0,
+                mv.maxLevels, forced, stats, hooks.combineOccupied, m,
+                nInvertedAtY
+            );
 
         // The rotation-aware map is not affine inside an element
-        const bool single =
-            !m.rotationAware
-         && stats.nGraphBuilds == nBuilds && stats.nSubSteps == nSubSteps + 1;
-
         const stopwatch watch;
         const bool accepted =
-            !hooks.accept || hooks.accept(result.data(), single ? &w : nullptr);
+            !hooks.accept
+         || hooks.accept
+            (
+                result.disp.data(),
+                single && !m.rotationAware() ? &mv.w : nullptr
+            );
         stats.checkTime += watch.seconds();
 
         if (accepted)
         {
-            std::copy(result.begin(), result.end(), disp);
-            return;
+            result.path =
+                single ? motionPath::singleMap : motionPath::subSteps;
+            return result;
         }
 
-        // The rotation-aware map at the same sub-steps, before halving
-        if (m.rotationAwareFallback && !m.rotationAware && hooks.accept)
+        if (fallback)
         {
-            mapping rotating(m);
-            rotating.rotationAware = true;
-            std::copy(disp, disp + nd, result.begin());
+            result.disp.assign(disp0, disp0 + nd);
             moveLevel
             (
-                g, w, Y, P, n, result.data(), 0, maxLevels, forced, stats,
-                hooks.combineOccupied, rotating, nInvertedAtY
+                g, mv.w, mv.Y, mv.P, mv.n, result.disp.data(), 0,
+                mv.maxLevels, forced, stats, hooks.combineOccupied, rotating,
+                nInvertedAtY
             );
             const stopwatch watchRotating;
-            const bool acceptedRotating = hooks.accept(result.data(), nullptr);
+            const bool acceptedRotating =
+                hooks.accept(result.disp.data(), nullptr);
             stats.checkTime += watchRotating.seconds();
             if (acceptedRotating)
             {
-                std::copy(result.begin(), result.end(), disp);
                 ++stats.nRotationAware;
-                return;
+                result.path = motionPath::rotationAware;
+                return result;
             }
         }
         ++stats.nRejected;
@@ -767,7 +775,7 @@ void move
 
     std::ostringstream os;
     os  << "the graph stays valid, but the motion inverts cells of the mesh "
-        << "even in " << (1 << maxLevels) << " sub-steps with the graph "
+        << "even in " << (1 << mv.maxLevels) << " sub-steps with the graph "
         << "rebuilt at each. The boundary motion of this step is too large "
         << "for the mesh: take smaller time steps or raise maxSubSteps.";
     throw error(os.str());

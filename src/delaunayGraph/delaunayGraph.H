@@ -60,7 +60,7 @@ Description
     facet to within the sliver's thickness. A point on a control point
     moves with it alone.
 
-    Rotation-aware map (mapping::rotationAware): the barycentric map
+    Rotation-aware map (mapping::type::rotationAware): the barycentric map
     translates the points of an element that joins a rotating body's sharp
     edge to the far field without turning them, and the cells next to the
     edge fold. Each graph point i gets a displacement gradient G_i fitted
@@ -312,7 +312,7 @@ struct motionStats
     int nRejected = 0;
 
     //- Results of the barycentric map rejected and then accepted with the
-    //  rotation-aware map (mapping::rotationAwareFallback)
+    //  rotation-aware map (mapping::type::adaptive)
     int nRotationAware = 0;
 
     //- Deepest halving level reached
@@ -323,10 +323,6 @@ struct motionStats
 
     //- Points mapped with virtual corners, largest over the graphs used
     std::size_t nOutside = 0;
-
-    //- Graph elements inverted in a motion accepted because the moved mesh
-    //  is valid (the caller's decision; 0 otherwise)
-    std::size_t nInvertedAccepted = 0;
 
     //- Seconds spent building graphs, locating points, mapping (with the
     //  graph's orientation checks) and in the accept hook (the mesh check)
@@ -370,23 +366,39 @@ typedef std::function<void(std::vector<char>& occupied)> combineFunction;
 //- How mesh points follow the control points
 struct mapping
 {
-    //- false: the paper's barycentric map, d = sum_k l_k d_k. true: the
-    //  rotation-aware map, d = sum_k l_k [d_k + G_k (x - x_k)], with G_k
-    //  the displacement gradient fitted at vertex k (fitGradients) and x,
-    //  x_k the point and the vertex at the graph's build configuration
-    bool rotationAware = false;
+    //- The map
+    enum class type
+    {
+        //- The paper's barycentric map, d = sum_k l_k d_k
+        barycentric,
 
-    //- With the barycentric map: a result that the accept hook rejects is
-    //  mapped again, at the same number of sub-steps, with the
-    //  rotation-aware map before the step is halved. A motion the paper's
-    //  map carries is unchanged to the bit; one whose cells it would fold
-    //  (a body turning inside a fan of thin layers) takes the map that
-    //  turns the cells beside the body with it.
-    bool rotationAwareFallback = false;
+        //- The rotation-aware map, d = sum_k l_k [d_k + G_k (x - x_k)],
+        //  with G_k the displacement gradient fitted at vertex k
+        //  (fitGradients) and x, x_k the point and the vertex at the
+        //  graph's build configuration
+        rotationAware,
+
+        //- The barycentric map; a result that the accept hook rejects is
+        //  mapped again, at the same number of sub-steps, with the
+        //  rotation-aware map before the step is halved. A motion the
+        //  paper's map carries is unchanged to the bit; one whose cells it
+        //  would fold (a body turning inside a fan of thin layers) takes
+        //  the map that turns the cells beside the body with it. Without
+        //  an accept hook it is the barycentric map.
+        adaptive
+    };
+
+    type kind = type::barycentric;
 
     //- Group of each control point (e.g. its patch), for the fit; empty:
     //  one group
     std::vector<int> groups;
+
+    //- Whether points are mapped with fitted gradients
+    bool rotationAware() const
+    {
+        return kind == type::rotationAware;
+    }
 };
 
 //- Displacement gradient G_i (dim*dim per graph point, row-major,
@@ -441,38 +453,84 @@ std::unique_ptr<graph> buildAndLocate
     const combineFunction& combine = combineFunction()
 );
 
-//- Move n points with graph g from its build configuration to control
-//  positions Y. P are the points' positions at build and w their location
-//  in g. Adds the points' displacement to disp. Where an element of a graph
-//  that holds points would invert, the graph is first rebuilt nudged
-//  towards Y, then the step is halved: the graph moves to the midway
-//  configuration, is rebuilt there, the points are located anew and the
-//  rest is done from there, up to maxLevels halvings. If hooks.accept
-//  rejects the result, the motion is done again (first, with
-//  m.rotationAwareFallback, with the rotation-aware map at the same
-//  halvings) with one more forced halving, up to maxLevels. Throws error if the motion cannot be made
-//  valid; disp is then left as it was. In a decomposed run w must hold the
+//- A motion to be made: n points P located (w) in graph g at its build
+//  configuration, the control points moving to Y
+struct motion
+{
+    motion
+    (
+        const graph& g,
+        const pointWeights& w,
+        const double* Y,
+        const double* P,
+        std::size_t n
+    )
+    :
+        g(g), w(w), Y(Y), P(P), n(n)
+    {}
+
+    const graph& g;
+    const pointWeights& w;
+    const double* Y;
+    const double* P;
+    std::size_t n;
+
+    //- Halvings of the step allowed (2^maxLevels sub-steps)
+    int maxLevels = 6;
+
+    //- The accept decision and the processors' combination
+    motionHooks hooks;
+
+    //- The map
+    mapping map;
+
+    //- The caller has found that no element of g that holds points
+    //  inverts at Y (g.nInverted(Y, &w) is 0): not computed again
+    bool validAtY = false;
+};
+
+//- How an accepted motion was reached
+enum class motionPath
+{
+    //- One map of the graph, whose occupied elements stay positive (with
+    //  the map asked for)
+    singleMap,
+
+    //- Sub-steps (the graph rebuilt at intermediate configurations), or
+    //  one map of the graph rebuilt nudged towards Y
+    subSteps,
+
+    //- The rotation-aware map, the barycentric one having been rejected
+    //  (mapping::type::adaptive)
+    rotationAware
+};
+
+//- An accepted motion
+struct motionResult
+{
+    //- The points' displacements (dim per point): the start's plus the
+    //  motion's
+    std::vector<double> disp;
+
+    //- How it was reached
+    motionPath path = motionPath::singleMap;
+};
+
+//- Make motion mv, from the points' displacements disp0 (dim per point).
+//  Where an element of a graph that holds points would invert, the graph
+//  is first rebuilt nudged towards Y, then the step is halved: the graph
+//  moves to the midway configuration, is rebuilt there, the points are
+//  located anew and the rest is done from there, up to maxLevels halvings.
+//  If hooks.accept rejects the result, the motion is done again (first,
+//  with the adaptive map, with the rotation-aware map at the same
+//  halvings) with one more forced halving, up to maxLevels. Throws error if
+//  the motion cannot be made valid. In a decomposed run w must hold the
 //  occupancy combined over the processors, and hooks.combineOccupied
-//  combines that of the graphs built here. With m.rotationAware the
+//  combines that of the graphs built here. With the rotation-aware map the
 //  gradients are fitted on each graph used, relative to its build
 //  configuration, and hooks.accept gets no single location (the map is
-//  not affine inside an element). validAtY: the caller has found that no
-//  element of g that holds points inverts at Y (g.nInverted(Y, &w) is 0),
-//  which is then not computed again.
-void move
-(
-    const graph& g,
-    const pointWeights& w,
-    const double* Y,
-    const double* P,
-    std::size_t n,
-    double* disp,
-    int maxLevels,
-    motionStats& stats,
-    const motionHooks& hooks = motionHooks(),
-    const mapping& m = mapping(),
-    bool validAtY = false
-);
+//  not affine inside an element).
+motionResult move(const motion& mv, const double* disp0, motionStats& stats);
 
 
 } // End namespace delaunayGraph

@@ -53,17 +53,6 @@ namespace Foam
 }
 
 
-const Foam::Enum
-<
-    Foam::displacementDelaunayGraphMotionSolver::graphUpdateType
->
-Foam::displacementDelaunayGraphMotionSolver::graphUpdateTypeNames
-({
-    { graphUpdateType::FIXED, "fixed" },
-    { graphUpdateType::EVERY_STEP, "everyStep" },
-});
-
-
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
@@ -221,6 +210,26 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
     );
     motionCheck_.reset(new meshMotionCheck(mesh()));
 
+    // The graph policy, on this control set
+    delaunayGraphUpdate::graphWriter writer;
+    if (writeGraph_)
+    {
+        writer =
+            [this]
+            (
+                const delaunayGraph::graph& g,
+                const std::vector<double>& y,
+                const word& timeName
+            )
+            {
+                writeGraphVTK(g, y, timeName);
+            };
+    }
+    graphUpdate_ = delaunayGraphUpdate::New
+    (
+        graphUpdateType_, *space_, *controls_, points0(), time(), writer
+    );
+
     // Sliding patches that cannot be mirrored: named where the user asked
     // for images, they keep the constraint after the map
     const bool askedForImages =
@@ -283,11 +292,16 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
             Info<< " (1/sqrt of the diffusivity's directional factors)";
         }
     }
-    Info<< ", graphUpdate " << graphUpdateTypeNames[graphUpdate_]
-        << ", mapping " << (rotationAware_ ? "rotationAware" : "barycentric");
-    if (!rotationAware_ && rotationAwareFallback_ && checkMeshMotion_)
+    Info<< ", graphUpdate " << graphUpdateType_
+        << ", mapping " << mappingTypeNames[mapping_];
+    if (mapping_ == delaunayGraph::mapping::type::adaptive)
     {
-        Info<< " (rotationAware where the mesh check refuses it)";
+        Info<<
+        (
+            checkMeshMotion_
+          ? " (barycentric; rotationAware where the mesh check refuses it)"
+          : " (barycentric: no mesh check to refuse it)"
+        );
     }
     Info<< endl;
 }
@@ -295,126 +309,86 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
 
 void Foam::displacementDelaunayGraphMotionSolver::clearGraphs()
 {
-    graph0_.reset();
-    rebuilt_.reset();
+    graphUpdate_.clear();
 }
 
 
-const Foam::locatedDelaunayGraph&
-Foam::displacementDelaunayGraphMotionSolver::graph0
-(
-    delaunayGraph::motionStats& stats,
-    const delaunayGraph::combineFunction& combine
-)
+delaunayGraph::mapping
+Foam::displacementDelaunayGraphMotionSolver::motionMapping() const
 {
-    if (!graph0_)
+    delaunayGraph::mapping map;
+    map.kind = mapping_;
+    if (mapping_ != delaunayGraph::mapping::type::barycentric)
     {
-        const word start(time().timeName(time().startTime().value()));
-        graph0_.reset
+        map.groups.assign
         (
-            new locatedDelaunayGraph
-            (
-                *space_, controls_->points0(), points0(), nullptr, start,
-                stats, combine
-            )
+            controls_->groups().begin(), controls_->groups().end()
         );
-        if (writeGraph_)
-        {
-            writeGraphVTK(graph0_->graph(), controls_->points0(), start);
-        }
     }
-    return *graph0_;
+    return map;
 }
 
 
-const Foam::locatedDelaunayGraph*
-Foam::displacementDelaunayGraphMotionSolver::meshDecides
+std::vector<double> Foam::displacementDelaunayGraphMotionSolver::moveFrom
 (
+    const locatedDelaunayGraph& from,
     const std::vector<double>& Y,
     delaunayGraph::motionStats& stats,
     const delaunayGraph::mapping& map,
     const delaunayGraph::combineFunction& combine
 )
 {
-    // The graph fixedGraph would start from, if it is valid at Y: the
-    // usual step. Else that graph's map, if the moved mesh is valid: the
-    // graph on points0, or the one rebuilt since. The inverted elements
-    // that hold points are the same on every processor (the occupancy is
-    // combined)
-    const locatedDelaunayGraph* g = &graph0(stats, combine);
-    delaunayGraph::stopwatch watch;
-    std::size_t nInverted = g->nInverted(Y);
-    if (nInverted && rebuilt_)
-    {
-        g = rebuilt_.get();
-        nInverted = g->nInverted(Y);
-    }
-    stats.mapTime += watch.seconds();
-    if (nInverted == 0)
-    {
-        return nullptr;
-    }
-
-    std::vector<double> disp(g->disp());
-    watch.restart();
-    delaunayGraph::mapIncrement
+    delaunayGraph::motion mv
     (
-        g->graph(), g->weights(), Y.data(), g->points().data(), disp.data(),
-        map
+        from.graph(), from.weights(), Y.data(), from.points().data(),
+        space_->mappedPoints().size()
     );
-    stats.mapTime += watch.seconds();
-
-    watch.restart();
-    const bool accepted = accept(disp.data(), nullptr, *g);
-    stats.checkTime += watch.seconds();
-    if (!accepted)
+    mv.maxLevels = maxSubSteps_;
+    mv.map = map;
+    mv.hooks.combineOccupied = combine;
+    if (checkMeshMotion_)
     {
-        ++stats.nRejected;
-        return nullptr;
-    }
-    ++stats.nSubSteps;
-    stats.nInvertedAccepted = nInverted;
-    return g;
-}
-
-
-const Foam::locatedDelaunayGraph&
-Foam::displacementDelaunayGraphMotionSolver::fixedGraph
-(
-    const std::vector<double>& Y,
-    const vectorField& oldDisp,
-    delaunayGraph::motionStats& stats,
-    const delaunayGraph::combineFunction& combine
-)
-{
-    graph0(stats, combine);
-
-    // The graph on points0 while it stays valid, and at points0 itself
-    // (where it then sub-steps)
-    if
-    (
-        graph0_->valid(Y)
-     || !returnReduce(gMax(mag(oldDisp)) > 0, orOp<bool>())
-    )
-    {
-        return *graph0_;
-    }
-
-    // Else the graph rebuilt last while valid, or one on the current
-    // configuration
-    if (!rebuilt_ || !rebuilt_->valid(Y))
-    {
-        rebuilt_.reset
-        (
-            new locatedDelaunayGraph
+        mv.hooks.accept =
+            [this, &from]
             (
-                *space_, controls_->positions(oldDisp), points0(), &oldDisp,
-                time().timeName(time().value() - time().deltaTValue()),
-                stats, combine
+                const double* d,
+                const delaunayGraph::pointWeights* single
             )
-        );
+            {
+                return accept(d, single, from);
+            };
     }
-    return *rebuilt_;
+
+    // Whether the graph stays valid at Y, once: valid keeps the answer
+    // the fixed policy found (everyStep's new graph is checked here), and
+    // the motion does not count the inversions again
+    mv.validAtY = from.valid(Y);
+
+    try
+    {
+        return delaunayGraph::move(mv, from.disp().data(), stats).disp;
+    }
+    catch (const delaunayGraph::error& err)
+    {
+        FatalErrorInFunction
+            << "Delaunay graph motion of mesh " << mesh().name()
+            << " at time " << time().timeName() << ":" << nl
+            << "    " << err.what() << nl;
+        if (checkMeshMotion_ && constraints_->patchNames().size())
+        {
+            FatalError
+                << "    The points of the constraint patches "
+                << flatOutput(constraints_->patchNames()) << " follow "
+                << "their constraint after the map, which may squeeze the"
+                << nl << "    cells beside them: give such a patch a "
+                << "fixed-value condition (a control patch), or move the "
+                << "body less." << nl;
+        }
+        FatalError
+            << "    Nothing was written for this time."
+            << exit(FatalError);
+    }
+    return std::vector<double>();
 }
 
 
@@ -441,11 +415,34 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
     const locatedDelaunayGraph& from
 )
 {
-    // The displacement that is used: mapped, back in 3D, constrained
+    // The displacement that would be used: mapped, back in 3D, constrained
+    // (OpenFOAM's constraints work on pointDisplacement_, which is then
+    // given back its values: the decision changes nothing)
+    const vectorField current(pointDisplacement_.primitiveField());
     const tmp<vectorField> tmapped(constrain(disp));
-    const vectorField& mapped = tmapped();
-    const vectorField& D = pointDisplacement_.primitiveField();
+    vectorField D(pointDisplacement_.primitiveField());
+    pointDisplacement_.primitiveFieldRef() = current;
 
+    if (!validMotion(D, tmapped(), single, from))
+    {
+        return false;
+    }
+
+    // What solve() writes if this is the motion's result
+    acceptedDisp_.assign(disp, disp + from.disp().size());
+    accepted_.transfer(D);
+    return true;
+}
+
+
+bool Foam::displacementDelaunayGraphMotionSolver::validMotion
+(
+    const vectorField& D,
+    const vectorField& mapped,
+    const delaunayGraph::pointWeights* single,
+    const locatedDelaunayGraph& from
+) const
+{
     const tmp<pointField> tnewPoints(movedPoints(D));
     const pointField& newPoints = tnewPoints();
 
@@ -655,128 +652,43 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     const std::vector<double> Y(controls_->positions(prescribed));
 
     delaunayGraph::motionStats stats;
-    delaunayGraph::motionHooks hooks;
+    const delaunayGraph::mapping map(motionMapping());
+    const delaunayGraph::combineFunction combine =
+        Pstream::parRun()
+      ? delaunayGraph::combineFunction(combineOverProcessors)
+      : delaunayGraph::combineFunction();
+    acceptedDisp_.clear();
 
-    delaunayGraph::mapping map;
-    map.rotationAware = rotationAware_;
-    map.rotationAwareFallback = rotationAwareFallback_ && checkMeshMotion_;
-    if (rotationAware_ || map.rotationAwareFallback)
-    {
-        map.groups.assign
-        (
-            controls_->groups().begin(), controls_->groups().end()
-        );
-    }
-    if (Pstream::parRun())
-    {
-        hooks.combineOccupied = combineOverProcessors;
-    }
+    // 1. The graph the step starts from (none: nothing moves)
+    const locatedDelaunayGraph* from =
+        graphUpdate_->start(Y, oldDisp, stats, combine);
 
-    // 1. The graph the step starts from, and the displacement there: with
-    //    everyStep none if the control points do not move
-    std::unique_ptr<locatedDelaunayGraph> stepGraph;
-    const locatedDelaunayGraph* from = nullptr;
-    std::vector<double> disp;
-
-    if (graphUpdate_ == FIXED)
+    // 2. The motion to Y, sub-stepped where the graph would invert,
+    //    accepted by the check of the constrained displacement
+    const std::vector<double> disp
+    (
+        from
+      ? moveFrom(*from, Y, stats, map, combine)
+      : space_->projectMapped(oldDisp)
+    );
+    if (from && writeGraph_ && time().writeTime())
     {
-        const locatedDelaunayGraph* decided =
-            meshDecides_
-          ? meshDecides(Y, stats, map, hooks.combineOccupied)
-          : nullptr;
-        if (decided)
-        {
-            if (writeGraph_ && time().writeTime())
-            {
-                writeGraphVTK(decided->graph(), Y, time().timeName());
-            }
-            writeLog(stats, decided);
-            return;
-        }
-        from = &fixedGraph(Y, oldDisp, stats, hooks.combineOccupied);
-        if (writeGraph_ && time().writeTime())
-        {
-            writeGraphVTK(from->graph(), Y, time().timeName());
-        }
-    }
-    else
-    {
-        const std::vector<double> X(controls_->positions(oldDisp));
-        if (X != Y)
-        {
-            stepGraph.reset
-            (
-                new locatedDelaunayGraph
-                (
-                    *space_, X, points0(), &oldDisp, time().timeName(),
-                    stats, hooks.combineOccupied
-                )
-            );
-            from = stepGraph.get();
-            if (writeGraph_ && time().writeTime())
-            {
-                writeGraphVTK(from->graph(), X, time().timeName() + "-before");
-                writeGraphVTK(from->graph(), Y, time().timeName());
-            }
-        }
+        writeGraphVTK(from->graph(), Y, time().timeName());
     }
 
-    disp = from ? from->disp() : space_->projectMapped(oldDisp);
-
-    // 2. The motion to Y, sub-stepped where the graph would invert, and the
-    //    accept decision on the constrained displacement
+    // 3. The displacement that is used, written once: the accepted one as
+    //    its check saw it, else the result constrained
     if (from && checkMeshMotion_)
     {
-        hooks.accept =
-            [this, from]
-            (
-                const double* d,
-                const delaunayGraph::pointWeights* single
-            )
-            {
-                return accept(d, single, *from);
-            };
-    }
-
-    if (from)
-    {
-        try
-        {
-            // Whether the graph stays valid at Y, once: valid keeps the
-            // answer fixedGraph found (everyStep's new graph is checked
-            // here), and the motion does not count the inversions again
-            delaunayGraph::move
-            (
-                from->graph(), from->weights(), Y.data(),
-                from->points().data(), space_->mappedPoints().size(),
-                disp.data(), maxSubSteps_, stats, hooks, map, from->valid(Y)
-            );
-        }
-        catch (const delaunayGraph::error& err)
+        if (disp != acceptedDisp_)
         {
             FatalErrorInFunction
-                << "Delaunay graph motion of mesh " << mesh().name()
-                << " at time " << time().timeName() << ":" << nl
-                << "    " << err.what() << nl;
-            if (checkMeshMotion_ && constraints_->patchNames().size())
-            {
-                FatalError
-                    << "    The points of the constraint patches "
-                    << flatOutput(constraints_->patchNames()) << " follow "
-                    << "their constraint after the map, which may squeeze the"
-                    << nl << "    cells beside them: give such a patch a "
-                    << "fixed-value condition (a control patch), or move the "
-                    << "body less." << nl;
-            }
-            FatalError
-                << "    Nothing was written for this time."
-                << exit(FatalError);
+                << "The motion's result is not the displacement its check "
+                << "accepted" << abort(FatalError);
         }
+        pointDisplacement_.primitiveFieldRef() = accepted_;
     }
-
-    // 3. Unchecked: the displacement constrained as it is (the accepted
-    //    one is already in pointDisplacement_)
-    if (!hooks.accept)
+    else
     {
         constrain(disp.data());
     }

@@ -45,7 +45,7 @@ Description
     6. The moved mesh, with the constrained displacement that is used, is
        checked with polyMesh::checkMeshMotion's criteria (checkMeshMotion):
        a motion that would invert a cell is done again, first with the
-       rotation-aware map (below; rotationAwareFallback), then in more
+       rotation-aware map (below; mapping adaptive), then in more
        sub-steps, and if it still would, a FatalError stops the run before
        anything is written.
 
@@ -66,7 +66,7 @@ Description
     body instead of translating. Affine motions stay exact and zero motion
     moves nothing; the map is not affine inside an element, so every cell
     is checked (delaunayGraph.H).
-    By default (rotationAwareFallback) the barycentric map is kept wherever
+    By default (mapping adaptive) the barycentric map is kept wherever
     the check passes it, to the bit, and the rotation-aware map takes the
     steps it refuses (a body turning inside fans of thin layers).
 
@@ -125,20 +125,10 @@ Usage
         // Check the moved mesh's cells; sub-step a motion that inverts any
         checkMeshMotion     true;
 
-        // barycentric: the paper's map; rotationAware: points near a
-        // body turn with it (displacement gradients fitted per patch)
-        mapping             barycentric;
-
-        // With the barycentric map: where the mesh check refuses it, the
-        // rotation-aware map for that (sub-)step before halving it; false:
-        // the paper's map alone
-        rotationAwareFallback true;
-
-        // A fixed graph whose elements would invert: subStep (the paper's
-        // rule) sub-steps; meshDecides (graphUpdate fixed, checkMeshMotion
-        // true) maps with it still if the moved mesh passes the check:
-        // fewer rebuilds, lower quality beside the inverted elements
-        graphInversion      subStep;
+        // adaptive: the paper's barycentric map, and for a step the mesh
+        // check refuses the rotation-aware one (points near a body turn
+        // with it) before halving; barycentric or rotationAware: that map
+        mapping             adaptive;
 
         // Mirror the control points across the flat sliding patches that
         // bound the mesh: their points slide with the motion beside them
@@ -162,19 +152,21 @@ Usage
     velocity solvers (pointMotionU...) is told to use velocityDelaunayGraph.
 
     \table
-        Property           | Description                   | Required | Default
-        patches            | Control patches (names, regex) | no  | see above
-        cornerPointPatches | Patches reduced to bounding-box corners | no | ()
-        graphUpdate        | fixed or everyStep             | no  | fixed
-        maxSubSteps        | Maximum halvings of a step     | no  | 6
-        writeGraph         | Write the graph as VTK         | no  | false
-        checkMeshMotion    | Check the moved mesh, sub-step if needed | no | true
-        mapping            | barycentric or rotationAware   | no  | barycentric
-        rotationAwareFallback | Rotation-aware where the check refuses | no | true
-        graphInversion     | subStep or meshDecides         | no  | subStep
-        mirrorSlipPatches  | Images across flat bounding slip patches | no | true
-        graphScale         | Factors of the graph's coordinates | no | from diffusivity directional, else (1 1 1)
+        Property        | Description                  | Required | Default
+        patches         | Control patches              | no | the fixed-value patches
+        graphUpdate     | fixed or everyStep           | no | fixed
+        mapping         | adaptive, barycentric, rotationAware | no | adaptive
+        checkMeshMotion | Check the moved mesh         | no | true
+        maxSubSteps     | Halvings of a step allowed   | no | 6
+        writeGraph      | Write the graph as VTK       | no | false
+        graphScale      | Factors of the graph's axes  | no | a directional diffusivity's, else (1 1 1)
+        cornerPointPatches | Patches by their corners  | no | ()
+        mirrorSlipPatches  | Images across sliding planes | no | true
     \endtable
+
+    The entries and their defaults are those of delaunayGraphOptions, the
+    one list that the solver reads and checks them by (an unknown entry's
+    FatalIOError prints it); the last two serve special set-ups.
 
     With graphUpdate fixed the graph is built once on points0 and each step
     maps the total displacement while that graph stays valid: the mesh is
@@ -183,14 +175,6 @@ Usage
     invert, the step starts from a graph rebuilt on the current
     configuration instead, kept for the next steps while it stays valid
     (the log names its time; a restart starts from points0 again). With
-    graphInversion meshDecides the graph the step would start from maps it
-    even where its elements would invert, and the check decides: a valid
-    moved mesh is accepted (the log counts the inverted elements), and only
-    an invalid one takes the path above. The graph is then rebuilt only
-    where the mesh needs it (the Table 1 wing: 2 graphs in 20 steps
-    instead of 4), but the cells beside an inverted element, valid, are
-    the worse for it (there: max non-orthogonality 78.6 deg instead of
-    71.3): hence not the default. With
     everyStep the graph is rebuilt on the current configuration at each
     time step and maps the increment, as the paper does for flap
     deployment. writeGraph writes the graph the step started from: with
@@ -208,6 +192,7 @@ See also
     Foam::displacementLaplacianFvMotionSolver
     Foam::pointConstraints
     Foam::meshMotionCheck
+    Foam::delaunayGraphOptions
 
 SourceFiles
     displacementDelaunayGraphMotionSolver.C
@@ -224,6 +209,7 @@ SourceFiles
 #include "delaunayGraphSpace.H"
 #include "delaunayGraphControls.H"
 #include "locatedDelaunayGraph.H"
+#include "delaunayGraphUpdate.H"
 #include "displacementConstraints.H"
 #include "meshMotionCheck.H"
 
@@ -247,15 +233,8 @@ public:
 
     // Public data types
 
-        //- When the graph is built
-        enum graphUpdateType
-        {
-            FIXED,          //!< once, on points0
-            EVERY_STEP      //!< on the current configuration, each step
-        };
-
-        //- Names of graphUpdateType
-        static const Enum<graphUpdateType> graphUpdateTypeNames;
+        //- Names of the maps (mapping)
+        static const Enum<delaunayGraph::mapping::type> mappingTypeNames;
 
 
 private:
@@ -276,8 +255,8 @@ private:
             //- Control patches reduced to their bounding-box corners
             labelHashSet cornerPatches_;
 
-            //- Graph policy
-            graphUpdateType graphUpdate_;
+            //- Graph policy: a delaunayGraphUpdate type
+            word graphUpdateType_;
 
             //- Maximum halving levels of a step
             label maxSubSteps_;
@@ -289,13 +268,10 @@ private:
             //  a motion that would invert cells
             bool checkMeshMotion_;
 
-            //- The map: rotationAware (else barycentric)
-            bool rotationAware_;
-
-            //- rotationAwareFallback: a (sub-)step whose barycentric map
-            //  the mesh check refuses is mapped rotation-aware before
-            //  halving
-            bool rotationAwareFallback_;
+            //- The map: barycentric, rotationAware, or adaptive (the
+            //  barycentric map, and rotation-aware where the mesh check
+            //  refuses it)
+            delaunayGraph::mapping::type mapping_;
 
             //- mirrorSlipPatches: the control points' images across the
             //  flat sliding patches that bound the mesh
@@ -308,10 +284,6 @@ private:
             //- No graphScale given: the factors came from a directional
             //  diffusivity left by a Laplacian solver
             bool graphScaleFromDiffusivity_;
-
-            //- graphInversion meshDecides: a fixed graph that would invert
-            //  maps the step still if the moved mesh passes the check
-            bool meshDecides_;
 
             //- The cell zone this solver moves (cellZone, as
             //  dynamicMultiMotionSolverFvMesh gives it), else empty: the
@@ -342,14 +314,18 @@ private:
             labelList heldAtRest_;
 
 
-        // Graphs (graphUpdate fixed)
+            //- The graph policy (graphUpdate), with the graphs it built
+            autoPtr<delaunayGraphUpdate> graphUpdate_;
 
-            //- The graph on points0
-            std::unique_ptr<locatedDelaunayGraph> graph0_;
 
-            //- The graph rebuilt where graph0_ would invert, kept while it
-            //  stays valid
-            std::unique_ptr<locatedDelaunayGraph> rebuilt_;
+        // The accepted motion of the step (checkMeshMotion)
+
+            //- The motion's result that the check accepted (nDim per
+            //  mapped point)
+            std::vector<double> acceptedDisp_;
+
+            //- That result constrained: the displacement that is used
+            vectorField accepted_;
 
 
     // Private Member Functions
@@ -401,34 +377,19 @@ private:
             //- Forget the graphs
             void clearGraphs();
 
-            //- The graph on points0 (made at the first call)
-            const locatedDelaunayGraph& graph0
-            (
-                delaunayGraph::motionStats& stats,
-                const delaunayGraph::combineFunction& combine
-            );
+            //- The map of the step (mapping), with the control points'
+            //  groups where it fits gradients
+            delaunayGraph::mapping motionMapping() const;
 
-            //- graphInversion meshDecides: where the graph a fixed step
-            //  would start from (on points0, or rebuilt since) would invert
-            //  at Y, that graph if its map gives a mesh that passes the
-            //  check (the displacement then in pointDisplacement_); else
-            //  null
-            const locatedDelaunayGraph* meshDecides
+            //- The motion from graph from to the control positions Y: the
+            //  mapped displacement it reaches, accepted by the check
+            //  (checkMeshMotion). A FatalError if it cannot be made valid
+            std::vector<double> moveFrom
             (
+                const locatedDelaunayGraph& from,
                 const std::vector<double>& Y,
                 delaunayGraph::motionStats& stats,
                 const delaunayGraph::mapping& map,
-                const delaunayGraph::combineFunction& combine
-            );
-
-            //- The graph a fixed-graph step starts from: the graph on
-            //  points0, or where that would invert at Y the graph rebuilt
-            //  last, or one rebuilt on the current configuration
-            const locatedDelaunayGraph& fixedGraph
-            (
-                const std::vector<double>& Y,
-                const vectorField& oldDisp,
-                delaunayGraph::motionStats& stats,
                 const delaunayGraph::combineFunction& combine
             );
 
@@ -444,16 +405,29 @@ private:
             tmp<vectorField> constrain(const double* disp);
 
             //- The accept decision on a motion's result (the mapped
-            //  displacement): constrained into pointDisplacement_, whether
-            //  the moved mesh satisfies checkMeshMotion's criteria. single:
-            //  the location of the points if the result is one map of one
-            //  valid graph (from), else null.
+            //  displacement): whether the mesh moved by it, constrained,
+            //  satisfies checkMeshMotion's criteria. pointDisplacement_ is
+            //  left as it was; an accepted result and its constrained
+            //  displacement are kept (acceptedDisp_, accepted_) for
+            //  solve() to write. single: the location of the points if the
+            //  result is one map of one valid graph (from), else null.
             bool accept
             (
                 const double* disp,
                 const delaunayGraph::pointWeights* single,
                 const locatedDelaunayGraph& from
             );
+
+            //- Whether the mesh moved by the constrained displacement D
+            //  (mapped: before the constraints) is valid; single as for
+            //  accept
+            bool validMotion
+            (
+                const vectorField& D,
+                const vectorField& mapped,
+                const delaunayGraph::pointWeights* single,
+                const locatedDelaunayGraph& from
+            ) const;
 
 
         //- dict, after a check that the case gives a displacement: a case

@@ -21,6 +21,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "displacementDelaunayGraphMotionSolver.H"
+#include "delaunayGraphOptions.H"
 #include "delaunayGraph.H"
 #include "Enum.H"
 #include "fixedValuePointPatchFields.H"
@@ -36,26 +37,6 @@ Description
 namespace
 {
 
-//- The map
-enum mappingType { BARYCENTRIC, ROTATION_AWARE };
-
-const Foam::Enum<mappingType> mappingTypeNames
-({
-    { mappingType::BARYCENTRIC, "barycentric" },
-    { mappingType::ROTATION_AWARE, "rotationAware" },
-});
-
-
-//- What a fixed graph whose elements would invert does
-enum graphInversionType { SUB_STEP, MESH_DECIDES };
-
-const Foam::Enum<graphInversionType> graphInversionTypeNames
-({
-    { graphInversionType::SUB_STEP, "subStep" },
-    { graphInversionType::MESH_DECIDES, "meshDecides" },
-});
-
-
 //- Seconds with three significant digits, whatever the stream precision
 std::string formatSeconds(double t)
 {
@@ -66,6 +47,25 @@ std::string formatSeconds(double t)
 }
 
 
+//- The value of an enumerated option, else its default (delaunayGraphOptions)
+template<class EnumType>
+EnumType readEnum
+(
+    const Foam::Enum<EnumType>& names,
+    const Foam::dictionary& dict,
+    const char* key
+)
+{
+    using namespace Foam;
+    return names.getOrDefault
+    (
+        key,
+        dict,
+        names[word(delaunayGraphOptions::find(key).defaultValue)]
+    );
+}
+
+
 //- Whether key names a coefficients dictionary (<name>Coeffs)
 bool isCoeffsName(const Foam::word& key)
 {
@@ -73,6 +73,17 @@ bool isCoeffsName(const Foam::word& key)
 }
 
 } // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<delaunayGraph::mapping::type>
+Foam::displacementDelaunayGraphMotionSolver::mappingTypeNames
+({
+    { delaunayGraph::mapping::type::barycentric, "barycentric" },
+    { delaunayGraph::mapping::type::rotationAware, "rotationAware" },
+    { delaunayGraph::mapping::type::adaptive, "adaptive" },
+});
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -229,39 +240,28 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     // A misspelt keyword is an error, not a silent default
     if (found(coeffsName_))
     {
-        DynamicList<word> valid
-        ({
-            "patches", "cornerPointPatches", "graphUpdate", "maxSubSteps",
-            "writeGraph", "checkMeshMotion", "mapping", "graphInversion",
-            "mirrorSlipPatches", "rotationAwareFallback", "graphScale"
-        });
-        valid.append(extraEntries_);
+        DynamicList<word> extra(extraEntries_);
         if
         (
             extraEntries_.found("solidBodyMotionFunction")
          && dict.found("solidBodyMotionFunction")
         )
         {
-            valid.append(dict.get<word>("solidBodyMotionFunction") + "Coeffs");
+            extra.append(dict.get<word>("solidBodyMotionFunction") + "Coeffs");
         }
-
-        for (const entry& e : dict)
-        {
-            if (!valid.found(e.keyword()))
-            {
-                FatalIOErrorInFunction(dict)
-                    << "Unknown entry '" << e.keyword() << "' in "
-                    << dict.name() << nl
-                    << "    Valid entries: " << flatOutput(valid) << nl
-                    << exit(FatalIOError);
-            }
-        }
+        delaunayGraphOptions::checkEntries(dict, extra);
     }
 
-    graphUpdate_ =
-        graphUpdateTypeNames.getOrDefault("graphUpdate", dict, FIXED);
-
-    maxSubSteps_ = dict.getOrDefault<label>("maxSubSteps", 6);
+    // The values, and the defaults of the one list of options
+    graphUpdateType_ = delaunayGraphOptions::get<word>(dict, "graphUpdate");
+    delaunayGraphUpdate::check(graphUpdateType_, dict);
+    mapping_ = readEnum(mappingTypeNames, dict, "mapping");
+    checkMeshMotion_ =
+        delaunayGraphOptions::get<bool>(dict, "checkMeshMotion");
+    maxSubSteps_ = delaunayGraphOptions::get<label>(dict, "maxSubSteps");
+    writeGraph_ = delaunayGraphOptions::get<bool>(dict, "writeGraph");
+    mirrorSlipPatches_ =
+        delaunayGraphOptions::get<bool>(dict, "mirrorSlipPatches");
 
     if (maxSubSteps_ < 0 || maxSubSteps_ > 20)
     {
@@ -275,45 +275,15 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     // beside motionSolver
     cellZoneName_ = getOrDefault<word>("cellZone", word::null);
 
-    writeGraph_ = dict.getOrDefault<bool>("writeGraph", false);
-    checkMeshMotion_ = dict.getOrDefault<bool>("checkMeshMotion", true);
-    rotationAware_ =
-        mappingTypeNames.getOrDefault("mapping", dict, BARYCENTRIC)
-     == ROTATION_AWARE;
-
-    rotationAwareFallback_ =
-        dict.getOrDefault<bool>("rotationAwareFallback", true);
-
-    // On by default: sliding walls slide with the motion beside them
-    // (OpenFOAM's oscillatingBox: 7.3 deg against 25.2 without images)
-    mirrorSlipPatches_ =
-        dict.getOrDefault<bool>("mirrorSlipPatches", true);
-
     // Checked with the graph's space (delaunayGraphSpace), which knows a
-    // 2D case's plane
-    graphScale_ = dict.getOrDefault<vector>("graphScale", vector::one);
-    graphScaleFromDiffusivity_ = false;
-    if (!dict.found("graphScale"))
-    {
-        graphScale_ = directionalDiffusivityScale();
-        graphScaleFromDiffusivity_ = graphScale_ != vector::one;
-    }
-
-    // The mesh may decide only where the check guarantees it: graphUpdate
-    // fixed with checkMeshMotion. Not the default: the cells beside an
-    // inverted element keep their orientation but lose quality
-    const bool canDecide = graphUpdate_ == FIXED && checkMeshMotion_;
-    meshDecides_ =
-        graphInversionTypeNames.getOrDefault("graphInversion", dict, SUB_STEP)
-     == MESH_DECIDES;
-    if (meshDecides_ && !canDecide)
-    {
-        FatalIOErrorInFunction(dict)
-            << "graphInversion meshDecides in " << dict.name() << " needs "
-            << "graphUpdate fixed and checkMeshMotion true (the mesh check "
-            << "is then the guarantee): set those, or graphInversion "
-            << "subStep." << exit(FatalIOError);
-    }
+    // 2D case's plane. Without it, a directional diffusivity's
+    graphScaleFromDiffusivity_ = !dict.found("graphScale");
+    graphScale_ =
+        graphScaleFromDiffusivity_
+      ? directionalDiffusivityScale()
+      : dict.get<vector>("graphScale");
+    graphScaleFromDiffusivity_ =
+        graphScaleFromDiffusivity_ && graphScale_ != vector::one;
 
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
 
@@ -519,7 +489,7 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
     const scalar tCheck = returnReduce(stats.checkTime, maxOp<scalar>());
 
     Info<< typeName << ": graph ";
-    if (g && g == rebuilt_.get())
+    if (graphUpdate_ && graphUpdate_->rebuilt(g))
     {
         Info<< "of time " << g->timeName() << ", ";
     }
@@ -533,11 +503,6 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
     else
     {
         Info<< controls_->size() << " control points";
-    }
-    if (stats.nInvertedAccepted)
-    {
-        Info<< ", " << label(stats.nInvertedAccepted)
-            << " element(s) inverted, the mesh valid";
     }
     if (stats.nRotationAware)
     {

@@ -52,25 +52,11 @@ Foam::locatedDelaunayGraph::locatedDelaunayGraph
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-std::size_t Foam::locatedDelaunayGraph::nInverted
-(
-    const std::vector<double>& Y
-) const
-{
-    if (Y != invertedAt_)
-    {
-        nInvertedAt_ = graph_->nInverted(Y.data(), &weights_);
-        invertedAt_ = Y;
-    }
-    return nInvertedAt_;
-}
-
-
 bool Foam::locatedDelaunayGraph::valid(const std::vector<double>& Y) const
 {
-    if (Y == invertedAt_)
+    if (Y == validAt_)
     {
-        return nInvertedAt_ == 0;
+        return true;
     }
     const std::size_t e = graph_->firstInverted(Y.data(), &weights_, witness_);
     if (e < graph_->nElements())
@@ -78,8 +64,7 @@ bool Foam::locatedDelaunayGraph::valid(const std::vector<double>& Y) const
         witness_ = e;
         return false;
     }
-    invertedAt_ = Y;
-    nInvertedAt_ = 0;
+    validAt_ = Y;
     return true;
 }
 

@@ -94,10 +94,9 @@ class locatedDelaunayGraph
         //- Cells that straddle the elements holding points, once found
         mutable std::unique_ptr<bitSet> straddling_;
 
-        //- The last control points nInverted was asked for, and its answer:
-        //  a step with graphInversion meshDecides asks twice for one Y
-        mutable std::vector<double> invertedAt_;
-        mutable std::size_t nInvertedAt_ = 0;
+        //- The last control points found valid: a fixed graph's step asks
+        //  twice for one Y (which graph, then the motion)
+        mutable std::vector<double> validAt_;
 
         //- The inverted element valid found last, tried first next time
         mutable std::size_t witness_ = 0;
@@ -163,14 +162,10 @@ public:
             return timeName_;
         }
 
-        //- Number of the elements that hold points and do not stay
-        //  positive with the control points at Y (the last answer kept)
-        std::size_t nInverted(const std::vector<double>& Y) const;
-
         //- Whether every element that holds points stays positive with the
-        //  control points at Y: as nInverted(Y) == 0, but an inverted
-        //  graph is known from one element, the last one found inverted,
-        //  while it stays inverted (the graph on points0 after a rebuild)
+        //  control points at Y. An inverted graph is known from one
+        //  element, the last one found inverted, while it stays inverted
+        //  (the graph on points0 after a rebuild)
         bool valid(const std::vector<double>& Y) const;
 
         //- The cells whose points are not all in one element that holds

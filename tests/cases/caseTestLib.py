@@ -96,6 +96,12 @@ class Case:
             cwd=self.path, stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL)
 
+    def remove(self, dictFile, entry):
+        subprocess.check_call(
+            ['foamDictionary', '-entry', entry, '-remove', dictFile],
+            cwd=self.path, stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL)
+
     def write(self, relPath, text):
         with open(self.file(relPath), 'w') as f:
             f.write(text)

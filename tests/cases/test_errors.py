@@ -6,6 +6,7 @@ misspelt coefficients dictionary, a body left 'calculated') are named;
 graph entries changed during the run rebuild the graph.
 """
 
+import os
 import re
 import shutil
 
@@ -48,10 +49,17 @@ BAD_DICTIONARIES = [
     ('maxSubSteps', 'many', ['maxSubSteps']),
     ('maxSubSteps', '-1', ['maxSubSteps', 'out of range']),
     ('writeGraph', 'sometimes', ['writeGraph']),
-    ('mapping', 'rotating', ['rotating', 'rotationAware', 'barycentric']),
-    ('graphInversion', 'sometimes', ['sometimes', 'subStep', 'meshDecides']),
+    ('mapping', 'rotating', ['rotating', 'rotationAware', 'barycentric',
+                             'adaptive']),
+    ('graphInversion', 'subStep', ["Unknown entry 'graphInversion'",
+                                   'graphInversion is gone']),
     ('mirrorSlipPatches', 'sometimes', ['mirrorSlipPatches']),
-    ('rotationAwareFallback', 'sometimes', ['rotationAwareFallback']),
+    ('rotationAwareFallback', 'false', ["Unknown entry "
+                                        "'rotationAwareFallback'",
+                                        "'mapping barycentric' for false"]),
+    ('rotationAwarFallback', 'true', [
+        "Unknown entry 'rotationAwarFallback'",
+        '| mapping | adaptive, barycentric or rotationAware |']),
     ('graphScale', '(1 0 1)', ['graphScale (1 0 1)', 'must be positive']),
     ('graphScale', '(1 1e-7 1)', ['graphScale', 'within a factor 1e6']),
     ('graphScale', '(1 -1 1)', ['graphScale', 'must be positive']),
@@ -86,17 +94,70 @@ def box2D_dictionaryErrorsNameTheEntry(runDir):
     check("Control patch 'farField' has pointDisplacement condition 'slip'"
           in log, log[-1500:])
 
-    # The mesh may decide only where the mesh is checked
-    case = newCase('box2D', runDir, 'badGraphInversion')
-    for entry, value in [('graphInversion', 'meshDecides'),
-                         ('checkMeshMotion', 'false')]:
-        case.set('constant/dynamicMeshDict',
-                 'displacementDelaunayGraphCoeffs/' + entry, value)
+    return '%d bad entries and a non-prescribing condition named' \
+        % len(BAD_DICTIONARIES)
+
+
+PROJECT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..')
+
+
+def markdownRows(text, header):
+    """The rows (lists of cells, backticks dropped) of the markdown table
+    whose header row starts with header"""
+    lines = text.splitlines()
+    start = next(i for i, l in enumerate(lines)
+                 if l.strip().startswith(header))
+    rows = []
+    for line in lines[start + 2:]:
+        line = line.strip()
+        if not line.startswith('|'):
+            break
+        rows.append([c.strip().replace('`', '')
+                     for c in line.strip('|').split('|')])
+    return rows
+
+
+@test
+def box2D_optionsTableIsTheDocumentedOne(runDir):
+    """The one list of options (delaunayGraphOptions) as an unknown entry's
+    FatalIOError prints it is the table of README.md (the same rows), and
+    names the entries, in order, with their defaults, of docs/reference.md
+    and of the solver header's Usage table; at most 7 are essential."""
+    case = newCase('box2D', runDir, 'optionsTable')
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/mapingg', 'adaptive')
     log = case.run('moveDynamicMesh', fail=True)
-    check('FOAM FATAL IO ERROR' in log and 'graphInversion meshDecides'
-          in log and 'checkMeshMotion true' in log, log[-1500:])
-    return '%d bad entries, a bad combination and a non-prescribing ' \
-        'condition named' % len(BAD_DICTIONARIES)
+    schema = markdownRows(log, '| entry | values | default | what |')
+    names = [r[0] for r in schema]
+    check(len(names) >= 5 and len(set(names)) == len(names),
+          'no table of options in the error:\n' + log[-3000:])
+    essential = [r[0] for r in schema if not r[3].startswith('(advanced)')]
+    check(len(essential) <= 7, 'essential entries: %s' % essential)
+
+    readme = open(os.path.join(PROJECT, 'README.md')).read()
+    got = markdownRows(readme, '| entry | values | default | what |')
+    check(got == schema, 'README.md\'s table is not the schema:\n%s\n'
+          'the schema (the error of an unknown entry):\n%s'
+          % ('\n'.join(map(str, got)), '\n'.join(map(str, schema))))
+
+    ref = open(os.path.join(PROJECT, 'docs', 'reference.md')).read()
+    got = [(r[0], r[2]) for r in markdownRows(ref, '| entry | meaning |')]
+    check(got == [(r[0], r[2]) for r in schema],
+          'docs/reference.md: entries and defaults %s, the schema %s'
+          % (got, [(r[0], r[2]) for r in schema]))
+
+    header = open(os.path.join(
+        PROJECT, 'src', 'displacementDelaunayGraph',
+        'displacementDelaunayGraphMotionSolver.H')).read()
+    table = header[header.index('\\table'):header.index('\\endtable')]
+    got = [[c.strip() for c in l.split('|')]
+           for l in table.splitlines()[2:] if '|' in l]
+    got = [(c[0], c[-1]) for c in got]
+    check(got == [(r[0], r[2]) for r in schema],
+          'the solver header\'s table: %s, the schema %s'
+          % (got, [(r[0], r[2]) for r in schema]))
+    return '%d entries (%d essential): README, docs/reference.md and the ' \
+        'header agree with the schema' % (len(names), len(essential))
 
 
 @test

@@ -4,9 +4,8 @@ the points bit for bit after an out-and-back motion; a rigid rotation or a
 general affine motion of the whole boundary is reproduced inside (graph
 fixed and rebuilt every step); decomposed runs (2, 3, 4 processors, sub-steps
 decided alike, processors without a control point) give the serial points;
-graphInversion meshDecides; a restart continues the trajectory. Most of
-them also run in the variants (VARIANT_COEFFS: a scaled graph, the
-rotation-aware map).
+a restart continues the trajectory. Most of them also run in the variants
+(VARIANT_COEFFS: a scaled graph, the rotation-aware map).
 """
 
 import math
@@ -231,82 +230,6 @@ def sphere3D_subSteppedParallelMatchesSerial(runDir):
         value           uniform (0 0 0);
     }
 """)
-
-
-def graphBuilds(log):
-    return sum(int(n) for n in re.findall(r'\((\d+) build\(s\)', log))
-
-
-@test
-def sphere3D_graphInversionMeshDecides(runDir):
-    """graphInversion meshDecides: the body turned 40 deg and back in 24
-    steps, graph fixed. Where the graph on points0 inverts, its map is
-    kept if the moved mesh passes the check: fewer graphs than subStep,
-    every mesh valid, back at zero bit for bit, 2 processors as serial."""
-    turn = """    {
-        type            affineMotionDisplacement;
-        origin          (0 0 0);
-        axis            (0.3 0.4 1);
-        angle           table ((0 0) (0.5 40) (1 0));
-        value           uniform (0 0 0);
-    }
-"""
-    cases = {}
-    for policy in ['subStep', 'meshDecides', 'meshDecidesPar']:
-        case = newCase('sphere3D', runDir, 'graphInversion-' + policy)
-        case.set('system/controlDict', 'deltaT', '%.17g' % (1/24))
-        case.set('system/controlDict', 'writeInterval', '4')
-        pd = open(case.file('0', 'pointDisplacement')).read()
-        pd = re.sub(r'(\n    (body|sphere)\n)    \{.*?\n    \}\n',
-                    r'\1' + turn, pd, flags=re.S)
-        case.write('0/pointDisplacement', pd)
-        case.set('constant/dynamicMeshDict',
-                 'displacementDelaunayGraphCoeffs/graphInversion',
-                 policy.replace('Par', ''))
-        cases[policy] = case
-
-    logs = {p: cases[p].run('moveDynamicMesh')
-            for p in ['subStep', 'meshDecides']}
-    par = cases['meshDecidesPar']
-    decompose(par, 2)
-    logs['meshDecidesPar'] = par.run('moveDynamicMesh', np_=2)
-    par.run('reconstructPar')
-
-    nKept = len(re.findall(r'element\(s\) inverted, the mesh valid',
-                           logs['meshDecides']))
-    check(nKept > 0, 'the graph never inverted: the test shows nothing')
-    check('element(s) inverted' not in logs['subStep'],
-          'subStep kept an inverted graph')
-    builds = {p: graphBuilds(logs[p]) for p in logs}
-    check(builds['meshDecides'] < builds['subStep'],
-          'meshDecides built %(meshDecides)d graphs, subStep %(subStep)d'
-          % builds)
-    check(stepLines(logs['meshDecidesPar']) and
-          [l.split(';')[0] for l in stepLines(logs['meshDecidesPar'])]
-          == [l.split(';')[0] for l in stepLines(logs['meshDecides'])],
-          'parallel decided unlike serial')
-
-    quality = {}
-    for p in ['subStep', 'meshDecides']:
-        figs = checkMeshAllTimes(cases[p])
-        check(len(figs) >= 6 and all(f['valid'] for f in figs.values()),
-              '%s: an invalid mesh among %s' % (p, sorted(figs)))
-        quality[p] = max(f['maxNonOrth'] for f in figs.values())
-
-    p0 = cases['meshDecides'].points()
-    p1 = cases['meshDecides'].points('1')
-    nDiff = int(np.sum(np.any(p1 != p0, axis=1)))
-    check(nDiff == 0, '%d points not back at zero bit for bit' % nDiff)
-    worst = 0
-    for t in cases['meshDecides'].times()[1:]:
-        ps, pp = cases['meshDecides'].points(t), par.points(t)
-        worst = max(worst, np.abs(ps - pp).max())
-    check(worst == 0, 'parallel differs from serial by %.3g' % worst)
-    return ('%d steps kept an inverted graph; graphs built %d (subStep %d); '
-            'max non-orth %.1f (subStep %.1f); back bit for bit; 2 '
-            'processors equal serial'
-            % (nKept, builds['meshDecides'], builds['subStep'],
-               quality['meshDecides'], quality['subStep']))
 
 
 @test

@@ -25,8 +25,9 @@ def pitchCase(runDir, label, degrees, steps, mapping='rotationAware',
               solver='displacementDelaunayGraph', check=True, extra=None):
     """The two-element aerofoil of the failing class (gmsh boundary layers,
     fans at the sharp trailing edges) pitched rigidly about the quarter
-    chord by degrees in steps equal time steps, graph fixed. Returns the
-    case and the moveDynamicMesh log (which may have failed)."""
+    chord by degrees in steps equal time steps, graph fixed (mapping None:
+    no entry, the default). Returns the case and the moveDynamicMesh log
+    (which may have failed)."""
     case = newCase('aerofoil2D', runDir, label)
     # Each patch: foamDictionary writes the $pitch macro expanded
     for patch in ['aerofoil', 'flap']:
@@ -34,8 +35,11 @@ def pitchCase(runDir, label, degrees, steps, mapping='rotationAware',
                  'table ((0 0) (1 %g))' % degrees)
     case.set('system/controlDict', 'deltaT', '%.17g' % (1.0/steps))
     if solver == 'displacementDelaunayGraph':
-        case.set('constant/dynamicMeshDict',
-                 'displacementDelaunayGraphCoeffs/mapping', mapping)
+        key = 'displacementDelaunayGraphCoeffs/mapping'
+        if mapping:
+            case.set('constant/dynamicMeshDict', key, mapping)
+        else:
+            case.remove('constant/dynamicMeshDict', key)
         if not check:
             case.set('constant/dynamicMeshDict',
                      'displacementDelaunayGraphCoeffs/checkMeshMotion',
@@ -120,15 +124,14 @@ def aerofoil2D_barycentricMapFailsOnIt(runDir):
     fallback), 60 degrees in 20 steps stops (cells would invert in any
     number of sub-steps); without the mesh check it writes inverted
     cells."""
-    paper = {'rotationAwareFallback': 'false'}
     case, log, rc = pitchCase(runDir, 'barycentric', 60, 20,
-                              mapping='barycentric', extra=paper)
+                              mapping='barycentric')
     check(rc != 0 and 'inverts cells of the mesh' in log,
           'the barycentric map should fail on this mesh:\n' + log[-1500:])
     reached = case.times()[-1]
     check(float(reached) < 1, 'reached %s' % reached)
     case, log, rc = pitchCase(runDir, 'barycentricUnchecked', 60, 20,
-                              mapping='barycentric', check=False, extra=paper)
+                              mapping='barycentric', check=False)
     check(rc == 0, 'moveDynamicMesh failed:\n' + log[-1500:])
     q = checkMeshAllTimes(case)['1']
     check(not q['valid'], 'the unchecked barycentric map should tangle')
@@ -145,9 +148,10 @@ def aerofoil2D_defaultFallsBackToRotationAware(runDir):
     (the paper's map alone, run beside, until it stops); the others say
     they took the rotation-aware map."""
     case, log, rc = pitchCase(runDir, 'defaultFallback', 60, 20,
-                              mapping='barycentric')
+                              mapping=None)
     check(rc == 0, 'moveDynamicMesh failed:\n' + log[-2000:])
-    check('(rotationAware where the mesh check refuses it)' in log,
+    check('mapping adaptive (barycentric; rotationAware where the mesh '
+          'check refuses it)' in log,
           'the fallback is not announced:\n' + log[:3000])
     q = checkMeshAllTimes(case)
     check(len(q) == 21, 'checked %d times, expected 21' % len(q))
@@ -160,8 +164,7 @@ def aerofoil2D_defaultFallsBackToRotationAware(runDir):
           % fellBack)
 
     paper, plog, prc = pitchCase(runDir, 'defaultFallbackPaper', 60, 20,
-                                 mapping='barycentric',
-                                 extra={'rotationAwareFallback': 'false'})
+                                 mapping='barycentric')
     check(prc != 0, 'the paper\'s map alone should stop here')
     shared = [t for t in paper.times() if t != '0']
     check(shared, 'the paper\'s map wrote no step')
@@ -417,8 +420,8 @@ def aerofoil2D_qualityTable(runDir):
     table in runDir/aerofoil2D-quality.md."""
     angles = [0, 30, 60, 90, 120]
     runs = [
-        ('default (barycentric, rotation-aware where refused)',
-         dict(mapping='barycentric')),
+        ('default (adaptive: barycentric, rotation-aware where refused)',
+         dict(mapping=None)),
         ('rotation-aware map', dict(mapping='rotationAware')),
         ('barycentric map (paper, checkMeshMotion false)',
          dict(mapping='barycentric', check=False)),
@@ -464,8 +467,8 @@ def aerofoil2D_qualityTable(runDir):
     with open(os.path.join(runDir, 'aerofoil2D-quality.md'), 'w') as f:
         f.write(table)
     print(table)
-    for name in ['rotation-aware map',
-                 'default (barycentric, rotation-aware where refused)']:
+    default = 'default (adaptive: barycentric, rotation-aware where refused)'
+    for name in ['rotation-aware map', default]:
         for a in [30, 60, 90]:
             check(a in results[name] and results[name][a]['valid'],
                   '%s invalid at %d deg' % (name, a))

@@ -36,6 +36,34 @@ using namespace delaunayGraph;
 namespace
 {
 
+//- A motion in positional form, for brevity here: adds its displacement to
+//  disp and returns how it was reached
+motionPath moveTo
+(
+    const graph& g,
+    const pointWeights& w,
+    const double* Y,
+    const double* P,
+    std::size_t n,
+    double* disp,
+    int maxLevels,
+    motionStats& stats,
+    const motionHooks& hooks = motionHooks(),
+    const mapping& m = mapping(),
+    bool validAtY = false
+)
+{
+    motion mv(g, w, Y, P, n);
+    mv.maxLevels = maxLevels;
+    mv.hooks = hooks;
+    mv.map = m;
+    mv.validAtY = validAtY;
+    const motionResult result(move(mv, disp, stats));
+    std::copy(result.disp.begin(), result.disp.end(), disp);
+    return result.path;
+}
+
+
 typedef std::vector<double> field;
 
 //- Control points: box corners, points on the box faces and a "body" of
@@ -242,7 +270,7 @@ TEST_P(coreTest, affineMotionsAreReproducedExactly)
 
         field disp(P.size(), 0.0);
         motionStats stats;
-        move(g, w, Y.data(), P.data(), n, disp.data(), 6, stats);
+        moveTo(g, w, Y.data(), P.data(), n, disp.data(), 6, stats);
         EXPECT_EQ(stats.nSubSteps, 1) << m.name;
 
         double maxErr = 0;
@@ -269,7 +297,7 @@ TEST_P(coreTest, zeroDisplacementReturnsEveryPointBitForBit)
 
     field disp(P.size(), 0.0);
     motionStats stats;
-    move(g, w, X.data(), P.data(), n, disp.data(), 6, stats);
+    moveTo(g, w, X.data(), P.data(), n, disp.data(), 6, stats);
 
     for (std::size_t i = 0; i < P.size(); ++i)
     {
@@ -318,8 +346,8 @@ TEST_P(coreTest, firstInvertedFindsAnElementNInvertedCounts)
     ASSERT_EQ(g.firstInverted(Y.data(), &L.w, 0), nElem);
     field counted(L.P.size(), 0.0), known(L.P.size(), 0.0);
     motionStats stats;
-    move(g, L.w, Y.data(), L.P.data(), L.n, counted.data(), 4, stats);
-    move
+    moveTo(g, L.w, Y.data(), L.P.data(), L.n, counted.data(), 4, stats);
+    moveTo
     (
         g, L.w, Y.data(), L.P.data(), L.n, known.data(), 4, stats,
         motionHooks(), mapping(), true
@@ -349,7 +377,7 @@ TEST_P(coreTest, invertingMotionIsSubSteppedAndValid)
         motionStats stats;
         EXPECT_THROW
         (
-            move(g, w, Y.data(), P.data(), n, disp.data(), 0, stats),
+            moveTo(g, w, Y.data(), P.data(), n, disp.data(), 0, stats),
             error
         );
         EXPECT_TRUE(std::all_of(disp.begin(), disp.end(),
@@ -358,7 +386,7 @@ TEST_P(coreTest, invertingMotionIsSubSteppedAndValid)
 
     field disp(P.size(), 0.0);
     motionStats stats;
-    move(g, w, Y.data(), P.data(), n, disp.data(), 8, stats);
+    moveTo(g, w, Y.data(), P.data(), n, disp.data(), 8, stats);
     EXPECT_GT(stats.nSubSteps, 1);
     EXPECT_GT(stats.nGraphBuilds, 0);
 
@@ -406,7 +434,14 @@ TEST_P(coreTest, subStepsAreHalvesWithTheGraphRebuiltBetween)
 
         field disp(P.size(), 0.0);
         motionStats stats;
-        move(g, w, Y.data(), P.data(), n, disp.data(), 8, stats);
+        const motionPath path =
+            moveTo(g, w, Y.data(), P.data(), n, disp.data(), 8, stats);
+        EXPECT_EQ
+        (
+            path,
+            stats.nSubSteps == 1 && stats.nGraphBuilds == 0
+          ? motionPath::singleMap : motionPath::subSteps
+        );
         if (stats.nSubSteps != 2) continue;
         found = true;
         EXPECT_EQ(stats.nGraphBuilds, 2);
@@ -480,7 +515,7 @@ TEST_P(coreTest, pointsOutsideTheHullAreExtrapolatedAndCounted)
     const field expected = affine(dim, P, H, b);
     field disp(P.size(), 0.0);
     motionStats stats;
-    move(g, w, Y.data(), P.data(), n, disp.data(), 4, stats);
+    moveTo(g, w, Y.data(), P.data(), n, disp.data(), 4, stats);
     EXPECT_EQ(stats.nOutside, 2u);
     for (std::size_t i = 0; i < P.size(); ++i)
     {
@@ -594,7 +629,7 @@ TEST_P(coreTest, flatBoundariesNeitherSliverNorDisconnect)
     g.locate(P.data(), 1, w);
     field disp(dim, 0.0);
     motionStats stats;
-    move(g, w, B.data(), P.data(), 1, disp.data(), 6, stats);
+    moveTo(g, w, B.data(), P.data(), 1, disp.data(), 6, stats);
     EXPECT_LE(stats.nSubSteps, 4);
     EXPECT_GT(disp[dim - 1], 0.05) << "the point does not follow the wall";
 }
@@ -782,7 +817,11 @@ TEST_P(coreTest, randomLargeMotionsNeverTangleSilently)
                 }
                 return valid(d);
             };
-            move(g, w, Y.data(), P.data(), n, disp.data(), 5, stats, {accept, {}});
+            moveTo
+            (
+                g, w, Y.data(), P.data(), n, disp.data(), 5, stats,
+                {accept, {}}
+            );
             ASSERT_TRUE(valid(disp.data())) << "trial " << trial;
             ++nAccepted;
             nSubStepped += stats.nSubSteps > 1;
@@ -904,7 +943,7 @@ TEST_P(coreTest, rotationAwareAffineMotionsAreExactWithSeveralGroups)
     g.locate(P.data(), n, w);
 
     mapping m;
-    m.rotationAware = true;
+    m.kind = mapping::type::rotationAware;
     m.groups = boxBodyGroups(dim, X);
 
     for (const affineMotion& mo : affineMotions())
@@ -933,7 +972,7 @@ TEST_P(coreTest, rotationAwareAffineMotionsAreExactWithSeveralGroups)
 
         field disp(P.size(), 0.0);
         motionStats stats;
-        move
+        moveTo
         (
             g, w, Y.data(), P.data(), n, disp.data(), 6, stats,
             motionHooks(), m
@@ -973,7 +1012,7 @@ TEST_P(coreTest, rotationAwareAffineMotionsAreExactWithAFlatPatch)
     g.locate(P.data(), n, w);
 
     mapping m;
-    m.rotationAware = true;
+    m.kind = mapping::type::rotationAware;
     m.groups = groups;
 
     const double H[3][3] = {{1.1, 0.4, 0.1}, {-0.3, 0.9, 0.3}, {0.2, 0, 1}};
@@ -992,7 +1031,7 @@ TEST_P(coreTest, rotationAwareAffineMotionsAreExactWithAFlatPatch)
 
     field disp(P.size(), 0.0);
     motionStats stats;
-    move
+    moveTo
     (
         g, w, Y.data(), P.data(), n, disp.data(), 6, stats, motionHooks(), m
     );
@@ -1012,7 +1051,7 @@ TEST_P(coreTest, rotationAwareZeroMotionIsBitForBit)
     g.locate(P.data(), n, w);
 
     mapping m;
-    m.rotationAware = true;
+    m.kind = mapping::type::rotationAware;
     m.groups = boxBodyGroups(dim, X);
 
     const std::vector<double> G = fitGradients(g, X.data(), m.groups.data());
@@ -1023,7 +1062,7 @@ TEST_P(coreTest, rotationAwareZeroMotionIsBitForBit)
 
     field disp(P.size(), 0.0);
     motionStats stats;
-    move
+    moveTo
     (
         g, w, X.data(), P.data(), n, disp.data(), 6, stats, motionHooks(), m
     );
@@ -1087,7 +1126,7 @@ TEST_P(coreTest, rotationAwareMapRotatesPointsBehindASharpEdge)
     {
         field disp(P.size(), 0.0);
         motionStats stats;
-        move
+        moveTo
         (
             g, w, Y.data(), P.data(), n, disp.data(), 0, stats,
             motionHooks(), m
@@ -1122,7 +1161,7 @@ TEST_P(coreTest, rotationAwareMapRotatesPointsBehindASharpEdge)
 
     mapping barycentric;
     mapping rotationAware;
-    rotationAware.rotationAware = true;
+    rotationAware.kind = mapping::type::rotationAware;
     rotationAware.groups = groups;
 
     const double errOld = worstJacobianError(barycentric);
@@ -1146,7 +1185,7 @@ TEST_P(coreTest, rotationAwareSubStepsAreHalvesWithTheGraphRebuiltBetween)
     const std::size_t nBox = 1 << dim;
 
     mapping m;
-    m.rotationAware = true;
+    m.kind = mapping::type::rotationAware;
     m.groups = boxBodyGroups(dim, X);
 
     const graph g(dim, X.data(), nc);
@@ -1165,7 +1204,7 @@ TEST_P(coreTest, rotationAwareSubStepsAreHalvesWithTheGraphRebuiltBetween)
 
         field disp(P.size(), 0.0);
         motionStats stats;
-        move
+        moveTo
         (
             g, w, Y.data(), P.data(), n, disp.data(), 8, stats,
             motionHooks(), m
@@ -1201,7 +1240,7 @@ TEST_P(coreTest, rotationAwareSubStepsAreHalvesWithTheGraphRebuiltBetween)
         // Not the barycentric map's result: the fit is in use
         field bary(P.size(), 0.0);
         motionStats statsB;
-        move(g, w, Y.data(), P.data(), n, bary.data(), 8, statsB);
+        moveTo(g, w, Y.data(), P.data(), n, bary.data(), 8, statsB);
         double diff = 0;
         for (std::size_t i = 0; i < P.size(); ++i)
         {
@@ -1229,7 +1268,9 @@ TEST_P(coreTest, rotationAwareAcceptHookGetsNoSingleLocation)
     for (const bool rotationAware : {false, true})
     {
         mapping m;
-        m.rotationAware = rotationAware;
+        m.kind =
+            rotationAware
+          ? mapping::type::rotationAware : mapping::type::barycentric;
         motionHooks hooks;
         int nCalls = 0;
         const pointWeights* got = &w;
@@ -1241,7 +1282,14 @@ TEST_P(coreTest, rotationAwareAcceptHookGetsNoSingleLocation)
         };
         field disp(P.size(), 0.0);
         motionStats stats;
-        move(g, w, Y.data(), P.data(), n, disp.data(), 6, stats, hooks, m);
+        EXPECT_EQ
+        (
+            moveTo
+            (
+                g, w, Y.data(), P.data(), n, disp.data(), 6, stats, hooks, m
+            ),
+            motionPath::singleMap
+        );
         ASSERT_EQ(stats.nSubSteps, 1);
         EXPECT_EQ(nCalls, 1);
         EXPECT_EQ(got, rotationAware ? nullptr : &w);
@@ -1249,7 +1297,7 @@ TEST_P(coreTest, rotationAwareAcceptHookGetsNoSingleLocation)
 }
 
 
-TEST_P(coreTest, rotationAwareFallbackOnlyWhereTheBarycentricMapIsRefused)
+TEST_P(coreTest, adaptiveMapIsRotationAwareOnlyWhereTheBarycentricIsRefused)
 {
     // The slender body pitched 20 degrees: with the fallback, a check
     // that passes everything keeps the paper's map to the bit; one that
@@ -1278,13 +1326,17 @@ TEST_P(coreTest, rotationAwareFallbackOnlyWhereTheBarycentricMapIsRefused)
     g.locate(P.data(), n, w);
     ASSERT_EQ(g.nInverted(Y.data(), &w), 0u);
 
+    motionPath path = motionPath::singleMap;
     auto run = [&](const mapping& m, const acceptFunction& accept,
                    motionStats& stats)
     {
         motionHooks hooks;
         hooks.accept = accept;
         field disp(P.size(), 0.0);
-        move(g, w, Y.data(), P.data(), n, disp.data(), 2, stats, hooks, m);
+        path = moveTo
+        (
+            g, w, Y.data(), P.data(), n, disp.data(), 2, stats, hooks, m
+        );
         return disp;
     };
     const acceptFunction all = [](const double*, const pointWeights*)
@@ -1294,10 +1346,10 @@ TEST_P(coreTest, rotationAwareFallbackOnlyWhereTheBarycentricMapIsRefused)
 
     mapping paper;
     mapping rotating;
-    rotating.rotationAware = true;
+    rotating.kind = mapping::type::rotationAware;
     rotating.groups = groups;
     mapping fallback;
-    fallback.rotationAwareFallback = true;
+    fallback.kind = mapping::type::adaptive;
     fallback.groups = groups;
 
     motionStats s0, s1, s2;
@@ -1308,6 +1360,7 @@ TEST_P(coreTest, rotationAwareFallbackOnlyWhereTheBarycentricMapIsRefused)
     // Everything passes: the paper's map
     EXPECT_EQ(run(fallback, all, s1), dPaper);
     EXPECT_EQ(s1.nRotationAware, 0);
+    EXPECT_EQ(path, motionPath::singleMap);
 
     // The paper's result refused: the rotation-aware one, not halved
     const acceptFunction notPaper = [&](const double* d, const pointWeights*)
@@ -1315,6 +1368,7 @@ TEST_P(coreTest, rotationAwareFallbackOnlyWhereTheBarycentricMapIsRefused)
         return !std::equal(dPaper.begin(), dPaper.end(), d);
     };
     EXPECT_EQ(run(fallback, notPaper, s2), dRotating);
+    EXPECT_EQ(path, motionPath::rotationAware);
     EXPECT_EQ(s2.nRotationAware, 1);
     EXPECT_EQ(s2.nRejected, 0);
     EXPECT_EQ(s2.nGraphBuilds, 0);
@@ -1329,6 +1383,7 @@ TEST_P(coreTest, rotationAwareFallbackOnlyWhereTheBarycentricMapIsRefused)
     };
     motionStats s3;
     run(fallback, third, s3);
+    EXPECT_EQ(path, motionPath::subSteps);
     EXPECT_EQ(nCalls, 3);
     EXPECT_EQ(s3.nRejected, 1);
     EXPECT_EQ(s3.nRotationAware, 0);
@@ -1349,13 +1404,13 @@ TEST_P(coreTest, rotationAwareWrongGroupCountIsAnError)
     pointWeights w;
     g.locate(P.data(), P.size()/dim, w);
     mapping m;
-    m.rotationAware = true;
+    m.kind = mapping::type::rotationAware;
     m.groups.assign(3, 0);
     field disp(P.size(), 0.0);
     motionStats stats;
     EXPECT_THROW
     (
-        move
+        moveTo
         (
             g, w, X.data(), P.data(), P.size()/dim, disp.data(), 6, stats,
             motionHooks(), m

@@ -1,0 +1,105 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fixedDelaunayGraphUpdate.H"
+#include "addToRunTimeSelectionTable.H"
+#include "PstreamReduceOps.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace delaunayGraphUpdates
+{
+    defineTypeNameAndDebug(fixed, 0);
+    addToRunTimeSelectionTable(delaunayGraphUpdate, fixed, components);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::delaunayGraphUpdates::fixed::fixed
+(
+    const delaunayGraphSpace& space,
+    const delaunayGraphControls& controls,
+    const pointField& points0,
+    const Time& time,
+    const graphWriter& writeGraph
+)
+:
+    delaunayGraphUpdate(space, controls, points0, time, writeGraph)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::locatedDelaunayGraph* Foam::delaunayGraphUpdates::fixed::start
+(
+    const std::vector<double>& Y,
+    const vectorField& oldDisp,
+    delaunayGraph::motionStats& stats,
+    const delaunayGraph::combineFunction& combine
+)
+{
+    if (!graph0_)
+    {
+        const word start(time_.timeName(time_.startTime().value()));
+        graph0_.reset
+        (
+            new locatedDelaunayGraph
+            (
+                space_, controls_.points0(), points0_, nullptr, start,
+                stats, combine
+            )
+        );
+        if (writeGraph_)
+        {
+            writeGraph_(graph0_->graph(), controls_.points0(), start);
+        }
+    }
+
+    // The graph on points0 while it stays valid, and at points0 itself
+    // (where it then sub-steps)
+    if
+    (
+        graph0_->valid(Y)
+     || !returnReduce(gMax(mag(oldDisp)) > 0, orOp<bool>())
+    )
+    {
+        return graph0_.get();
+    }
+
+    // Else the graph rebuilt last while valid, or one on the current
+    // configuration
+    if (!rebuilt_ || !rebuilt_->valid(Y))
+    {
+        rebuilt_.reset
+        (
+            new locatedDelaunayGraph
+            (
+                space_, controls_.positions(oldDisp), points0_, &oldDisp,
+                time_.timeName(time_.value() - time_.deltaTValue()),
+                stats, combine
+            )
+        );
+    }
+    return rebuilt_.get();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,123 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+Class
+    Foam::delaunayGraphUpdates::fixed
+
+Description
+    The graph policy graphUpdate fixed: the graph is built once on points0
+    and each step maps the total displacement while that graph stays valid,
+    so that the mesh is a function of the boundary displacement alone (an
+    oscillation returns exactly to the original mesh). Where the graph on
+    points0 would invert at a step's control positions, the step starts
+    from a graph rebuilt on the current configuration instead, kept for the
+    next steps while it stays valid. At points0 itself (no displacement
+    yet) the graph on points0 serves, and the motion sub-steps.
+
+Usage
+    In displacementDelaunayGraphCoeffs:
+    \verbatim
+    graphUpdate     fixed;
+    \endverbatim
+
+SourceFiles
+    fixedDelaunayGraphUpdate.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef delaunayGraphUpdates_fixed_H
+#define delaunayGraphUpdates_fixed_H
+
+#include "delaunayGraphUpdate.H"
+
+#include <memory>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace delaunayGraphUpdates
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class fixed Declaration
+\*---------------------------------------------------------------------------*/
+
+class fixed
+:
+    public delaunayGraphUpdate
+{
+    // Private data
+
+        //- The graph on points0, made at the first step
+        std::unique_ptr<locatedDelaunayGraph> graph0_;
+
+        //- The graph rebuilt where graph0_ would invert, kept while it
+        //  stays valid
+        std::unique_ptr<locatedDelaunayGraph> rebuilt_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("fixed");
+
+
+    // Constructors
+
+        //- Construct from components
+        fixed
+        (
+            const delaunayGraphSpace& space,
+            const delaunayGraphControls& controls,
+            const pointField& points0,
+            const Time& time,
+            const graphWriter& writeGraph
+        );
+
+
+    //- Destructor
+    virtual ~fixed() = default;
+
+
+    // Member Functions
+
+        //- The graph a step to Y starts from
+        virtual const locatedDelaunayGraph* start
+        (
+            const std::vector<double>& Y,
+            const vectorField& oldDisp,
+            delaunayGraph::motionStats& stats,
+            const delaunayGraph::combineFunction& combine
+        );
+
+        //- Whether g is the graph rebuilt since points0
+        virtual bool rebuilt(const locatedDelaunayGraph* g) const
+        {
+            return g && g == rebuilt_.get();
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace delaunayGraphUpdates
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
