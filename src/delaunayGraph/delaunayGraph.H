@@ -73,8 +73,10 @@ Description
     element, so the mesh check must see every cell.
 
 SourceFiles
-    delaunayGraph.C
-    delaunayGraphCGAL.C
+    delaunayGraph.C (the map, the motion and its sub-steps)
+    delaunayGraphGradients.C (the rotation-aware map's gradients)
+    hullFit.C (the virtual corners' affine fit)
+    delaunayGraphCGAL.C (the graph: the only CGAL translation unit)
 
 \*---------------------------------------------------------------------------*/
 

@@ -18,7 +18,7 @@ Description
     Delaunay_triangulation_3 with the control-point index as vertex info and
     the element index as cell info; walk location with a hint over spatially
     sorted queries; exact orientation checks. No location hierarchy
-    (Fast_location): a hinted locate bypasses it, and it cost a fifth of the
+    (Fast_location): a hinted locate bypasses it, and it adds to every
     build.
 
     The only translation unit that includes CGAL. No OpenFOAM headers here.
@@ -26,6 +26,8 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "delaunayGraph.H"
+#include "hullFit.H"
+#include "mortonOrder.H"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -386,105 +388,6 @@ struct cgal3
 constexpr std::size_t prefetchDistance = 16;
 
 
-//- Spread the low bits of x (21 in 3D, 32 in 2D) to every Dim-th bit:
-//  the Morton code's share of one coordinate
-template<int Dim>
-inline std::uint64_t spreadBits(std::uint64_t x)
-{
-    static constexpr int shift[2][5] = {{16, 8, 4, 2, 1}, {32, 16, 8, 4, 2}};
-    static constexpr std::uint64_t mask[2][6] =
-    {
-        {
-            0xffffffffull, 0x0000ffff0000ffffull, 0x00ff00ff00ff00ffull,
-            0x0f0f0f0f0f0f0f0full, 0x3333333333333333ull,
-            0x5555555555555555ull
-        },
-        {
-            0x1fffffull, 0x1f00000000ffffull, 0x1f0000ff0000ffull,
-            0x100f00f00f00f00full, 0x10c30c30c30c30c3ull,
-            0x1249249249249249ull
-        }
-    };
-    constexpr int d = Dim == 3;
-    x &= mask[d][0];
-    for (int k = 0; k < 5; ++k)
-    {
-        x = (x | x << shift[d][k]) & mask[d][k + 1];
-    }
-    return x;
-}
-
-
-//- The n points q (Dim coordinates each) in the order of a Morton
-//  (Z-order) curve on their bounding box: the keys radix-sorted, 16 bits
-//  a pass. CGAL's hilbert_sort (indirect nth_element) was 40 % of a
-//  locate of millions of points; the walks are as short
-template<int Dim>
-std::vector<std::uint32_t> mortonOrder(const double* q, const std::size_t n)
-{
-    constexpr int bits = Dim == 3 ? 21 : 32;
-    const double maxQ = double((std::uint64_t(1) << bits) - 1);
-    double lo[Dim], scale[Dim];
-    for (int k = 0; k < Dim; ++k)
-    {
-        double a = std::numeric_limits<double>::max(), b = -a;
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            a = std::min(a, q[Dim*i + k]);
-            b = std::max(b, q[Dim*i + k]);
-        }
-        lo[k] = a;
-        scale[k] = b > a ? maxQ/(b - a) : 0;
-    }
-
-    std::vector<std::uint64_t> key(n), keyTmp(n);
-    std::vector<std::uint32_t> order(n), orderTmp(n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        std::uint64_t code = 0;
-        for (int k = 0; k < Dim; ++k)
-        {
-            double c = (q[Dim*i + k] - lo[k])*scale[k];
-            c = c >= 0 ? std::min(c, maxQ) : 0;     // NaN too
-            const std::uint64_t u = std::uint64_t(c);
-            code |= spreadBits<Dim>(u) << k;
-        }
-        key[i] = code;
-        order[i] = std::uint32_t(i);
-    }
-
-    std::vector<std::size_t> count(1 << 16);
-    for (int shift = 0; shift < 64; shift += 16)
-    {
-        std::fill(count.begin(), count.end(), 0);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            ++count[(key[i] >> shift) & 0xffff];
-        }
-        if (n && count[(key[0] >> shift) & 0xffff] == n)
-        {
-            continue;   // one digit: the pass changes nothing
-        }
-        std::size_t sum = 0;
-        for (std::size_t& c : count)
-        {
-            const std::size_t ci = c;
-            c = sum;
-            sum += ci;
-        }
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const std::size_t d = count[(key[i] >> shift) & 0xffff]++;
-            keyTmp[d] = key[i];
-            orderTmp[d] = order[i];
-        }
-        key.swap(keyTmp);
-        order.swap(orderTmp);
-    }
-    return order;
-}
-
-
 /*---------------------------------------------------------------------------*\
                           Class graphDim Declaration
 \*---------------------------------------------------------------------------*/
@@ -742,8 +645,7 @@ public:
             // The walk order is not the points' order: the query and the
             // results of a point some walks ahead are fetched now, so that
             // a mesh numbered far from space (gmsh's) locates as fast as
-            // one numbered along it (8 M points in 3D: 0.43 us a point
-            // instead of 0.56)
+            // one numbered along it
             if (k + prefetchDistance < n)
             {
                 const std::size_t a = order[k + prefetchDistance];
@@ -900,35 +802,6 @@ private:
 };
 
 
-//- Solve the n x n system A x = b (n <= 4) by Gaussian elimination with
-//  partial pivoting; false if singular
-bool solve(int n, double A[4][4], double b[4])
-{
-    for (int c = 0; c < n; ++c)
-    {
-        int p = c;
-        for (int r = c + 1; r < n; ++r)
-        {
-            if (std::abs(A[r][c]) > std::abs(A[p][c])) p = r;
-        }
-        if (A[p][c] == 0) return false;
-        std::swap(A[p], A[c]);
-        std::swap(b[p], b[c]);
-        for (int r = c + 1; r < n; ++r)
-        {
-            const double f = A[r][c]/A[c][c];
-            for (int k = c; k < n; ++k) A[r][k] -= f*A[c][k];
-            b[r] -= f*b[c];
-        }
-    }
-    for (int c = n - 1; c >= 0; --c)
-    {
-        for (int k = c + 1; k < n; ++k) b[c] -= A[c][k]*b[k];
-        b[c] /= A[c][c];
-    }
-    return true;
-}
-
 } // End anonymous namespace
 
 
@@ -1058,41 +931,9 @@ std::vector<double> graph::allPoints(const double* y, double* gradient) const
     // Least-squares affine fit of the hull's displacement, d = A (x - c) + b
     // about the hull's centroid c: exact for an affine motion, zero for a
     // fixed hull
-    const std::vector<int>& h = impl_->hull_;
     double c[3] = {0, 0, 0};
-    for (const int i : h)
-    {
-        for (int k = 0; k < dim; ++k) c[k] += x[dim*i + k]/h.size();
-    }
-
-    double M[4][4] = {};
-    double rhs[3][4] = {};
-    for (const int i : h)
-    {
-        double r[4] = {0, 0, 0, 0};
-        for (int k = 0; k < dim; ++k) r[k] = x[dim*i + k] - c[k];
-        r[dim] = 1;
-        for (int a = 0; a <= dim; ++a)
-        {
-            for (int b = 0; b <= dim; ++b) M[a][b] += r[a]*r[b];
-            for (int k = 0; k < dim; ++k)
-            {
-                rhs[k][a] += r[a]*(y[dim*i + k] - x[dim*i + k]);
-            }
-        }
-    }
-
     double coeffs[3][4] = {};
-    for (int k = 0; k < dim; ++k)
-    {
-        double A[4][4];
-        std::copy(&M[0][0], &M[0][0] + 16, &A[0][0]);
-        std::copy(rhs[k], rhs[k] + 4, coeffs[k]);
-        if (!solve(dim + 1, A, coeffs[k]))
-        {
-            throw error("the hull of the control points is degenerate");
-        }
-    }
+    hullAffineFit(dim, x, y, impl_->hull_, c, coeffs);
 
     if (gradient)
     {
