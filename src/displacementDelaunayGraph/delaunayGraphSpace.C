@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "delaunayGraphSpace.H"
+#include "OStringStream.H"
 #include "emptyPolyPatch.H"
 #include "twoDPointCorrector.H"
 #include "SubField.H"
@@ -45,7 +46,7 @@ Foam::vector Foam::delaunayGraphSpace::unprojectVector(const double* x) const
 }
 
 
-void Foam::delaunayGraphSpace::checkScale(const dictionary& dict) const
+Foam::string Foam::delaunayGraphSpace::scaleProblem() const
 {
     // Factors far apart would leave the graph's predicates only round-off
     // to decide by
@@ -53,25 +54,21 @@ void Foam::delaunayGraphSpace::checkScale(const dictionary& dict) const
     const scalar hi = cmptMax(scale_);
     if (!(lo > 0) || !(hi < GREAT) || hi > 1e6*lo)
     {
-        FatalIOErrorInFunction(dict)
-            << "graphScale " << scale_ << " in " << dict.name()
-            << ": the factors of the graph's coordinates along x, y and z "
-            << "must be positive and within a factor 1e6 of each other, "
-            << "e.g. graphScale (1 0.1 1) to join points across y."
-            << exit(FatalIOError);
+        return
+            "the factors of the graph's coordinates along x, y and z must be "
+            "positive and within a factor 1e6 of each other";
     }
 
     // 2D: the scaling must keep the plane (its normal an eigenvector)
     const vector sn(cmptMultiply(scale_, normal_));
     if (nDim_ == 2 && mag(sn ^ normal_) > 1e-12*mag(sn))
     {
-        FatalIOErrorInFunction(dict)
-            << "graphScale " << scale_ << " in " << dict.name()
-            << " does not keep the plane of this 2D case (normal "
-            << normal_ << "): scale only along the plane's coordinate "
-            << "axes, or give every axis of the normal the same factor."
-            << exit(FatalIOError);
+        OStringStream os;
+        os  << "the scaling does not keep the plane of this 2D case (normal "
+            << normal_ << ")";
+        return os.str();
     }
+    return string();
 }
 
 
@@ -175,7 +172,8 @@ Foam::delaunayGraphSpace::delaunayGraphSpace
     const polyMesh& mesh,
     const pointField& points0,
     const vector& scale,
-    const dictionary& dict
+    const dictionary& dict,
+    const bool optionalScale
 )
 :
     mesh_(mesh),
@@ -188,7 +186,22 @@ Foam::delaunayGraphSpace::delaunayGraphSpace
     inLayer_(points0.size(), true)
 {
     calcPlane();
-    checkScale(dict);
+
+    const string problem(scaleProblem());
+    if (problem.size() && optionalScale)
+    {
+        scaleDropped_ = problem;
+        scale_ = vector::one;
+    }
+    else if (problem.size())
+    {
+        FatalIOErrorInFunction(dict)
+            << "graphScale " << scale_ << " in " << dict.name() << ": "
+            << problem.c_str() << ". Scale only along the plane's "
+            << "coordinate axes in 2D (or give every axis of the normal the "
+            << "same factor), e.g. graphScale (1 0.1 1) to join points "
+            << "across y." << exit(FatalIOError);
+    }
 
     // 2D: the graph lives in the front layer's plane
     if (nDim_ == 2)

@@ -98,6 +98,10 @@ class delaunayGraphSpace
         //- Factors of the graph's coordinates along the coordinate axes
         vector scale_;
 
+        //- Why the factors given were not taken (an optional scale), else
+        //  empty
+        string scaleDropped_;
+
         //- Points in the graph's layer: the front layer in 2D, all in 3D
         boolList inLayer_;
 
@@ -132,8 +136,9 @@ class delaunayGraphSpace
         //  plane)
         vector unprojectVector(const double* x) const;
 
-        //- Check the factors: positive, and in 2D with the plane
-        void checkScale(const dictionary& dict) const;
+        //- What is wrong with the factors (not positive, too far apart,
+        //  in 2D not keeping the plane), or empty
+        string scaleProblem() const;
 
         //- Find the plane of a 2D case, if any
         void calcPlane();
@@ -154,18 +159,33 @@ public:
 
         //- Construct for a mesh at its reference points (points0), with
         //  the factors of the graph's coordinates (the entry graphScale of
-        //  dict, named in its errors). A reduction: every processor
-        //  constructs it.
+        //  dict, named in its errors). Factors that cannot serve are a
+        //  FatalIOError, or with optionalScale (factors the user did not
+        //  give) none are used and scaleDropped() says why. A reduction:
+        //  every processor constructs it.
         delaunayGraphSpace
         (
             const polyMesh& mesh,
             const pointField& points0,
             const vector& scale,
-            const dictionary& dict
+            const dictionary& dict,
+            const bool optionalScale = false
         );
 
 
     // Member Functions
+
+        //- Why an optional scale was not used, or empty
+        const string& scaleDropped() const
+        {
+            return scaleDropped_;
+        }
+
+        //- The factors of the graph's coordinates
+        const vector& scale() const
+        {
+            return scale_;
+        }
 
         //- Dimension of the graph
         label nDim() const

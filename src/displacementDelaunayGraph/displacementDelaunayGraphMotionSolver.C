@@ -188,10 +188,25 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
     DynamicList<label> heldPoints;
     makeZone(heldPoints);
 
+    // A scaling taken from a diffusivity that cannot serve this mesh is
+    // dropped with a note (the user did not ask for it), a given one is an
+    // error
     space_.reset
     (
-        new delaunayGraphSpace(mesh(), points0(), graphScale_, coeffDict())
+        new delaunayGraphSpace
+        (
+            mesh(), points0(), graphScale_, coeffDict(),
+            graphScaleFromDiffusivity_
+        )
     );
+    if (space_->scaleDropped().size())
+    {
+        Info<< typeName << ": the diffusivity's directional factors give "
+            << "the graph the scaling " << graphScale_ << ", which is not "
+            << "used: " << space_->scaleDropped().c_str() << "." << endl;
+        graphScale_ = space_->scale();
+        graphScaleFromDiffusivity_ = false;
+    }
     constraints_.reset
     (
         new displacementConstraints

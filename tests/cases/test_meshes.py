@@ -198,5 +198,19 @@ def box2D_tiltedPlane(runDir):
     log = case.run('moveDynamicMesh', fail=True)
     check('FOAM FATAL IO ERROR' in log and 'does not keep the plane' in log,
           'graphScale (1 0.1 1) in a tilted plane: ' + log[-1500:])
+
+    # The same factors from a Laplacian solver's directional diffusivity
+    # left in the case (the user did not write graphScale): not used, with
+    # a note, and the run is the unscaled one to the bit
+    case.remove('constant/dynamicMeshDict',
+                'displacementDelaunayGraphCoeffs/graphScale')
+    case.set('constant/dynamicMeshDict', 'diffusivity', 'directional (1 100 1)')
+    log = case.run('moveDynamicMesh')
+    check('which is not used: the scaling does not keep the plane' in log,
+          'no note of the unused scaling:\n' + log[-2000:])
+    check('coordinates scaled by' not in log, 'the graph was scaled')
+    check(np.all(case.points('0.5') == pHalf),
+          'not the unscaled run\'s points')
     return 'normal %s: in-plane to %.1g, returned bit for bit; ' \
-        'graphScale (1 0.1 1) refused' % (np.round(n, 3), normalDrift)
+        'graphScale (1 0.1 1) refused, from a diffusivity unused with a ' \
+        'note' % (np.round(n, 3), normalDrift)
