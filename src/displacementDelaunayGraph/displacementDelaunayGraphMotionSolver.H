@@ -51,46 +51,21 @@ Description
 
     A case one cell thick with empty front and back patches is 2D
     (delaunayGraphSpace). The graph has 2^d virtual corners beyond the
-    control points' bounding box, moving with the least-squares affine fit
-    of the hull's displacement, so that points outside the hull of the
-    control points (possible with cornerPointPatches or a restricted patch
-    list, or by round-off) are interpolated towards the far field's affine
-    motion.
-
-    With mapping rotationAware each control point carries a displacement
-    gradient fitted to its graph neighbours on the same patch (a rigid
-    body: its rotation; a fixed far field: zero), and a mesh point moves
-    by the barycentric sum of its element's vertex displacements plus
-    their gradients times its offset from each vertex: points behind a
-    sharp trailing edge, whose elements reach the far field, turn with the
-    body instead of translating. Affine motions stay exact and zero motion
-    moves nothing; the map is not affine inside an element, so every cell
-    is checked (delaunayGraph.H).
-    By default (mapping adaptive) the barycentric map is kept wherever
-    the check passes it, to the bit, and the rotation-aware map takes the
-    steps it refuses (a body turning inside fans of thin layers).
-
-    By default (mirrorSlipPatches) the control points' mirror images
-    across the flat sliding patches that bound the mesh (slip, symmetry,
-    symmetryPlane, fixedNormalSlip, zeroGradient walls) join the graph, so
-    that those planes slide with the motion beside them; an affine motion
-    is then exact inside where it is symmetric about the planes, as a
-    motion that keeps them does.
-
-    With graphScale the graph is the Delaunay graph of the control points
-    with their coordinates scaled along x, y and z: the weights of a point
-    in an element do not change under the scaling, only which control
-    points the graph joins. A factor below 1 joins points across its
-    direction into elements that move them together, as OpenFOAM's
-    directional diffusivity does. Without graphScale, a 'diffusivity
-    directional (kx ky kz)' left in the case by a Laplacian solver gives
-    the factors 1/sqrt(k) (relative; a zero k takes the largest k's): the
-    Laplacian with diffusivity diag(k) is the isotropic one in those
-    coordinates. OpenFOAM's movingCone (a body pushed along x under a slip
-    top, directional (1 200 0)) with only the solver's name changed moves
-    the columns of cells above the cone as one, as the tutorial's
-    velocityComponentLaplacian does. Affine motions stay exact, zero motion
-    moves nothing.
+    control points' bounding box, moving with the affine fit of the hull's
+    displacement (delaunayGraph.H). The maps (mapping): barycentric, the
+    paper's; rotationAware, with displacement gradients fitted per patch,
+    so that points beside a turning body turn with it; adaptive (the
+    default), the barycentric map wherever the check passes it and the
+    rotation-aware one for the steps it refuses. By default the control
+    points' mirror images across the flat sliding patches that bound the
+    mesh join the graph (mirrorSlipPatches), so that those patches slide
+    with the motion beside them. graphScale triangulates the graph in
+    scaled coordinates, which joins points across a direction as a
+    directional diffusivity does; without it, a 'diffusivity directional
+    (k)' left in the case gives the factors 1/sqrt(k). An affine motion of
+    the whole boundary is exact inside (with mirror images, one symmetric
+    about their planes), zero motion moves nothing (each option in full:
+    docs/reference.md).
 
     Decomposed runs gather the control points on every processor (sorted
     and merged by coordinates), so that each builds the same graph as the
