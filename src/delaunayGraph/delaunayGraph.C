@@ -146,14 +146,7 @@ bool moveLevel
     if (nBad == 0 && level >= forcedLevels)
     {
         watch.restart();
-        if (m.rotationAware())
-        {
-            mapIncrement(g, w, Y, P, disp, m);
-        }
-        else
-        {
-            mapIncrement(g, w, Y, disp);
-        }
+        mapIncrement(g, w, Y, P, disp, m);
         stats.mapTime += watch.seconds();
         ++stats.nSubSteps;
         return true;

@@ -430,13 +430,11 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
     const locatedDelaunayGraph& from
 )
 {
-    // The displacement that would be used: mapped, back in 3D, constrained
-    // (OpenFOAM's constraints work on pointDisplacement_, which is then
-    // given back its values: the decision changes nothing)
-    const vectorField current(pointDisplacement_.primitiveField());
+    // The displacement that would be used: mapped, back in 3D, constrained.
+    // OpenFOAM's constraints work on pointDisplacement_, which serves as
+    // the scratch space: solve() writes what is accepted
     const tmp<vectorField> tmapped(constrain(disp));
-    vectorField D(pointDisplacement_.primitiveField());
-    pointDisplacement_.primitiveFieldRef() = current;
+    const vectorField& D = pointDisplacement_.primitiveField();
 
     if (!validMotion(D, tmapped(), single, from))
     {
@@ -445,7 +443,7 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
 
     // What solve() writes if this is the motion's result
     acceptedDisp_.assign(disp, disp + from.disp().size());
-    accepted_.transfer(D);
+    accepted_ = D;
     return true;
 }
 
@@ -701,7 +699,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
                 << "The motion's result is not the displacement its check "
                 << "accepted" << abort(FatalError);
         }
-        pointDisplacement_.primitiveFieldRef() = accepted_;
+        pointDisplacement_.primitiveFieldRef().transfer(accepted_);
     }
     else
     {

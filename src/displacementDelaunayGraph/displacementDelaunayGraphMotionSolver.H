@@ -382,10 +382,11 @@ private:
             //- The accept decision on a motion's result (the mapped
             //  displacement): whether the mesh moved by it, constrained,
             //  satisfies checkMeshMotion's criteria. pointDisplacement_ is
-            //  left as it was; an accepted result and its constrained
-            //  displacement are kept (acceptedDisp_, accepted_) for
-            //  solve() to write. single: the location of the points if the
-            //  result is one map of one valid graph (from), else null.
+            //  its scratch space (OpenFOAM's constraints work on it); an
+            //  accepted result and its constrained displacement are kept
+            //  (acceptedDisp_, accepted_) for solve() to write. single: the
+            //  location of the points if the result is one map of one valid
+            //  graph (from), else null.
             bool accept
             (
                 const double* disp,

@@ -32,16 +32,19 @@ Usage
     delaunayGraph::motionStats stats;
     const locatedDelaunayGraph located
     (
-        space, controls, controls.points0(), points0, nullptr,
-        "0", stats
+        space, controls.points0(), points0, nullptr, "0", stats,
+        delaunayGraph::combineFunction()
     );
 
-    if (located.valid(Y)) ...
-    std::vector<double> disp(located.disp());
-    delaunayGraph::move
+    delaunayGraph::motion mv
     (
         located.graph(), located.weights(), Y.data(),
-        located.points().data(), n, disp.data(), maxLevels, stats
+        located.points().data(), space.mappedPoints().size()
+    );
+    mv.validAtY = located.valid(Y);
+    const std::vector<double> disp
+    (
+        delaunayGraph::move(mv, located.disp().data(), stats).disp
     );
     \endverbatim
 
