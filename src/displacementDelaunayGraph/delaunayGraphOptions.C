@@ -83,6 +83,14 @@ const option options[] =
         true
     },
     {
+        "nearWall", "a scale from 0 (off) to 10", "2", "2",
+        "points near a wall whose motion is not affine (a deforming body, "
+        "a terrain) follow the wall's local rigid motion, fitted over 3 "
+        "scale times their distance from it and faded into the graph's map, "
+        "so that the cells beside it turn with it; 0: the graph's map alone",
+        true
+    },
+    {
         "mirrorSlipPatches", "bool", "true", "true",
         "the control points mirrored across the flat sliding patches that "
         "bound the mesh, so that these slide with the motion beside them",

@@ -423,6 +423,53 @@ Foam::displacementDelaunayGraphMotionSolver::constrain(const double* disp)
 }
 
 
+const double* Foam::displacementDelaunayGraphMotionSolver::blended
+(
+    const double* disp,
+    const locatedDelaunayGraph& from,
+    std::vector<double>& buffer
+) const
+{
+    if (nearWallScale_ <= 0 || !stepTargets_)
+    {
+        return nullptr;
+    }
+    if (nearWallGraph_ != &from.graph())
+    {
+        const label nc = from.graph().nControlPoints();
+        std::vector<int> groups(nc, -1);
+        const label nReal = controls_->size() - controls_->nImages();
+        for (label i = 0; i < nReal && i < nc; ++i)
+        {
+            groups[i] = controls_->groups()[i];
+        }
+        nearWall_.reset
+        (
+            new delaunayGraph::nearWall
+            (
+                from.graph().dim(), from.graph().points().data(), nc,
+                groups.data(), from.weights(), from.points().data(),
+                from.weights().size(), nearWallScale_
+            )
+        );
+        nearWallGraph_ = &from.graph();
+        Info<< typeName << ": near-wall blend of "
+            << returnReduce(label(nearWall_->size()), sumOp<label>())
+            << " points (nearWall " << nearWallScale_ << ")" << endl;
+    }
+    buffer.assign(disp, disp + from.disp().size());
+    const delaunayGraph::stopwatch watch;
+    const bool any =
+        nearWall_->apply(stepTargets_->data(), from.weights(), buffer.data());
+    if (debug)
+    {
+        Info<< typeName << ": near-wall blend " << watch.seconds() << " s"
+            << endl;
+    }
+    return any ? buffer.data() : nullptr;
+}
+
+
 bool Foam::displacementDelaunayGraphMotionSolver::accept
 (
     const double* disp,
@@ -433,13 +480,38 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
     // The displacement that would be used: mapped, back in 3D, constrained.
     // OpenFOAM's constraints work on pointDisplacement_, which serves as
     // the scratch space: solve() writes what is accepted
-    const tmp<vectorField> tmapped(constrain(disp));
-    const vectorField& D = pointDisplacement_.primitiveField();
-
-    if (!validMotion(D, tmapped(), single, from))
+    std::vector<double> buffer;
+    const double* withBlend = blended(disp, from, buffer);
+    bool valid = false;
+    if (withBlend)
     {
-        return false;
+        // Not one affine map per element: the whole check
+        const tmp<vectorField> tmapped(constrain(withBlend));
+        valid =
+            validMotion
+            (
+                pointDisplacement_.primitiveField(), tmapped(), nullptr, from
+            );
+        if (!valid)
+        {
+            Info<< typeName << ": near-wall blend rejected" << endl;
+        }
     }
+    if (!valid)
+    {
+        const tmp<vectorField> tmapped(constrain(disp));
+        if
+        (
+            !validMotion
+            (
+                pointDisplacement_.primitiveField(), tmapped(), single, from
+            )
+        )
+        {
+            return false;
+        }
+    }
+    const vectorField& D = pointDisplacement_.primitiveField();
 
     // What solve() writes if this is the motion's result
     acceptedDisp_.assign(disp, disp + from.disp().size());
@@ -663,6 +735,7 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     displacementConstraints::prescribe(pointDisplacement_, prescribed);
     holdAtRest(prescribed);
     const std::vector<double> Y(controls_->positions(prescribed));
+    stepTargets_ = &Y;
 
     delaunayGraph::motionStats stats;
     const delaunayGraph::mapping map(motionMapping());
@@ -675,6 +748,13 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     // 1. The graph the step starts from (none: nothing moves)
     const locatedDelaunayGraph* from =
         graphUpdate_->start(Y, oldDisp, stats, combine);
+
+    // A graph built for this step: the blend is made anew for it (an
+    // address alone may be the old graph's)
+    if (stats.nGraphBuilds)
+    {
+        nearWallGraph_ = nullptr;
+    }
 
     // 2. The motion to Y, sub-stepped where the graph would invert,
     //    accepted by the check of the constrained displacement
@@ -703,8 +783,11 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     }
     else
     {
-        constrain(disp.data());
+        std::vector<double> buffer;
+        const double* withBlend = from ? blended(disp.data(), *from, buffer) : nullptr;
+        constrain(withBlend ? withBlend : disp.data());
     }
+    stepTargets_ = nullptr;
 
     writeLog(stats, from);
 }

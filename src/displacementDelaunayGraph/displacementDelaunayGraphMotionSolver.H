@@ -37,7 +37,11 @@ Description
        the motion), then the step is halved (the graph rebuilt at the midway
        configuration), up to maxSubSteps levels.
     4. Every mesh point moves with the weighted sum of its element's vertex
-       displacements.
+       displacements. Near a wall whose motion is not affine (a terrain, a
+       deforming body) points also follow the wall's local rigid motion,
+       faded by their weight on that wall (nearWall, delaunayGraph::
+       nearWall): the cells beside it turn with it, as an elastic solver's
+       do. Walls moving affinely (rigid bodies) are mapped without it.
     5. The displacement is constrained (displacementConstraints): OpenFOAM's
        pointConstraints (fixed values, slip, symmetry, wedge, cyclic,
        processor, corners), then the sliding points are put back on their
@@ -105,6 +109,12 @@ Usage
         // with it) before halving; barycentric or rotationAware: that map
         mapping             adaptive;
 
+        // Points near a wall whose motion is not affine (a deforming
+        // body, a terrain) follow its local rigid motion, fitted over 3
+        // nearWall times their distance from it: the cells beside it turn
+        // with it. 0: off
+        nearWall            2;
+
         // Mirror the control points across the flat sliding patches that
         // bound the mesh: their points slide with the motion beside them
         // (exact for affine motions symmetric about them only)
@@ -136,12 +146,13 @@ Usage
         writeGraph      | Write the graph as VTK       | no | false
         graphScale      | Factors of the graph's axes  | no | a directional diffusivity's, else (1 1 1)
         cornerPointPatches | Patches by their corners  | no | ()
+        nearWall           | Near-wall blend's scale (0: off) | no | 2
         mirrorSlipPatches  | Images across sliding planes | no | true
     \endtable
 
     The entries and their defaults are those of delaunayGraphOptions, the
     one list that the solver reads and checks them by (an unknown entry's
-    FatalIOError prints it); the last two serve special set-ups.
+    FatalIOError prints it); the last three serve special set-ups.
 
     With graphUpdate fixed the graph is built once on points0 and each step
     maps the total displacement while that graph stays valid: the mesh is
@@ -187,6 +198,7 @@ SourceFiles
 #include "delaunayGraphUpdate.H"
 #include "displacementConstraints.H"
 #include "meshMotionCheck.H"
+#include "nearWall.H"
 
 #include <memory>
 #include <vector>
@@ -301,6 +313,28 @@ private:
 
             //- That result constrained: the displacement that is used
             vectorField accepted_;
+
+
+        // The near-wall blend (nearWall)
+
+            //- Its scale (0: off)
+            scalar nearWallScale_ = 0;
+
+            //- The blend of the graph it was made for
+            mutable std::unique_ptr<delaunayGraph::nearWall> nearWall_;
+            mutable const delaunayGraph::graph* nearWallGraph_ = nullptr;
+
+            //- The control points' targets of the step
+            const std::vector<double>* stepTargets_ = nullptr;
+
+            //- disp with the blend for the graph of from, or nullptr
+            //  where it adds nothing
+            const double* blended
+            (
+                const double* disp,
+                const locatedDelaunayGraph& from,
+                std::vector<double>& buffer
+            ) const;
 
 
     // Private Member Functions

@@ -260,9 +260,18 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
         delaunayGraphOptions::get<bool>(dict, "checkMeshMotion");
     maxSubSteps_ = delaunayGraphOptions::get<label>(dict, "maxSubSteps");
     writeGraph_ = delaunayGraphOptions::get<bool>(dict, "writeGraph");
+    nearWallScale_ = delaunayGraphOptions::get<scalar>(dict, "nearWall");
     mirrorSlipPatches_ =
         delaunayGraphOptions::get<bool>(dict, "mirrorSlipPatches");
 
+    if (nearWallScale_ < 0 || nearWallScale_ > 10)
+    {
+        FatalIOErrorInFunction(dict)
+            << "nearWall " << nearWallScale_ << " in " << dict.name()
+            << " is out of range: it is the radius of the walls' rigid fit "
+            << "in distances from the wall over 3, from 0 (off) to 10 "
+            << "(default 2)." << exit(FatalIOError);
+    }
     if (maxSubSteps_ < 0 || maxSubSteps_ > 20)
     {
         FatalIOErrorInFunction(dict)

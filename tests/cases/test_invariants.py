@@ -9,13 +9,14 @@ a restart continues the trajectory. Most of them also run in the variants
 """
 
 import math
+import os
 import re
 
 import numpy as np
 
-from caseTestLib import (check, checkMesh, checkMeshAllTimes, decompose,
-                         newCase, readPatchPointLabels, rotationMatrix,
-                         stepLines, test, variants)
+from caseTestLib import (Case, check, checkMesh, checkMeshAllTimes,
+                         decompose, newCase, readPatchPointLabels,
+                         rotationMatrix, stepLines, test, variants)
 
 
 ANGULAR = """
@@ -120,8 +121,9 @@ def sphere3D_affineMotionIsExactInside(runDir):
 
 
 def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
-                          corners=False, bodyCondition=None):
-    """Decomposed runs give the serial points (reconstructPar)."""
+                          corners=False, bodyCondition=None, mustLog=None):
+    """Decomposed runs give the serial points (reconstructPar); mustLog:
+    a regular expression both logs must match"""
     label = '%s%d%s%s' % (method, nProcs, '-corners' if corners else '',
                           '-body' if bodyCondition else '')
     serial = newCase(name, runDir, 'serial-' + label)
@@ -141,10 +143,14 @@ def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
                      '(farField)')
     slog = serial.run('moveDynamicMesh')
     nSub = max(int(v) for v in re.findall(r'(\d+) sub-step\(s\)', slog))
+    if mustLog:
+        check(re.search(mustLog, slog), 'serial log: no ' + mustLog)
 
     decompose(par, nProcs, coeffs, method)
     log = par.run('moveDynamicMesh', np_=nProcs)
     check(len(stepLines(log)) == 2, 'expected 2 step lines in parallel')
+    if mustLog:
+        check(re.search(mustLog, log), 'parallel log: no ' + mustLog)
     check(re.findall(r'(\d+) sub-step', log) == re.findall(r'(\d+) sub-step',
                                                             slog),
           'parallel sub-stepped unlike serial')
@@ -172,6 +178,45 @@ def box2D_parallelMatchesSerial(runDir):
 def sphere3D_parallelMatchesSerial(runDir):
     return parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
                                  'n (1 2 1); order xyz;')
+
+
+BENT = """
+    {
+        type            bendingTwistDisplacement;
+        origin          (-0.5 0 0);
+        spanDirection   (1 0 0);
+        bendingDirection (0 1 0);
+        span            1;
+        tipDisplacement table ((0 0) (0.5 0.12) (1 0));
+        twist           table ((0 0) (0.5 15) (1 0));
+        value           uniform (0 0 0);
+    }
+"""
+
+
+@test
+def sphere3D_bentSphereParallelMatchesSerial(runDir):
+    """A sphere bent and twisted (not affine): the near-wall blend acts,
+    and decomposed runs blend as the serial one"""
+    result = parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
+                                   'n (1 2 1); order xyz;',
+                                   bodyCondition=BENT,
+                                   mustLog=r'near-wall blend of [1-9]\d* '
+                                           r'points')
+    # The blend acted: without it the points differ
+    blended = Case(os.path.join(runDir, 'sphere3D-serial-hierarchical2-body'))
+    plain = newCase('sphere3D', runDir, 'bent-nearWall0')
+    plain.set('system/controlDict', 'endTime', '0.5')
+    pd = open(plain.file('0', 'pointDisplacement')).read()
+    pd = re.sub(r'(\n    sphere\n)    \{.*?\n    \}\n', r'\1' + BENT, pd,
+                flags=re.S)
+    plain.write('0/pointDisplacement', pd)
+    plain.set('constant/dynamicMeshDict',
+              'displacementDelaunayGraphCoeffs/nearWall', '0')
+    plain.run('moveDynamicMesh')
+    change = np.abs(blended.points('0.5') - plain.points('0.5')).max()
+    check(change > 1e-4, 'the blend moved no point (%.3g)' % change)
+    return result + '; the blend moves points by up to %.3g' % change
 
 
 AFFINE = """

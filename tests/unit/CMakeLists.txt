@@ -17,7 +17,7 @@ set(coreDir ${CMAKE_CURRENT_SOURCE_DIR}/../../src/delaunayGraph)
 
 # OpenFOAM's .C suffix: tell CMake these are C++
 set(coreSources ${coreDir}/delaunayGraph.C ${coreDir}/delaunayGraphGradients.C
-    ${coreDir}/hullFit.C ${coreDir}/delaunayGraphCGAL.C)
+    ${coreDir}/hullFit.C ${coreDir}/nearWall.C ${coreDir}/delaunayGraphCGAL.C)
 set(testSources testDelaunayGraph.C)
 set_source_files_properties(${coreSources} ${testSources}
     PROPERTIES LANGUAGE CXX)

@@ -20,6 +20,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "delaunayGraph.H"
+#include "nearWall.H"
 
 #include <gtest/gtest.h>
 
@@ -1417,6 +1418,124 @@ TEST_P(coreTest, rotationAwareWrongGroupCountIsAnError)
         ),
         error
     );
+}
+
+
+//- A floor (group 0) at the bottom of the unit box and its top (group 1):
+//  nPer control points along each floor axis, the same on the top
+field floorAndTop(int dim, int nPer, std::vector<int>& groups)
+{
+    field X;
+    groups.clear();
+    const int nj = dim == 3 ? nPer : 1;
+    for (int top = 0; top < 2; ++top)
+    {
+        for (int j = 0; j < nj; ++j)
+        {
+            for (int i = 0; i < nPer; ++i)
+            {
+                X.push_back(i/(nPer - 1.0));
+                if (dim == 3) X.push_back(j/(nPer - 1.0));
+                X.push_back(top);
+                groups.push_back(top);
+            }
+        }
+    }
+    return X;
+}
+
+
+TEST_P(coreTest, nearWallAddsNothingForAffineOrZeroMotions)
+{
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 200, rng);
+    const field P = meshPoints(dim, 3000, rng);
+    const std::size_t n = P.size()/dim;
+    const graph g(dim, X.data(), X.size()/dim);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+    const std::vector<int> groups = boxBodyGroups(dim, X);
+    const nearWall blend
+    (
+        dim, X.data(), X.size()/dim, groups.data(), w, P.data(), n
+    );
+    ASSERT_GT(blend.size(), 0u);
+
+    for (const affineMotion& mo : affineMotions())
+    {
+        const field Y = affine(dim, X, mo.A, mo.b);
+        field disp(P.size(), 0.25);
+        const field before(disp);
+        EXPECT_FALSE(blend.apply(Y.data(), w, disp.data())) << mo.name;
+        EXPECT_TRUE(disp == before) << mo.name;
+    }
+    field disp(P.size(), 0.0);
+    EXPECT_FALSE(blend.apply(X.data(), w, disp.data()));
+    EXPECT_TRUE(disp == field(P.size(), 0.0));
+}
+
+
+TEST_P(coreTest, nearWallTurnsTheCellsAboveARaisedFloorWithIt)
+{
+    // A bump raised on the floor, the top fixed: the barycentric map moves
+    // the points above the bump's flank vertically only; the blend turns
+    // the column there towards the floor's new normal (outwards, down the
+    // flank), most near the floor, and leaves points on the floor alone
+    const int dim = GetParam();
+    std::vector<int> groups;
+    const field X = floorAndTop(dim, 41, groups);
+    const std::size_t nc = X.size()/dim;
+    const double xc = 0.7, amp = 0.05, s2 = 0.02;
+    auto bump = [&](const double* x)
+    {
+        double r2 = (x[0] - 0.5)*(x[0] - 0.5);
+        if (dim == 3) r2 += (x[1] - 0.5)*(x[1] - 0.5);
+        return amp*std::exp(-r2/s2);
+    };
+    field Y(X);
+    for (std::size_t i = 0; i < nc; ++i)
+    {
+        if (groups[i] == 0) Y[dim*i + dim - 1] += bump(&X[dim*i]);
+    }
+
+    // A column above x = xc (y = 0.5), from the floor up
+    field P;
+    const std::vector<double> heights({0, 0.01, 0.02, 0.04, 0.08, 0.5, 0.95});
+    for (const double h : heights)
+    {
+        P.push_back(xc);
+        if (dim == 3) P.push_back(0.5);
+        P.push_back(h);
+    }
+    const std::size_t n = P.size()/dim;
+    const graph g(dim, X.data(), nc);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+
+    field disp(P.size(), 0.0);
+    mapIncrement(g, w, Y.data(), disp.data());
+    const field plain(disp);
+    const nearWall blend(dim, X.data(), nc, groups.data(), w, P.data(), n);
+    ASSERT_TRUE(blend.apply(Y.data(), w, disp.data()));
+
+    // The floor's slope at xc: the normal's tilt, outwards
+    const double slope =
+        -amp*2*(xc - 0.5)/s2*std::exp(-(xc - 0.5)*(xc - 0.5)/s2);
+    ASSERT_LT(slope, -0.1);
+
+    // The point on the floor: untouched
+    for (int a = 0; a < dim; ++a) EXPECT_EQ(disp[a], plain[a]);
+
+    // Near the floor the column leans outwards, by about the slope
+    const double lean = (disp[2*dim] - disp[dim])/(heights[2] - heights[1]);
+    EXPECT_GT(lean, 0.3*(-slope)) << "slope " << slope;
+    EXPECT_LT(lean, 1.5*(-slope)) << "slope " << slope;
+
+    // The blend fades: near the top it is a small fraction of that
+    const double nearFloor = std::abs(disp[dim*4] - plain[dim*4]);
+    const double nearTop = std::abs(disp[dim*6] - plain[dim*6]);
+    EXPECT_GT(nearFloor, 0);
+    EXPECT_LT(nearTop, 0.2*nearFloor);
 }
 
 
