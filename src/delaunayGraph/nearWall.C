@@ -19,6 +19,7 @@ License
 #include "symmetricEigen.H"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -33,6 +34,11 @@ namespace
 //  affinely (a rigid body's fit leaves round-off): no blend, so that such
 //  motions are mapped as without it, to the bit
 constexpr double affineTolerance = 1e-9;
+
+//- Voxels (anchors) per fit radius: the fits' weights are taken at the
+//  voxels' centroids (SnakeRiverCanyon: 2 gives 34.3 degrees at worst, 3
+//  28.6, 4 28.2)
+constexpr int voxelsPerRadius = 4;
 
 //- Affine least-squares fit of the displacements D of the points X (dim
 //  each) listed in idx, and the residual written to r (same indexing as X)
@@ -161,6 +167,28 @@ void rigidRotation(int dim, const double M[3][3], double R[3][3])
     R[2][2] = w*w - x*x - y*y + z*z;
 }
 
+inline double sqr(const double x)
+{
+    return x*x;
+}
+
+
+//- A voxel of a level and a wall group
+typedef std::array<long, 4> voxelKey;
+
+struct voxelHash
+{
+    std::size_t operator()(const voxelKey& k) const
+    {
+        std::size_t h = 1469598103934665603ULL;
+        for (const long c : k)
+        {
+            h = (h ^ std::size_t(c))*1099511628211ULL;
+        }
+        return h;
+    }
+};
+
 } // End anonymous namespace
 
 
@@ -240,77 +268,96 @@ nearWall::nearWall
         cellWalls_[fill[cellOf[j]]++] = int(j);
     }
 
-    // Each point with a weight on a wall: its nearest wall point (ring
-    // search of the grid)
+    // Each point, for each wall it has a weight on: that wall's nearest
+    // point (ring search of the grid). A point between two walls follows
+    // both, each by its weight, so that its motion is continuous where
+    // the nearest wall changes
     const int nv = w.nVerts;
     for (std::size_t p = 0; p < n; ++p)
     {
-        double onWalls = 0;
+        int pointGroups[4] = {-1, -1, -1, -1};
+        int nGroups = 0;
         for (int k = 0; k < nv; ++k)
         {
             const int v = w.vertices[nv*p + k];
-            if (v < int(nc) && groups[v] >= 0) onWalls += w.weights[nv*p + k];
+            if (v >= int(nc) || groups[v] < 0 || w.weights[nv*p + k] <= 0)
+            {
+                continue;
+            }
+            if
+            (
+                std::find(pointGroups, pointGroups + nGroups, groups[v])
+             == pointGroups + nGroups
+            )
+            {
+                pointGroups[nGroups++] = groups[v];
+            }
         }
-        if (onWalls <= 0) continue;
 
         const double* x = P + dim*p;
-        int cp[3] = {0, 0, 0};
-        cellIndex(x, cp);
-        double best2 = std::numeric_limits<double>::max();
-        int bestJ = -1;
-        const int maxRing = std::max(n_[0], std::max(n_[1], n_[2]));
-        for (int ring = 0; ring <= maxRing; ++ring)
+        for (int gi = 0; gi < nGroups; ++gi)
         {
-            int r0[3] = {0, 0, 0}, r1[3] = {0, 0, 0};
-            for (int a = 0; a < dim; ++a)
+            const int g = pointGroups[gi];
+            int cp[3] = {0, 0, 0};
+            cellIndex(x, cp);
+            double best2 = std::numeric_limits<double>::max();
+            int bestJ = -1;
+            const int maxRing = std::max(n_[0], std::max(n_[1], n_[2]));
+            for (int ring = 0; ring <= maxRing; ++ring)
             {
-                r0[a] = std::max(0, cp[a] - ring);
-                r1[a] = std::min(n_[a] - 1, cp[a] + ring);
-            }
-            for (int i2 = (dim == 3 ? r0[2] : 0); i2 <= (dim == 3 ? r1[2] : 0); ++i2)
-            for (int i1 = r0[1]; i1 <= r1[1]; ++i1)
-            for (int i0 = r0[0]; i0 <= r1[0]; ++i0)
-            {
-                // The ring's shell only
-                const int m = std::max
-                (
-                    std::max(std::abs(i0 - cp[0]), std::abs(i1 - cp[1])),
-                    dim == 3 ? std::abs(i2 - cp[2]) : 0
-                );
-                if (m != ring) continue;
-                const long k = i0 + long(n_[0])*(i1 + long(n_[1])*i2);
-                for (int s = cellStart_[k]; s < cellStart_[k + 1]; ++s)
+                int r0[3] = {0, 0, 0}, r1[3] = {0, 0, 0};
+                for (int a = 0; a < dim; ++a)
                 {
-                    const int j = cellWalls_[s];
-                    double d2 = 0;
-                    for (int a = 0; a < dim; ++a)
+                    r0[a] = std::max(0, cp[a] - ring);
+                    r1[a] = std::min(n_[a] - 1, cp[a] + ring);
+                }
+                for (int i2 = r0[2]; i2 <= r1[2]; ++i2)
+                for (int i1 = r0[1]; i1 <= r1[1]; ++i1)
+                for (int i0 = r0[0]; i0 <= r1[0]; ++i0)
+                {
+                    // The ring's shell only
+                    const int m = std::max
+                    (
+                        std::max(std::abs(i0 - cp[0]), std::abs(i1 - cp[1])),
+                        std::abs(i2 - cp[2])
+                    );
+                    if (m != ring) continue;
+                    const long k = i0 + long(n_[0])*(i1 + long(n_[1])*i2);
+                    for (int s = cellStart_[k]; s < cellStart_[k + 1]; ++s)
                     {
-                        const double e = x[a] - X_[dim*j + a];
-                        d2 += e*e;
+                        const int j = cellWalls_[s];
+                        if (groups[walls_[j]] != g) continue;
+                        double d2 = 0;
+                        for (int a = 0; a < dim; ++a)
+                        {
+                            const double e = x[a] - X_[dim*j + a];
+                            d2 += e*e;
+                        }
+                        if (d2 < best2) { best2 = d2; bestJ = j; }
                     }
-                    if (d2 < best2) { best2 = d2; bestJ = j; }
+                }
+                if (bestJ >= 0 && std::sqrt(best2) <= ring*h_) break;
+            }
+            if (bestJ < 0 || best2 == 0) continue;
+
+            double lambda = 0;
+            for (int k = 0; k < nv; ++k)
+            {
+                const int v = w.vertices[nv*p + k];
+                if (v < int(nc) && groups[v] == g)
+                {
+                    lambda += w.weights[nv*p + k];
                 }
             }
-            if (bestJ >= 0 && std::sqrt(best2) <= ring*h_) break;
-        }
-        if (bestJ < 0 || best2 == 0) continue;
 
-        const int g = groups[walls_[bestJ]];
-        double lambda = 0;
-        for (int k = 0; k < nv; ++k)
-        {
-            const int v = w.vertices[nv*p + k];
-            if (v < int(nc) && groups[v] == g) lambda += w.weights[nv*p + k];
-        }
-        if (lambda <= 0) continue;
-
-        points_.push_back(int(p));
-        foot_.push_back(bestJ);
-        dist_.push_back(std::sqrt(best2));
-        lambda_.push_back(lambda);
-        for (int a = 0; a < dim; ++a)
-        {
-            xRel_.push_back(x[a] - X_[dim*bestJ + a]);
+            points_.push_back(int(p));
+            foot_.push_back(bestJ);
+            dist_.push_back(std::sqrt(best2));
+            lambda_.push_back(lambda);
+            for (int a = 0; a < dim; ++a)
+            {
+                xRel_.push_back(x[a] - X_[dim*bestJ + a]);
+            }
         }
     }
     if (points_.empty()) return;
@@ -320,15 +367,90 @@ nearWall::nearWall
     // decomposed run has the serial run's levels
     const double sigma0 = L*std::pow(2.0, -20);
     const int nLevels = 2*(20 + 20);
+
+    // A fit needs the wall around the foot, not the foot alone: sigma at
+    // least the wall's local spacing (twice the mean distance from a foot
+    // to its 3 nearest points of the same wall), so that the points of a
+    // thin layer turn with the wall patch beneath them
+    std::unordered_map<int, double> footSpacing;
+    auto spacing = [&](const int f)
+    {
+        const auto it = footSpacing.find(f);
+        if (it != footSpacing.end()) return it->second;
+        const int g = groups[walls_[f]];
+        const double* xf = &X_[dim*f];
+        double near[3] =
+        {
+            std::numeric_limits<double>::max(),
+            std::numeric_limits<double>::max(),
+            std::numeric_limits<double>::max()
+        };
+        int cf[3] = {0, 0, 0};
+        cellIndex(xf, cf);
+        for (int ring = 0; ring <= 64; ++ring)
+        {
+            int r0[3] = {0, 0, 0}, r1[3] = {0, 0, 0};
+            for (int a = 0; a < dim; ++a)
+            {
+                r0[a] = std::max(0, cf[a] - ring);
+                r1[a] = std::min(n_[a] - 1, cf[a] + ring);
+            }
+            for (int i2 = r0[2]; i2 <= r1[2]; ++i2)
+            for (int i1 = r0[1]; i1 <= r1[1]; ++i1)
+            for (int i0 = r0[0]; i0 <= r1[0]; ++i0)
+            {
+                const int m = std::max
+                (
+                    std::max(std::abs(i0 - cf[0]), std::abs(i1 - cf[1])),
+                    std::abs(i2 - cf[2])
+                );
+                if (m != ring) continue;
+                const long k = i0 + long(n_[0])*(i1 + long(n_[1])*i2);
+                for (int s = cellStart_[k]; s < cellStart_[k + 1]; ++s)
+                {
+                    const int j = cellWalls_[s];
+                    if (j == f || groups[walls_[j]] != g) continue;
+                    double d2 = 0;
+                    for (int a = 0; a < dim; ++a)
+                    {
+                        const double e = X_[dim*j + a] - xf[a];
+                        d2 += e*e;
+                    }
+                    if (d2 < near[2])
+                    {
+                        near[2] = d2;
+                        std::sort(near, near + 3);
+                    }
+                }
+            }
+            if (near[2] <= sqr(ring*h_)) break;
+        }
+        double mean = 0;
+        int nNear = 0;
+        for (const double d2 : near)
+        {
+            if (d2 < std::numeric_limits<double>::max())
+            {
+                mean += std::sqrt(d2);
+                ++nNear;
+            }
+        }
+        const double sp = nNear ? 0.6*mean/nNear : 0;
+        footSpacing.emplace(f, sp);
+        return sp;
+    };
+
     std::vector<double> levelPos(points_.size());
     std::vector<char> used(nLevels + 1, 0);
     for (std::size_t q = 0; q < points_.size(); ++q)
     {
+        const double sigma =
+            std::max(scale_*dist_[q], spacing(foot_[q]));
         levelPos[q] =
             std::max
             (
                 0.0,
-                std::min(nLevels - 1.0, 2*std::log2(scale_*dist_[q]/sigma0))
+                std::min(nLevels - 1.0, 2*std::log2(sigma/sigma0))
             );
         const int k = int(levelPos[q]);
         used[k] = used[k + 1] = 1;
@@ -338,37 +460,76 @@ nearWall::nearWall
     // of them by voxel to find a point's
     std::vector<std::vector<int>> pointAnchors(2*points_.size());
     std::vector<std::vector<double>> pointWeights(2*points_.size());
+    memberStart_.assign(1, 0);
+    nbrStart_.assign(1, 0);
     for (int k = 0; k <= nLevels; ++k)
     {
         if (!used[k]) continue;
         const double sigma = sigma0*std::pow(2.0, 0.5*k);
-        const double R = 3*sigma, v = R/4;
+        const double R = 3*sigma, v = R/voxelsPerRadius;
         auto key = [&](const double* x, int g, int o0, int o1, int o2)
         {
-            long c[3] = {0, 0, 0};
+            voxelKey c = {{0, 0, 0, g}};
             const int o[3] = {o0, o1, o2};
             for (int a = 0; a < dim; ++a)
             {
                 c[a] = long(std::floor((x[a] - lo_[a])/v)) + o[a];
             }
-            // Wall groups and voxels folded into one key
-            return
-                ((c[0]*1000003L + c[1])*1000003L + c[2])*131L + g;
+            return c;
         };
-        std::unordered_map<long, int> voxelAnchor;
+        std::unordered_map<voxelKey, int, voxelHash> voxelAnchor;
+        const std::size_t first = anchorWall_.size();
+        std::vector<std::vector<int>> levelMembers;
         for (std::size_t j = 0; j < nw; ++j)
         {
             const int g = groups[walls_[j]];
-            const long kv = key(&X_[dim*j], g, 0, 0, 0);
-            if (voxelAnchor.emplace(kv, int(anchorWall_.size())).second)
+            const auto ins =
+                voxelAnchor.emplace
+                (
+                    key(&X_[dim*j], g, 0, 0, 0), int(anchorWall_.size())
+                );
+            if (ins.second)
             {
                 anchorWall_.push_back(int(j));
-                anchorRadius_.push_back(R);
+                levelMembers.emplace_back();
+            }
+            levelMembers[ins.first->second - first].push_back(int(j));
+        }
+
+        // The anchors' members and static moments
+        for (std::size_t an = first; an < anchorWall_.size(); ++an)
+        {
+            const double* o = &X_[dim*anchorWall_[an]];
+            double W = 0, Sa[3] = {0, 0, 0}, Saa[3][3] = {{0}};
+            for (const int j : levelMembers[an - first])
+            {
+                members_.push_back(j);
+                double a[3];
+                for (int b = 0; b < dim; ++b) a[b] = X_[dim*j + b] - o[b];
+                W += 1;
+                for (int b = 0; b < dim; ++b)
+                {
+                    Sa[b] += a[b];
+                    for (int e = 0; e < dim; ++e) Saa[b][e] += a[b]*a[e];
+                }
+            }
+            memberStart_.push_back(int(members_.size()));
+            anchorW_.push_back(W);
+            for (int b = 0; b < dim; ++b)
+            {
+                anchorSa_.push_back(Sa[b]);
+                for (int e = 0; e < dim; ++e) anchorSaa_.push_back(Saa[b][e]);
             }
         }
 
+        std::vector<char> referenced(anchorWall_.size() - first, 0);
+
         // A point's anchors at this level: those within 2 voxels of its
-        // foot, weighted by a compact bump (a partition of unity)
+        // foot, weighted by a compact bump (a partition of unity). Points
+        // of one foot share them
+        std::unordered_map<int, std::pair<int, int>> footAnchors;
+        std::vector<int> cachedAnchors;
+        std::vector<double> cachedWeights;
         for (std::size_t q = 0; q < points_.size(); ++q)
         {
             const int k0 = int(levelPos[q]);
@@ -378,33 +539,94 @@ nearWall::nearWall
             if (levelWeight <= 0) continue;
 
             const int f = foot_[q];
-            const int g = groups[walls_[f]];
-            const double* xf = &X_[dim*f];
+            auto cached = footAnchors.find(f);
+            if (cached == footAnchors.end())
+            {
+                const int g = groups[walls_[f]];
+                const double* xf = &X_[dim*f];
+                const int start = int(cachedAnchors.size());
+                double sum = 0;
+                const int r2 = dim == 3 ? 2 : 0;
+                for (int o2 = -r2; o2 <= r2; ++o2)
+                for (int o1 = -2; o1 <= 2; ++o1)
+                for (int o0 = -2; o0 <= 2; ++o0)
+                {
+                    const auto it = voxelAnchor.find(key(xf, g, o0, o1, o2));
+                    if (it == voxelAnchor.end()) continue;
+                    const int j = anchorWall_[it->second];
+                    double d2 = 0;
+                    for (int a = 0; a < dim; ++a)
+                    {
+                        const double e = X_[dim*j + a] - xf[a];
+                        d2 += e*e;
+                    }
+                    const double t = 1 - d2/(4*v*v);
+                    if (t <= 0) continue;
+                    cachedAnchors.push_back(it->second);
+                    referenced[it->second - first] = 1;
+                    cachedWeights.push_back(t*t);
+                    sum += t*t;
+                }
+                for (std::size_t i = start; i < cachedWeights.size(); ++i)
+                {
+                    cachedWeights[i] /= sum;
+                }
+                cached =
+                    footAnchors.emplace
+                    (
+                        f,
+                        std::make_pair(start, int(cachedAnchors.size()))
+                    ).first;
+            }
             std::vector<int>& an = pointAnchors[2*q + (k - k0)];
             std::vector<double>& aw = pointWeights[2*q + (k - k0)];
-            double sum = 0;
-            const int r2 = dim == 3 ? 2 : 0;
-            for (int o2 = -r2; o2 <= r2; ++o2)
-            for (int o1 = -2; o1 <= 2; ++o1)
-            for (int o0 = -2; o0 <= 2; ++o0)
+            for (int i = cached->second.first; i < cached->second.second; ++i)
             {
-                const auto it = voxelAnchor.find(key(xf, g, o0, o1, o2));
+                an.push_back(cachedAnchors[i]);
+                aw.push_back(levelWeight*cachedWeights[i]);
+            }
+        }
+
+        // The neighbours within R (their centroids), weighted, of each
+        // anchor a point uses (the others' lists are empty)
+        const int rv = voxelsPerRadius, rz = dim == 3 ? rv : 0;
+        for (std::size_t an = first; an < anchorWall_.size(); ++an)
+        {
+            if (!referenced[an - first])
+            {
+                nbrStart_.push_back(int(nbr_.size()));
+                continue;
+            }
+            const double* o = &X_[dim*anchorWall_[an]];
+            const int g = groups[walls_[anchorWall_[an]]];
+            for (int o2 = -rz; o2 <= rz; ++o2)
+            for (int o1 = -rv; o1 <= rv; ++o1)
+            for (int o0 = -rv; o0 <= rv; ++o0)
+            {
+                // Voxels wholly outside R (with a voxel's margin) skipped
+                const double m0 = std::max(0, std::abs(o0) - 1);
+                const double m1 = std::max(0, std::abs(o1) - 1);
+                const double m2 = std::max(0, std::abs(o2) - 1);
+                if ((m0*m0 + m1*m1 + m2*m2)*v*v >= R*R) continue;
+                const auto it = voxelAnchor.find(key(o, g, o0, o1, o2));
                 if (it == voxelAnchor.end()) continue;
-                const int j = anchorWall_[it->second];
+                const int bn = it->second;
+                const double* ob = &X_[dim*anchorWall_[bn]];
                 double d2 = 0;
-                for (int a = 0; a < dim; ++a)
+                for (int b = 0; b < dim; ++b)
                 {
-                    const double e = X_[dim*j + a] - xf[a];
+                    const double e =
+                        ob[b] + anchorSa_[dim*bn + b]/anchorW_[bn] - o[b];
                     d2 += e*e;
                 }
-                const double t = 1 - d2/(4*v*v);
-                if (t <= 0) continue;
-                an.push_back(it->second);
-                aw.push_back(t*t);
-                sum += t*t;
+                if (d2 >= R*R) continue;
+                const double t = 1 - d2/(R*R);
+                nbr_.push_back(bn);
+                nbrWeight_.push_back(t*t*t);
             }
-            for (double& wt : aw) wt *= levelWeight/sum;
+            nbrStart_.push_back(int(nbr_.size()));
         }
+
     }
     blendStart_.assign(1, 0);
     for (std::size_t q = 0; q < points_.size(); ++q)
@@ -439,31 +661,6 @@ long nearWall::cellIndex(const double* x, int c[3]) const
         stride *= n_[a];
     }
     return k;
-}
-
-
-template<class Func>
-void nearWall::forWallsInBox(const double* x, double R, const Func& f) const
-{
-    int c0[3] = {0, 0, 0}, c1[3] = {0, 0, 0};
-    double xlo[3], xhi[3];
-    for (int a = 0; a < dim_; ++a)
-    {
-        xlo[a] = x[a] - R;
-        xhi[a] = x[a] + R;
-    }
-    cellIndex(xlo, c0);
-    cellIndex(xhi, c1);
-    for (int i2 = c0[2]; i2 <= c1[2]; ++i2)
-    for (int i1 = c0[1]; i1 <= c1[1]; ++i1)
-    for (int i0 = c0[0]; i0 <= c1[0]; ++i0)
-    {
-        const long k = i0 + long(n_[0])*(i1 + long(n_[1])*i2);
-        for (int s = cellStart_[k]; s < cellStart_[k + 1]; ++s)
-        {
-            f(cellWalls_[s]);
-        }
-    }
 }
 
 
@@ -543,56 +740,84 @@ bool nearWall::apply
     const std::size_t na = anchorWall_.size();
     const int np = dim*dim + 2*dim;
     std::vector<double> fits(np*na, 0.0);
+    // The anchors' residual moments about their origins
+    std::vector<double> Sr(dim*na, 0.0), Sar(dim*dim*na, 0.0);
     for (std::size_t an = 0; an < na; ++an)
     {
-        const int f = anchorWall_[an];
-        const int g = groups_[walls_[f]];
-        const double R = anchorRadius_[an], R2 = R*R;
-        const double* xf = &X_[dim*f];
-
-        double W = 0, Sa[3] = {0, 0, 0}, Sr[3] = {0, 0, 0};
-        double Saa[3][3] = {{0}}, Sar[3][3] = {{0}};
-        forWallsInBox(xf, R, [&](const int j)
+        const double* o = &X_[dim*anchorWall_[an]];
+        for (int s = memberStart_[an]; s < memberStart_[an + 1]; ++s)
         {
-            if (groups_[walls_[j]] != g) return;
-            double a[3], d2 = 0;
-            for (int b = 0; b < dim; ++b)
-            {
-                a[b] = X_[dim*j + b] - xf[b];
-                d2 += a[b]*a[b];
-            }
-            if (d2 >= R2) return;
-            const double t = 1 - d2/R2, om = t*t*t;
+            const int j = members_[s];
             const double* rj = &r[dim*j];
-            W += om;
             for (int b = 0; b < dim; ++b)
             {
-                Sa[b] += om*a[b];
-                Sr[b] += om*rj[b];
+                const double a = X_[dim*j + b] - o[b];
+                Sr[dim*an + b] += rj[b];
                 for (int e = 0; e < dim; ++e)
                 {
-                    Saa[b][e] += om*a[b]*a[e];
-                    Sar[b][e] += om*a[b]*rj[e];
+                    Sar[dim*dim*an + dim*b + e] += a*rj[e];
                 }
             }
-        });
+        }
+    }
 
-        double* fit = &fits[np*an];
+    for (std::size_t an = 0; an < na; ++an)
+    {
+        const double* o = &X_[dim*anchorWall_[an]];
+
+        if (nbrStart_[an] == nbrStart_[an + 1]) continue;
+
+        // The neighbours' moments moved to this anchor's origin
+        double W = 0, Sa[3] = {0, 0, 0}, Sr0[3] = {0, 0, 0};
+        double Saa[3][3] = {{0}}, Sar0[3][3] = {{0}};
+        for (int s = nbrStart_[an]; s < nbrStart_[an + 1]; ++s)
+        {
+            const int bn = nbr_[s];
+            const double om = nbrWeight_[s];
+            const double Wb = anchorW_[bn];
+            const double* Sab = &anchorSa_[dim*bn];
+            const double* Saab = &anchorSaa_[dim*dim*bn];
+            const double* Srb = &Sr[dim*bn];
+            const double* Sarb = &Sar[dim*dim*bn];
+            double dl[3];
+            for (int b = 0; b < dim; ++b)
+            {
+                dl[b] = X_[dim*anchorWall_[bn] + b] - o[b];
+            }
+            W += om*Wb;
+            for (int b = 0; b < dim; ++b)
+            {
+                Sa[b] += om*(Sab[b] + Wb*dl[b]);
+                Sr0[b] += om*Srb[b];
+                for (int e = 0; e < dim; ++e)
+                {
+                    Saa[b][e] +=
+                        om
+                       *(
+                            Saab[dim*b + e] + Sab[b]*dl[e] + dl[b]*Sab[e]
+                          + Wb*dl[b]*dl[e]
+                        );
+                    Sar0[b][e] += om*(Sarb[dim*b + e] + dl[b]*Srb[e]);
+                }
+            }
+        }
+
         double ca[3], cr[3], M[3][3] = {{0}}, Rot[3][3];
         for (int b = 0; b < dim; ++b)
         {
             ca[b] = Sa[b]/W;
-            cr[b] = Sr[b]/W;
+            cr[b] = Sr0[b]/W;
         }
         for (int b = 0; b < dim; ++b)
         {
             for (int e = 0; e < dim; ++e)
             {
                 M[b][e] =
-                    Saa[b][e] - W*ca[b]*ca[e] + Sar[b][e] - W*ca[b]*cr[e];
+                    Saa[b][e] - W*ca[b]*ca[e] + Sar0[b][e] - W*ca[b]*cr[e];
             }
         }
         rigidRotation(dim, M, Rot);
+        double* fit = &fits[np*an];
         for (int b = 0; b < dim; ++b)
         {
             for (int e = 0; e < dim; ++e) fit[dim*b + e] = Rot[b][e];

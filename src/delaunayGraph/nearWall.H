@@ -17,9 +17,9 @@ Class
     delaunayGraph::nearWall
 
 Description
-    The near-wall blend (research, issue #22): points near a wall whose
-    motion is not affine follow the wall's local rigid motion, faded into
-    the graph's map by the graph's own weights.
+    The near-wall blend: points near a wall whose motion is not affine
+    follow the wall's local rigid motion, faded into the graph's map by the
+    graph's own weights.
 
     Any map that combines the control points' displacements convexly keeps
     the cells above a wall that moves along one direction (a terrain's
@@ -29,21 +29,23 @@ Description
     floor beneath them: they turn with the floor's local slope.
 
     Each wall's (control group's) motion is split into its affine
-    least-squares fit and a residual r. Per mesh point x, with foot f (the
-    nearest wall point of the graph's build configuration) at distance d,
-    the residual of the wall points around f, weighted over a radius of
-    3 sigma (sigma = scale d), gives a rigid motion (R, t) (Horn's
-    quaternion fit). The fits are made at anchors (wall points a quarter
-    of the radius apart, on levels of sigma a factor sqrt(2) apart) and
-    interpolated to the point. The point's displacement gains
+    least-squares fit and a residual r. For a mesh point x and each wall W
+    it has a weight on, with foot f (W's nearest point at the graph's build
+    configuration) at distance d, the residual of W's points around f,
+    weighted over a radius of 3 sigma (sigma = scale d), gives a rigid
+    motion (R, c, t) (Horn's quaternion fit; c the weighted centroid, t the
+    weighted mean residual). The point's displacement gains
 
         lambda_W (R (x - c) + c + t - x  -  sum_k l_k r_k)
 
-    with lambda_W the point's barycentric weight on its foot's wall and
-    sum_k l_k r_k the residual as the graph maps it. A wall moving affinely
-    (rigidly) has r = 0 to round-off: the blend adds nothing, and nothing
-    at all for zero motion. An affine motion of the whole boundary stays
-    exact to round-off.
+    with lambda_W the point's barycentric weight on W's vertices and
+    sum_k l_k r_k W's residual as the graph maps it. The fits are made at
+    anchors (voxels a quarter of the radius wide, on levels of sigma a
+    factor sqrt(2) apart) and interpolated to the point.
+
+    A wall moving affinely (rigidly) has r = 0 to round-off, treated as
+    zero: the blend adds nothing, for zero motion and for an affine motion
+    of the whole boundary in particular. Plain C++, no CGAL, no OpenFOAM.
 
 SourceFiles
     nearWall.C
@@ -78,8 +80,9 @@ class nearWall
         std::vector<int> walls_;
         std::vector<double> X_;
 
-        //- The blended points: index, foot (wall index), distance and
-        //  weight on the foot's wall
+        //- The blended (point, wall) pairs: the point, its foot on the
+        //  wall (a wall index), the distance and the point's weight on
+        //  that wall
         std::vector<int> points_;
         std::vector<int> foot_;
         std::vector<double> dist_;
@@ -88,11 +91,25 @@ class nearWall
         //- Their positions relative to their feet, dim each
         std::vector<double> xRel_;
 
-        //- Anchors: wall points that carry a rigid fit of the residual
-        //  over radius anchorRadius_ (3 sigma of their level), one per
-        //  voxel of a quarter of that radius
+        //- Anchors: the voxels (a quarter of 3 sigma of their level) of
+        //  each wall's points, each carrying a rigid fit of the residual
+        //  over 3 sigma. Its first wall point (the origin of its moments)
+        //  and its members, CSR
         std::vector<int> anchorWall_;
-        std::vector<double> anchorRadius_;
+        std::vector<int> memberStart_;
+        std::vector<int> members_;
+
+        //- Each anchor's static moments about its origin: sum 1, sum a,
+        //  sum a a^T (a = X - origin)
+        std::vector<double> anchorW_;
+        std::vector<double> anchorSa_;
+        std::vector<double> anchorSaa_;
+
+        //- Each anchor's neighbour anchors within 3 sigma (CSR), with the
+        //  weights of their centroids
+        std::vector<int> nbrStart_;
+        std::vector<int> nbr_;
+        std::vector<double> nbrWeight_;
 
         //- Each blended point's anchors (CSR) and their weights: a
         //  partition of unity over the anchors of the two levels around
@@ -115,9 +132,6 @@ class nearWall
 
         long cellIndex(const double* x, int c[3]) const;
 
-        //- Call f(j) for the wall points j within the box x -+ R
-        template<class Func>
-        void forWallsInBox(const double* x, double R, const Func& f) const;
 
 
 public:
@@ -141,7 +155,7 @@ public:
 
     // Member Functions
 
-        //- Number of points blended
+        //- Number of (point, wall) pairs blended
         std::size_t size() const
         {
             return points_.size();

@@ -436,13 +436,14 @@ const double* Foam::displacementDelaunayGraphMotionSolver::blended
     }
     if (nearWallGraph_ != &from.graph())
     {
+        // The walls: every control point by its patch, the mirror images
+        // with their originals' (so that the fits are symmetric about the
+        // sliding planes, whose points then slide as the images do;
+        // SnakeRiverCanyon: 28.2 degrees at worst with them, 32.6 without)
         const label nc = from.graph().nControlPoints();
-        std::vector<int> groups(nc, -1);
-        const label nReal = controls_->size() - controls_->nImages();
-        for (label i = 0; i < nReal && i < nc; ++i)
-        {
-            groups[i] = controls_->groups()[i];
-        }
+        const labelList& patchOf = controls_->groups();
+        std::vector<int> groups(patchOf.begin(), patchOf.end());
+        groups.resize(nc, -1);
         nearWall_.reset
         (
             new delaunayGraph::nearWall
@@ -455,7 +456,8 @@ const double* Foam::displacementDelaunayGraphMotionSolver::blended
         nearWallGraph_ = &from.graph();
         Info<< typeName << ": near-wall blend of "
             << returnReduce(label(nearWall_->size()), sumOp<label>())
-            << " points (nearWall " << nearWallScale_ << ")" << endl;
+            << " (point, wall) pairs (nearWall " << nearWallScale_ << ")"
+            << endl;
     }
     buffer.assign(disp, disp + from.disp().size());
     const delaunayGraph::stopwatch watch;
@@ -494,7 +496,8 @@ bool Foam::displacementDelaunayGraphMotionSolver::accept
             );
         if (!valid)
         {
-            Info<< typeName << ": near-wall blend rejected" << endl;
+            Info<< typeName << ": the near-wall blend refused by the mesh "
+                << "check: mapped without it" << endl;
         }
     }
     if (!valid)
@@ -783,8 +786,10 @@ void Foam::displacementDelaunayGraphMotionSolver::solve()
     }
     else
     {
+        // Unchecked: the blend as it comes
         std::vector<double> buffer;
-        const double* withBlend = from ? blended(disp.data(), *from, buffer) : nullptr;
+        const double* withBlend =
+            from ? blended(disp.data(), *from, buffer) : nullptr;
         constrain(withBlend ? withBlend : disp.data());
     }
     stepTargets_ = nullptr;

@@ -37,11 +37,11 @@ Description
        the motion), then the step is halved (the graph rebuilt at the midway
        configuration), up to maxSubSteps levels.
     4. Every mesh point moves with the weighted sum of its element's vertex
-       displacements. Near a wall whose motion is not affine (a terrain, a
-       deforming body) points also follow the wall's local rigid motion,
-       faded by their weight on that wall (nearWall, delaunayGraph::
-       nearWall): the cells beside it turn with it, as an elastic solver's
-       do. Walls moving affinely (rigid bodies) are mapped without it.
+       displacements. With nearWall above 0, near a wall whose motion is
+       not affine (a terrain, a deforming body) points also follow the
+       wall's local rigid motion, faded by their weight on that wall
+       (delaunayGraph::nearWall): the cells beside it turn with it, as an
+       elastic solver's do. Walls moving affinely are mapped without it.
     5. The displacement is constrained (displacementConstraints): OpenFOAM's
        pointConstraints (fixed values, slip, symmetry, wedge, cyclic,
        processor, corners), then the sliding points are put back on their
@@ -109,11 +109,11 @@ Usage
         // with it) before halving; barycentric or rotationAware: that map
         mapping             adaptive;
 
-        // Points near a wall whose motion is not affine (a deforming
-        // body, a terrain) follow its local rigid motion, fitted over 3
+        // Points near a wall whose motion is not affine (a terrain, a
+        // deforming body) follow its local rigid motion, fitted over 3
         // nearWall times their distance from it: the cells beside it turn
-        // with it. 0: off
-        nearWall            2;
+        // with it. 0: off; 2 serves OpenFOAM's SnakeRiverCanyon
+        nearWall            0;
 
         // Mirror the control points across the flat sliding patches that
         // bound the mesh: their points slide with the motion beside them
@@ -146,7 +146,7 @@ Usage
         writeGraph      | Write the graph as VTK       | no | false
         graphScale      | Factors of the graph's axes  | no | a directional diffusivity's, else (1 1 1)
         cornerPointPatches | Patches by their corners  | no | ()
-        nearWall           | Near-wall blend's scale (0: off) | no | 2
+        nearWall           | Near-wall blend's scale (0: off) | no | 0
         mirrorSlipPatches  | Images across sliding planes | no | true
     \endtable
 

@@ -15,9 +15,9 @@ import sys
 
 import numpy as np
 
-from caseTestLib import (Case, HERE, check, checkMesh, movingCone,
-                         movingConeTutorial, newCase, readPatchPointLabels,
-                         test)
+from caseTestLib import (Case, HERE, check, checkMesh, checkMeshAllTimes,
+                         movingCone, movingConeTutorial, newCase,
+                         readPatchPointLabels, test)
 
 
 MESH_QUALITY_TABLE = os.path.join(HERE, '..', '..', 'bin', 'meshQualityTable')
@@ -259,3 +259,59 @@ def box2D_directionalDiffusivityScalesTheGraph(runDir):
           'graphScale given: %s' % (says['given'],))
     return 'directional (4 1 0) scales by (0.5 1 0.5); uniform scales ' \
         'nothing and is noted; a graphScale given wins'
+
+
+def worstOverTime(case):
+    """The worst checkMesh figures over a case's written times after 0
+    (-allGeometry), each time's mesh valid"""
+    figures = checkMeshAllTimes(case, allGeometry=True)
+    times = [t for t in figures if float(t) > 0]
+    check(len(times) >= 2, '%s: written times %s' % (case.path, times))
+    for t in times:
+        check(figures[t]['valid'], '%s: invalid at %s' % (case.path, t))
+    return dict(
+        nonOrth=max(figures[t]['maxNonOrth'] for t in times),
+        skewness=max(figures[t]['maxSkewness'] for t in times),
+        determinant=min(figures[t]['minDeterminant'] for t in times))
+
+
+@test
+def SnakeRiverCanyon_nearWallMeetsTheDropInGoal(runDir):
+    """OpenFOAM's SnakeRiverCanyon (25 steps, the floor projected onto a
+    terrain, the sides fixedNormalSlip): the drop-in goal against its
+    displacementSBRStress (worst max non-orthogonality over the written
+    times within 3 degrees, skewness within 1.2 times, min determinant at
+    least 0.8 times) is met with nearWall 2, the solver's name changed and
+    that one entry added; the default (nearWall 0) is reported beside it"""
+    cases = {}
+    for label, coeffs in [('sbrStress', None), ('default', ''),
+                          ('nearWall', 'nearWall 2;')]:
+        case = openfoamTutorial(
+            runDir, os.path.join('mesh', 'moveDynamicMesh',
+                                 'SnakeRiverCanyon'), label)
+        for entry, value in [('writeInterval', '5'), ('writeFormat', 'ascii'),
+                             ('writePrecision', '17'), ('functions', '{}')]:
+            case.set('system/controlDict', entry, value)
+        if coeffs is not None:
+            check(dropIn(case) == [('displacementSBRStress',
+                                    'displacementDelaunayGraph')],
+                  'not replaced')
+        if coeffs:
+            case.set('constant/dynamicMeshDict',
+                     'displacementDelaunayGraphCoeffs', '{ %s }' % coeffs)
+        case.run('blockMesh')
+        case.run('moveMesh')
+        cases[label] = worstOverTime(case)
+    sbr, ours, default = cases['sbrStress'], cases['nearWall'], \
+        cases['default']
+    check(ours['nonOrth'] <= sbr['nonOrth'] + 3
+          and ours['skewness'] <= 1.2 * sbr['skewness']
+          and ours['determinant'] >= 0.8 * sbr['determinant'],
+          'goal missed: ours %s, displacementSBRStress %s' % (ours, sbr))
+    return ('worst non-orth %.1f deg, skewness %.3g, min determinant %.3g '
+            '(displacementSBRStress %.1f, %.3g, %.3g; nearWall 0 %.1f, '
+            '%.3g, %.3g)' % (ours['nonOrth'], ours['skewness'],
+                             ours['determinant'], sbr['nonOrth'],
+                             sbr['skewness'], sbr['determinant'],
+                             default['nonOrth'], default['skewness'],
+                             default['determinant']))
