@@ -298,46 +298,9 @@ nearWall::nearWall
         for (int gi = 0; gi < nGroups; ++gi)
         {
             const int g = pointGroups[gi];
-            int cp[3] = {0, 0, 0};
-            cellIndex(x, cp);
-            double best2 = std::numeric_limits<double>::max();
+            double best2 = 0;
             int bestJ = -1;
-            const int maxRing = std::max(n_[0], std::max(n_[1], n_[2]));
-            for (int ring = 0; ring <= maxRing; ++ring)
-            {
-                int r0[3] = {0, 0, 0}, r1[3] = {0, 0, 0};
-                for (int a = 0; a < dim; ++a)
-                {
-                    r0[a] = std::max(0, cp[a] - ring);
-                    r1[a] = std::min(n_[a] - 1, cp[a] + ring);
-                }
-                for (int i2 = r0[2]; i2 <= r1[2]; ++i2)
-                for (int i1 = r0[1]; i1 <= r1[1]; ++i1)
-                for (int i0 = r0[0]; i0 <= r1[0]; ++i0)
-                {
-                    // The ring's shell only
-                    const int m = std::max
-                    (
-                        std::max(std::abs(i0 - cp[0]), std::abs(i1 - cp[1])),
-                        std::abs(i2 - cp[2])
-                    );
-                    if (m != ring) continue;
-                    const long k = i0 + long(n_[0])*(i1 + long(n_[1])*i2);
-                    for (int s = cellStart_[k]; s < cellStart_[k + 1]; ++s)
-                    {
-                        const int j = cellWalls_[s];
-                        if (groups[walls_[j]] != g) continue;
-                        double d2 = 0;
-                        for (int a = 0; a < dim; ++a)
-                        {
-                            const double e = x[a] - X_[dim*j + a];
-                            d2 += e*e;
-                        }
-                        if (d2 < best2) { best2 = d2; bestJ = j; }
-                    }
-                }
-                if (bestJ >= 0 && std::sqrt(best2) <= ring*h_) break;
-            }
+            if (!nearest(x, g, 1, -1, &best2, &bestJ)) continue;
             if (bestJ < 0 || best2 == 0) continue;
 
             double lambda = 0;
@@ -379,63 +342,12 @@ nearWall::nearWall
         if (it != footSpacing.end()) return it->second;
         const int g = groups[walls_[f]];
         const double* xf = &X_[dim*f];
-        double near[3] =
-        {
-            std::numeric_limits<double>::max(),
-            std::numeric_limits<double>::max(),
-            std::numeric_limits<double>::max()
-        };
-        int cf[3] = {0, 0, 0};
-        cellIndex(xf, cf);
-        for (int ring = 0; ring <= 64; ++ring)
-        {
-            int r0[3] = {0, 0, 0}, r1[3] = {0, 0, 0};
-            for (int a = 0; a < dim; ++a)
-            {
-                r0[a] = std::max(0, cf[a] - ring);
-                r1[a] = std::min(n_[a] - 1, cf[a] + ring);
-            }
-            for (int i2 = r0[2]; i2 <= r1[2]; ++i2)
-            for (int i1 = r0[1]; i1 <= r1[1]; ++i1)
-            for (int i0 = r0[0]; i0 <= r1[0]; ++i0)
-            {
-                const int m = std::max
-                (
-                    std::max(std::abs(i0 - cf[0]), std::abs(i1 - cf[1])),
-                    std::abs(i2 - cf[2])
-                );
-                if (m != ring) continue;
-                const long k = i0 + long(n_[0])*(i1 + long(n_[1])*i2);
-                for (int s = cellStart_[k]; s < cellStart_[k + 1]; ++s)
-                {
-                    const int j = cellWalls_[s];
-                    if (j == f || groups[walls_[j]] != g) continue;
-                    double d2 = 0;
-                    for (int a = 0; a < dim; ++a)
-                    {
-                        const double e = X_[dim*j + a] - xf[a];
-                        d2 += e*e;
-                    }
-                    if (d2 < near[2])
-                    {
-                        near[2] = d2;
-                        std::sort(near, near + 3);
-                    }
-                }
-            }
-            if (near[2] <= sqr(ring*h_)) break;
-        }
+        double near[3];
+        int nearJ[3];
+        const int nNearest = nearest(xf, g, 3, f, near, nearJ);
         double mean = 0;
-        int nNear = 0;
-        for (const double d2 : near)
-        {
-            if (d2 < std::numeric_limits<double>::max())
-            {
-                mean += std::sqrt(d2);
-                ++nNear;
-            }
-        }
-        const double sp = nNear ? 0.6*mean/nNear : 0;
+        for (int i = 0; i < nNearest; ++i) mean += std::sqrt(near[i]);
+        const double sp = nNearest ? 0.6*mean/nNearest : 0;
         footSpacing.emplace(f, sp);
         return sp;
     };
@@ -650,6 +562,70 @@ nearWall::nearWall
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+int nearWall::nearest
+(
+    const double* x,
+    const int g,
+    const int k,
+    const int exclude,
+    double d2[3],
+    int j[3]
+) const
+{
+    const int dim = dim_;
+    int found = 0;
+    int cp[3] = {0, 0, 0};
+    cellIndex(x, cp);
+    const int maxRing = std::max(n_[0], std::max(n_[1], n_[2]));
+    for (int ring = 0; ring <= maxRing; ++ring)
+    {
+        int r0[3] = {0, 0, 0}, r1[3] = {0, 0, 0};
+        for (int a = 0; a < dim; ++a)
+        {
+            r0[a] = std::max(0, cp[a] - ring);
+            r1[a] = std::min(n_[a] - 1, cp[a] + ring);
+        }
+        for (int i2 = r0[2]; i2 <= r1[2]; ++i2)
+        for (int i1 = r0[1]; i1 <= r1[1]; ++i1)
+        for (int i0 = r0[0]; i0 <= r1[0]; ++i0)
+        {
+            // The ring's shell only
+            const int m = std::max
+            (
+                std::max(std::abs(i0 - cp[0]), std::abs(i1 - cp[1])),
+                std::abs(i2 - cp[2])
+            );
+            if (m != ring) continue;
+            const long c = i0 + long(n_[0])*(i1 + long(n_[1])*i2);
+            for (int s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
+            {
+                const int w = cellWalls_[s];
+                if (w == exclude || groups_[walls_[w]] != g) continue;
+                double e2 = 0;
+                for (int a = 0; a < dim; ++a)
+                {
+                    const double e = x[a] - X_[dim*w + a];
+                    e2 += e*e;
+                }
+                // Insert, ascending; a tie keeps the first found
+                if (found == k && e2 >= d2[k - 1]) continue;
+                int i = found < k ? found++ : k - 1;
+                for (; i > 0 && d2[i - 1] > e2; --i)
+                {
+                    d2[i] = d2[i - 1];
+                    j[i] = j[i - 1];
+                }
+                d2[i] = e2;
+                j[i] = w;
+            }
+        }
+        // Every point beyond this ring is farther than ring*h_
+        if (found == k && d2[k - 1] <= (ring*h_)*(ring*h_)) break;
+    }
+    return found;
+}
+
 
 long nearWall::cellIndex(const double* x, int c[3]) const
 {

@@ -132,6 +132,19 @@ class nearWall
 
         long cellIndex(const double* x, int c[3]) const;
 
+        //- The k (at most 3) nearest points of wall g to x, other than
+        //  the wall point exclude: their squared distances (ascending) and
+        //  wall indices; how many there are
+        int nearest
+        (
+            const double* x,
+            const int g,
+            const int k,
+            const int exclude,
+            double d2[3],
+            int j[3]
+        ) const;
+
 
 
 public:
