@@ -128,6 +128,70 @@ void affineResidual
 }
 
 
+//- The residuals r (dim per point) of the points X with displacements D,
+//  by the affine fit of each group (groups: one per point, -1 none); a
+//  group's residual below affineTolerance of its extent is zero. Which
+//  groups have one, if flags is given; whether any has.
+bool groupResiduals
+(
+    int dim,
+    const double* X,
+    const double* D,
+    const std::vector<int>& groups,
+    double* r,
+    std::vector<char>* flags = nullptr
+)
+{
+    int nGroups = 0;
+    for (const int g : groups) nGroups = std::max(nGroups, g + 1);
+    std::vector<std::vector<int>> members(nGroups);
+    for (std::size_t j = 0; j < groups.size(); ++j)
+    {
+        if (groups[j] >= 0) members[groups[j]].push_back(int(j));
+    }
+    if (flags) flags->assign(nGroups, 0);
+
+    bool anyResidual = false;
+    for (int g = 0; g < nGroups; ++g)
+    {
+        const std::vector<int>& idx = members[g];
+        if (idx.size() < 2) continue;
+        affineResidual(dim, idx, X, D, r);
+
+        double lo[3], hi[3], rMax = 0;
+        for (int a = 0; a < dim; ++a)
+        {
+            lo[a] = std::numeric_limits<double>::max();
+            hi[a] = -lo[a];
+        }
+        for (const int j : idx)
+        {
+            for (int a = 0; a < dim; ++a)
+            {
+                lo[a] = std::min(lo[a], X[dim*j + a]);
+                hi[a] = std::max(hi[a], X[dim*j + a]);
+                rMax = std::max(rMax, std::abs(r[dim*j + a]));
+            }
+        }
+        double extent = 0;
+        for (int a = 0; a < dim; ++a) extent = std::max(extent, hi[a] - lo[a]);
+        if (rMax <= affineTolerance*extent)
+        {
+            for (const int j : idx)
+            {
+                for (int a = 0; a < dim; ++a) r[dim*j + a] = 0;
+            }
+        }
+        else
+        {
+            anyResidual = true;
+            if (flags) (*flags)[g] = 1;
+        }
+    }
+    return anyResidual;
+}
+
+
 //- The rotation R (dim x dim) best taking the centred a' onto b' from
 //  their cross-covariance M[a][b] = sum w a'_a b'_b (Horn's quaternion)
 void rigidRotation(int dim, const double M[3][3], double R[3][3])
@@ -563,6 +627,27 @@ nearWall::nearWall
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+std::vector<char> nearWall::moving
+(
+    int dim,
+    const double* X,
+    std::size_t nc,
+    const int* groups,
+    const double* Y
+)
+{
+    std::vector<double> D(dim*nc), r(dim*nc, 0.0);
+    for (std::size_t i = 0; i < dim*nc; ++i) D[i] = Y[i] - X[i];
+    std::vector<char> flags;
+    groupResiduals
+    (
+        dim, X, D.data(), std::vector<int>(groups, groups + nc), r.data(),
+        &flags
+    );
+    return flags;
+}
+
+
 int nearWall::nearest
 (
     const double* x,
@@ -653,55 +738,17 @@ bool nearWall::apply
 
     // The walls' residuals, group by group
     std::vector<double> D(dim*nw), r(dim*nw, 0.0);
-    int nGroups = 0;
+    std::vector<int> wallGroups(nw);
     for (std::size_t j = 0; j < nw; ++j)
     {
         for (int a = 0; a < dim; ++a)
         {
             D[dim*j + a] = Y[dim*walls_[j] + a] - X_[dim*j + a];
         }
-        nGroups = std::max(nGroups, groups_[walls_[j]] + 1);
+        wallGroups[j] = groups_[walls_[j]];
     }
-    std::vector<std::vector<int>> members(nGroups);
-    for (std::size_t j = 0; j < nw; ++j)
-    {
-        members[groups_[walls_[j]]].push_back(int(j));
-    }
-    bool anyResidual = false;
-    for (const auto& idx : members)
-    {
-        if (idx.size() < 2) continue;
-        affineResidual(dim, idx, X_.data(), D.data(), r.data());
-
-        double lo[3], hi[3], rMax = 0;
-        for (int a = 0; a < dim; ++a)
-        {
-            lo[a] = std::numeric_limits<double>::max();
-            hi[a] = -lo[a];
-        }
-        for (const int j : idx)
-        {
-            for (int a = 0; a < dim; ++a)
-            {
-                lo[a] = std::min(lo[a], X_[dim*j + a]);
-                hi[a] = std::max(hi[a], X_[dim*j + a]);
-                rMax = std::max(rMax, std::abs(r[dim*j + a]));
-            }
-        }
-        double extent = 0;
-        for (int a = 0; a < dim; ++a) extent = std::max(extent, hi[a] - lo[a]);
-        if (rMax <= affineTolerance*extent)
-        {
-            for (const int j : idx)
-            {
-                for (int a = 0; a < dim; ++a) r[dim*j + a] = 0;
-            }
-        }
-        else
-        {
-            anyResidual = true;
-        }
-    }
+    const bool anyResidual =
+        groupResiduals(dim, X_.data(), D.data(), wallGroups, r.data());
     if (!anyResidual) return false;
 
     // The residual of each control point (zero off the walls)

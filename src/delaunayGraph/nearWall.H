@@ -168,6 +168,18 @@ public:
 
     // Member Functions
 
+        //- Which groups' motion from X to Y (nc control points, dim each)
+        //  has a residual: a flag per group. The blend needs only those
+        //  walls (the others' groups given as -1)
+        static std::vector<char> moving
+        (
+            int dim,
+            const double* X,
+            std::size_t nc,
+            const int* groups,
+            const double* Y
+        );
+
         //- Number of (point, wall) pairs blended
         std::size_t size() const
         {

@@ -434,16 +434,50 @@ const double* Foam::displacementDelaunayGraphMotionSolver::blended
     {
         return nullptr;
     }
-    if (nearWallGraph_ != &from.graph())
+    // The walls: every control point by its patch, the mirror images
+    // with their originals' (so that the fits are symmetric about the
+    // sliding planes, whose points then slide as the images do;
+    // SnakeRiverCanyon: 28.2 degrees at worst with them, 32.6 without)
+    const label nc = from.graph().nControlPoints();
+    const labelList& patchOf = controls_->groups();
+    std::vector<int> groups(patchOf.begin(), patchOf.end());
+    groups.resize(nc, -1);
+
+    // Only the walls whose motion is not affine: none, no blend (and no
+    // set-up); one that starts to deform later, a blend made anew
+    const std::vector<char> moving
+    (
+        delaunayGraph::nearWall::moving
+        (
+            from.graph().dim(), from.graph().points().data(), nc,
+            groups.data(), stepTargets_->data()
+        )
+    );
+    if (std::find(moving.begin(), moving.end(), 1) == moving.end())
     {
-        // The walls: every control point by its patch, the mirror images
-        // with their originals' (so that the fits are symmetric about the
-        // sliding planes, whose points then slide as the images do;
-        // SnakeRiverCanyon: 28.2 degrees at worst with them, 32.6 without)
-        const label nc = from.graph().nControlPoints();
-        const labelList& patchOf = controls_->groups();
-        std::vector<int> groups(patchOf.begin(), patchOf.end());
-        groups.resize(nc, -1);
+        return nullptr;
+    }
+    bool covered = nearWallGraph_ == &from.graph();
+    for (std::size_t g = 0; covered && g < moving.size(); ++g)
+    {
+        covered =
+            !moving[g] || (g < nearWallGroups_.size() && nearWallGroups_[g]);
+    }
+    if (!covered)
+    {
+        if (nearWallGraph_ != &from.graph())
+        {
+            nearWallGroups_.clear();
+        }
+        nearWallGroups_.resize(max(nearWallGroups_.size(), moving.size()), 0);
+        for (std::size_t g = 0; g < moving.size(); ++g)
+        {
+            nearWallGroups_[g] = nearWallGroups_[g] || moving[g];
+        }
+        for (int& g : groups)
+        {
+            if (g >= 0 && !nearWallGroups_[g]) g = -1;
+        }
         nearWall_.reset
         (
             new delaunayGraph::nearWall

@@ -324,6 +324,9 @@ private:
             mutable std::unique_ptr<delaunayGraph::nearWall> nearWall_;
             mutable const delaunayGraph::graph* nearWallGraph_ = nullptr;
 
+            //- The wall groups it blends (those found deforming)
+            mutable std::vector<char> nearWallGroups_;
+
             //- The control points' targets of the step
             const std::vector<double>* stepTargets_ = nullptr;
 
