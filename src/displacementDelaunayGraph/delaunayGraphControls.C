@@ -62,7 +62,7 @@ Foam::delaunayGraphControls::delaunayGraphControls
     const pointField& points0,
     const labelHashSet& controlPatches,
     const labelHashSet& cornerPatches,
-    const UList<plane>& mirrorPlanes,
+    const std::vector<plane>& mirrorPlanes,
     const dictionary& dict,
     const bitSet* zone,
     const labelUList& heldPoints
@@ -70,7 +70,7 @@ Foam::delaunayGraphControls::delaunayGraphControls
 :
     space_(space)
 {
-    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    const polyBoundaryMesh& pbm = foamCompat::boundary(mesh);
     const label nd = space.nDim();
 
     // Points of the control patches (in the zone), once each, with the
@@ -197,7 +197,7 @@ Foam::delaunayGraphControls::delaunayGraphControls
     const std::vector<double> allGroups = gatherAll(groups);
     const label nAll = label(allGroups.size());
 
-    labelList order(identity(nAll));
+    labelList order(foamCompat::identity(nAll));
     std::stable_sort
     (
         order.begin(),
@@ -254,14 +254,14 @@ Foam::delaunayGraphControls::delaunayGraphControls
     DynamicList<label> imageSources, imagePlanes, imageGroups;
     mirrorNormals_.resize(nd*mirrorPlanes.size());
     mirrorDirections_.resize(nd*mirrorPlanes.size());
-    forAll(mirrorPlanes, m)
+    for (label m = 0; m < label(mirrorPlanes.size()); ++m)
     {
         double* n = &mirrorNormals_[nd*m];
         double* a = &mirrorDirections_[nd*m];
         double o[3];
         space.projectNormal(mirrorPlanes[m].normal(), n);
         space.project(mirrorPlanes[m].normal(), a);
-        space.project(mirrorPlanes[m].origin(), o);
+        space.project(foamCompat::origin(mirrorPlanes[m]), o);
 
         // n.a: the square of the normal's part in the graph's plane
         double na = 0;

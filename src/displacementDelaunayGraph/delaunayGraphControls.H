@@ -141,7 +141,7 @@ public:
             const pointField& points0,
             const labelHashSet& controlPatches,
             const labelHashSet& cornerPatches,
-            const UList<plane>& mirrorPlanes,
+            const std::vector<plane>& mirrorPlanes,
             const dictionary& dict,
             const bitSet* zone = nullptr,
             const labelUList& heldPoints = labelList()

@@ -145,7 +145,11 @@ void Foam::delaunayGraphOptions::checkEntries
     for (const entry& e : dict)
     {
         const word& key = e.keyword();
-        if (ours.found(key) || extraEntries.found(key))
+        if
+        (
+            foamCompat::found(ours, key)
+         || foamCompat::found(extraEntries, key)
+        )
         {
             continue;
         }

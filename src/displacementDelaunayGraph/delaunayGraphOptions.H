@@ -43,6 +43,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "IStringStream.H"
+#include "foamCompat.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -99,9 +100,9 @@ public:
         template<class Type>
         static Type get(const dictionary& dict, const word& name)
         {
-            if (dict.found(name, keyType::LITERAL))
+            if (foamCompat::foundLiteral(dict, name))
             {
-                return dict.get<Type>(name, keyType::LITERAL);
+                return foamCompat::getLiteral<Type>(dict, name);
             }
             IStringStream is(find(name).defaultValue);
             Type value;

@@ -74,7 +74,7 @@ Foam::string Foam::delaunayGraphSpace::scaleProblem() const
 
 void Foam::delaunayGraphSpace::calcPlane()
 {
-    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    const polyBoundaryMesh& pbm = foamCompat::boundary(mesh_);
 
     bool hasEmpty = false;
     for (const polyPatch& pp : pbm)
@@ -218,8 +218,8 @@ Foam::delaunayGraphSpace::delaunayGraphSpace
     // Mapped points: the front layer with its back partners, else all
     if (nDim_ != 2 || !pairLayers())
     {
-        mappedPoints_ = identity(mesh_.nPoints());
-        pointToMapped_ = identity(mesh_.nPoints());
+        mappedPoints_ = foamCompat::identity(mesh_.nPoints());
+        pointToMapped_ = foamCompat::identity(mesh_.nPoints());
     }
 }
 

@@ -15,9 +15,11 @@ License
 
 \*---------------------------------------------------------------------------*/
 
+// First: the Foundation's transformer templates call Foam::transform
+// qualified, so transform(tensor, pointConstraint) is declared before them
+#include "pointConstraint.H"
 #include "displacementConstraints.H"
 #include "pointConstraints.H"
-#include "pointConstraint.H"
 #include "syncTools.H"
 #include "valuePointPatchFields.H"
 #include "fixedNormalSlipPointPatchField.H"
@@ -29,6 +31,7 @@ License
 #include "processorPolyPatch.H"
 #include "IStringStream.H"
 #include "OStringStream.H"
+#include "foamCompat.H"
 
 #include <vector>
 
@@ -47,7 +50,7 @@ Foam::vector fixedNormal(const Foam::pointPatchField<Foam::vector>& ppf)
     ppf.write(os);
     IStringStream is(os.str());
     const dictionary dict(is);
-    const vector n(dict.get<vector>("n"));
+    const vector n(foamCompat::get<vector>(dict, "n"));
     return n/mag(n);
 }
 
@@ -111,7 +114,7 @@ bool boundingPlane
     scalar magSum = 0;
     for (const face& f : pp)
     {
-        const vector a(f.areaNormal(points0));
+        const vector a(foamCompat::areaNormal(f, points0));
         areaSum += a;
         magSum += mag(a);
     }
@@ -199,7 +202,7 @@ Foam::displacementConstraints::displacementConstraints
 :
     mesh_(pointDisplacement.mesh()())
 {
-    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    const polyBoundaryMesh& pbm = foamCompat::boundary(mesh_);
     const label nPoints = mesh_.nPoints();
 
     // The normals of every sliding patch at each of its points; the patch
@@ -207,7 +210,7 @@ Foam::displacementConstraints::displacementConstraints
     // the reductions match
     List<pointConstraint> constraints(nPoints);
     DynamicList<word> names;
-    DynamicList<plane> planes;
+    std::vector<plane> planes;
     DynamicList<word> planeNames, otherNames;
     const scalar planeTol =
         findBoundingPlanes ? 1e-6*boundBox(points0, true).mag() : 0;
@@ -229,13 +232,13 @@ Foam::displacementConstraints::displacementConstraints
             if
             (
                 (pl.normal() & n) > 1 - 1e-10
-             && mag((pl.origin() - c) & n) <= planeTol
+             && mag((foamCompat::origin(pl) - c) & n) <= planeTol
             )
             {
                 return;
             }
         }
-        planes.append(plane(c, n));
+        planes.push_back(plane(c, n));
     };
 
     forAll(pbm, patchi)
@@ -261,7 +264,7 @@ Foam::displacementConstraints::displacementConstraints
             vector sum(Zero);
             for (const face& f : pp)
             {
-                sum += f.areaNormal(points0);
+                sum += foamCompat::areaNormal(f, points0);
             }
             sum = gSum(List<vector>(1, sum));
             if (mag(sum) > VSMALL)
@@ -292,7 +295,7 @@ Foam::displacementConstraints::displacementConstraints
             vectorField sum(nPoints, Zero);
             for (const face& f : pp)
             {
-                const vector a(f.areaNormal(points0));
+                const vector a(foamCompat::areaNormal(f, points0));
                 for (const label pointi : f)
                 {
                     sum[pointi] += a;
@@ -359,7 +362,7 @@ Foam::displacementConstraints::displacementConstraints
     slidingPoints_.transfer(sliding);
     directions_.transfer(directions);
     patchNames_.transfer(names);
-    boundingPlanes_.transfer(planes);
+    boundingPlanes_ = std::move(planes);
     boundingPatchNames_.transfer(planeNames);
     unboundingPatchNames_.transfer(otherNames);
 }
@@ -379,7 +382,11 @@ void Foam::displacementConstraints::prescribe
         {
             const Field<vector>& values =
                 refCast<const valuePointPatchField<vector>>(ppf);
-            ppf.setInInternalField(D, values);
+            const labelList& meshPoints = ppf.patch().meshPoints();
+            forAll(meshPoints, i)
+            {
+                D[meshPoints[i]] = values[i];
+            }
         }
     }
 }

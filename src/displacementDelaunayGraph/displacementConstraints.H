@@ -71,6 +71,8 @@ SourceFiles
 #include "pointFields.H"
 #include "plane.H"
 
+#include <vector>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -100,8 +102,9 @@ class displacementConstraints
 
         //- The planes of the flat sliding patches that bound the mesh
         //  (every point on their inner side), one per plane, outward
-        //  normals
-        List<plane> boundingPlanes_;
+        //  normals (a std::vector: the Foundation's plane has no null
+        //  constructor for a List)
+        std::vector<plane> boundingPlanes_;
 
         //- Names of the patches on those planes
         wordList boundingPatchNames_;
@@ -154,7 +157,7 @@ public:
         //  (symmetryPlane, slip, symmetry, fixedNormalSlip; not wedge) at
         //  points0 that bound the mesh, one per plane (patches on the same
         //  plane merged), in patch order, outward normals
-        const List<plane>& boundingPlanes() const
+        const std::vector<plane>& boundingPlanes() const
         {
             return boundingPlanes_;
         }

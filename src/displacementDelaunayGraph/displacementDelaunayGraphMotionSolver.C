@@ -127,7 +127,7 @@ void Foam::displacementDelaunayGraphMotionSolver::makeZone
             held.set(pointi);
         }
     }
-    for (const polyPatch& pp : m.boundaryMesh())
+    for (const polyPatch& pp : foamCompat::boundary(m))
     {
         if (isA<cyclicAMIPolyPatch>(pp))
         {
@@ -268,7 +268,7 @@ void Foam::displacementDelaunayGraphMotionSolver::makeControls()
             << "and follow their constraints after the map." << endl;
     }
 
-    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+    const polyBoundaryMesh& pbm = foamCompat::boundary(mesh());
 
     // The control patches that give points (a zone's: those in it)
     DynamicList<word> patchNames;

@@ -95,7 +95,7 @@ Foam::displacementDelaunayGraphMotionSolver::readPatchSet
 ) const
 {
     const dictionary& dict = coeffDict();
-    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+    const polyBoundaryMesh& pbm = foamCompat::boundary(mesh());
 
     labelHashSet ids;
 
@@ -285,7 +285,7 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     graphScaleFromDiffusivity_ =
         graphScaleFromDiffusivity_ && graphScale_ != vector::one;
 
-    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+    const polyBoundaryMesh& pbm = foamCompat::boundary(mesh());
 
     cornerPatches_ = readPatchSet("cornerPointPatches");
 
@@ -416,7 +416,7 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
     // move. A zeroGradient wall slides along itself (displacementConstraints)
     // as displacementLaplacian's users expect; a calculated one is a body
     // moved by something else (a sixDoF solver's patch)
-    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+    const polyBoundaryMesh& pbm = foamCompat::boundary(mesh());
     DynamicList<word> slidingWalls;
     forAll(pbm, patchi)
     {

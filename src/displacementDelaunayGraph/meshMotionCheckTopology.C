@@ -23,6 +23,7 @@ Description
 #include "meshMotionCheck.H"
 
 #include "meshMotionCheckI.H"
+#include "foamCompat.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -73,10 +74,10 @@ void Foam::meshMotionCheck::build() const
         cellFaces_[fill[nei[facei]]++] = facei;
     }
 
-    coupled_.setSize(mesh_.nBoundaryFaces());
+    coupled_.setSize(foamCompat::nBoundaryFaces(mesh_));
     coupled_ = false;
     DynamicList<label> coupledOwners;
-    for (const polyPatch& pp : mesh_.boundaryMesh())
+    for (const polyPatch& pp : foamCompat::boundary(mesh_))
     {
         if (pp.coupled())
         {
@@ -113,7 +114,7 @@ void Foam::meshMotionCheck::build() const
         label apex = -1;
         for (const label pointi : f1)
         {
-            if (!f0.found(pointi))
+            if (!foamCompat::found(f0, pointi))
             {
                 apex = pointi;
             }
@@ -125,11 +126,17 @@ void Foam::meshMotionCheck::build() const
         cellTet_[celli] = tetPoints.size()/4;
         if (own[cellFaces_[s]] == celli)
         {
-            tetPoints.append({f0[0], f0[2], f0[1], apex});
+            tetPoints.append(f0[0]);
+            tetPoints.append(f0[2]);
+            tetPoints.append(f0[1]);
+            tetPoints.append(apex);
         }
         else
         {
-            tetPoints.append({f0[0], f0[1], f0[2], apex});
+            tetPoints.append(f0[0]);
+            tetPoints.append(f0[1]);
+            tetPoints.append(f0[2]);
+            tetPoints.append(apex);
         }
     }
     tetPoints_.transfer(tetPoints);

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "delaunayGraphUpdate.H"
+#include "foamCompat.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -74,9 +75,7 @@ Foam::autoPtr<Foam::delaunayGraphUpdate> Foam::delaunayGraphUpdate::New
     const graphWriter& writeGraph
 )
 {
-    auto cstrIter = componentsConstructorTablePtr_->cfind(type);
-
-    if (!cstrIter.found())
+    if (!componentsConstructorTablePtr_->found(type))
     {
         FatalErrorInFunction
             << "Unknown graphUpdate " << type << nl
@@ -85,7 +84,10 @@ Foam::autoPtr<Foam::delaunayGraphUpdate> Foam::delaunayGraphUpdate::New
             << exit(FatalError);
     }
 
-    return cstrIter()(space, controls, points0, time, writeGraph);
+    return (*componentsConstructorTablePtr_)[type]
+    (
+        space, controls, points0, time, writeGraph
+    );
 }
 
 

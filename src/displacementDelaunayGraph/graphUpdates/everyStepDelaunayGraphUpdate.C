@@ -17,6 +17,7 @@ License
 
 #include "everyStepDelaunayGraphUpdate.H"
 #include "addToRunTimeSelectionTable.H"
+#include "foamCompat.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -67,12 +68,21 @@ Foam::delaunayGraphUpdates::everyStep::start
     (
         new locatedDelaunayGraph
         (
-            space_, X, points0_, &oldDisp, time_.timeName(), stats, combine
+            space_,
+            X,
+            points0_,
+            &oldDisp,
+            foamCompat::timeName(time_),
+            stats,
+            combine
         )
     );
     if (writeGraph_ && time_.writeTime())
     {
-        writeGraph_(graph_->graph(), X, time_.timeName() + "-before");
+        writeGraph_
+        (
+            graph_->graph(), X, foamCompat::timeName(time_) + "-before"
+        );
     }
     return graph_.get();
 }

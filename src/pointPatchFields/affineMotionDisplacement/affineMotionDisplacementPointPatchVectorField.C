@@ -18,7 +18,7 @@ License
 #include "affineMotionDisplacementPointPatchVectorField.H"
 #include "pointPatchFields.H"
 #include "addToRunTimeSelectionTable.H"
-#include "unitConversion.H"
+#include "foamCompat.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -47,11 +47,16 @@ affineMotionDisplacementPointPatchVectorField
 )
 :
     prescribedDisplacementPointPatchVectorField(p, iF, dict),
-    origin_(dict.get<vector>("origin")),
-    axis_(dict.found("angle") ? dict.get<vector>("axis") : vector(0, 0, 1)),
-    angle_(optionalFunction1<scalar>("angle", dict)),
-    scale_(optionalFunction1<vector>("scale", dict)),
-    translation_(optionalFunction1<vector>("translation", dict))
+    origin_(foamCompat::get<vector>(dict, "origin")),
+    axis_
+    (
+        dict.found("angle")
+      ? foamCompat::get<vector>(dict, "axis")
+      : vector(0, 0, 1)
+    ),
+    angle_(optionalFunction1<scalar>("angle", dimless, dict)),
+    scale_(optionalFunction1<vector>("scale", dimless, dict)),
+    translation_(optionalFunction1<vector>("translation", dimLength, dict))
 {
     if (mag(axis_) < VSMALL)
     {
@@ -143,19 +148,19 @@ void Foam::affineMotionDisplacementPointPatchVectorField::write
 ) const
 {
     pointPatchField<vector>::write(os);
-    os.writeEntry("origin", origin_);
+    foamCompat::writeEntry(os, "origin", origin_);
     if (angle_.valid())
     {
-        os.writeEntry("axis", axis_);
-        angle_->writeData(os);
+        foamCompat::writeEntry(os, "axis", axis_);
+        foamCompat::writeFunction1(os, angle_());
     }
     if (scale_.valid())
     {
-        scale_->writeData(os);
+        foamCompat::writeFunction1(os, scale_());
     }
     if (translation_.valid())
     {
-        translation_->writeData(os);
+        foamCompat::writeFunction1(os, translation_());
     }
     prescribedDisplacementPointPatchVectorField::write(os);
 }

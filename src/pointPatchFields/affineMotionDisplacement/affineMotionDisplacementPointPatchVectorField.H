@@ -147,6 +147,7 @@ public:
             const DimensionedField<vector, pointMesh>&
         );
 
+        #if !defined(OPENFOAM_ORG)
         //- Construct and return a clone
         virtual autoPtr<pointPatchField<vector>> clone() const
         {
@@ -155,6 +156,7 @@ public:
                 new affineMotionDisplacementPointPatchVectorField(*this)
             );
         }
+        #endif
 
         //- Construct and return a clone setting internal field reference
         virtual autoPtr<pointPatchField<vector>> clone

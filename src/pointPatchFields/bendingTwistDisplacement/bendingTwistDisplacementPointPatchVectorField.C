@@ -18,7 +18,7 @@ License
 #include "bendingTwistDisplacementPointPatchVectorField.H"
 #include "pointPatchFields.H"
 #include "addToRunTimeSelectionTable.H"
-#include "unitConversion.H"
+#include "foamCompat.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -50,14 +50,23 @@ bendingTwistDisplacementPointPatchVectorField
 )
 :
     prescribedDisplacementPointPatchVectorField(p, iF, dict),
-    origin_(dict.get<vector>("origin")),
-    spanDir_(dict.get<vector>("spanDirection")),
-    bendDir_(dict.get<vector>("bendingDirection")),
-    span_(dict.get<scalar>("span")),
-    twist_(optionalFunction1<scalar>("twist", dict)),
-    tipDisplacement_(optionalFunction1<scalar>("tipDisplacement", dict)),
-    twistExponent_(dict.getOrDefault<scalar>("twistExponent", 1)),
-    bendingExponent_(dict.getOrDefault<scalar>("bendingExponent", 2))
+    origin_(foamCompat::get<vector>(dict, "origin")),
+    spanDir_(foamCompat::get<vector>(dict, "spanDirection")),
+    bendDir_(foamCompat::get<vector>(dict, "bendingDirection")),
+    span_(foamCompat::get<scalar>(dict, "span")),
+    twist_(optionalFunction1<scalar>("twist", dimless, dict)),
+    tipDisplacement_
+    (
+        optionalFunction1<scalar>("tipDisplacement", dimLength, dict)
+    ),
+    twistExponent_
+    (
+        foamCompat::getOrDefault<scalar>(dict, "twistExponent", 1)
+    ),
+    bendingExponent_
+    (
+        foamCompat::getOrDefault<scalar>(dict, "bendingExponent", 2)
+    )
 {
     spanDir_ /= mag(spanDir_) + VSMALL;
     bendDir_ -= (bendDir_ & spanDir_)*spanDir_;
@@ -159,20 +168,20 @@ void Foam::bendingTwistDisplacementPointPatchVectorField::write
 ) const
 {
     pointPatchField<vector>::write(os);
-    os.writeEntry("origin", origin_);
-    os.writeEntry("spanDirection", spanDir_);
-    os.writeEntry("bendingDirection", bendDir_);
-    os.writeEntry("span", span_);
+    foamCompat::writeEntry(os, "origin", origin_);
+    foamCompat::writeEntry(os, "spanDirection", spanDir_);
+    foamCompat::writeEntry(os, "bendingDirection", bendDir_);
+    foamCompat::writeEntry(os, "span", span_);
     if (twist_.valid())
     {
-        twist_->writeData(os);
+        foamCompat::writeFunction1(os, twist_());
     }
     if (tipDisplacement_.valid())
     {
-        tipDisplacement_->writeData(os);
+        foamCompat::writeFunction1(os, tipDisplacement_());
     }
-    os.writeEntry("twistExponent", twistExponent_);
-    os.writeEntry("bendingExponent", bendingExponent_);
+    foamCompat::writeEntry(os, "twistExponent", twistExponent_);
+    foamCompat::writeEntry(os, "bendingExponent", bendingExponent_);
     prescribedDisplacementPointPatchVectorField::write(os);
 }
 

@@ -153,6 +153,7 @@ public:
             const DimensionedField<vector, pointMesh>&
         );
 
+        #if !defined(OPENFOAM_ORG)
         //- Construct and return a clone
         virtual autoPtr<pointPatchField<vector>> clone() const
         {
@@ -161,6 +162,7 @@ public:
                 new bendingTwistDisplacementPointPatchVectorField(*this)
             );
         }
+        #endif
 
         //- Construct and return a clone setting internal field reference
         virtual autoPtr<pointPatchField<vector>> clone

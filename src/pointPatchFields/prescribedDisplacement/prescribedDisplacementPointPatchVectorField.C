@@ -61,7 +61,7 @@ prescribedDisplacementPointPatchVectorField
 )
 :
     fixedValuePointPatchField<vector>(ptf, p, iF, mapper),
-    p0_(ptf.p0_, mapper)
+    p0_(foamCompat::mapField(ptf.p0_, mapper))
 {}
 
 
@@ -100,6 +100,34 @@ void Foam::prescribedDisplacementPointPatchVectorField::initialise
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+#if defined(OPENFOAM_ORG)
+void Foam::prescribedDisplacementPointPatchVectorField::map
+(
+    const pointPatchField<vector>& ptf,
+    const fieldMapper& mapper
+)
+{
+    fixedValuePointPatchField<vector>::map(ptf, mapper);
+    mapper
+    (
+        p0_,
+        refCast<const prescribedDisplacementPointPatchVectorField>(ptf).p0_
+    );
+}
+
+
+void Foam::prescribedDisplacementPointPatchVectorField::reset
+(
+    const pointPatchField<vector>& ptf
+)
+{
+    fixedValuePointPatchField<vector>::reset(ptf);
+    p0_.reset
+    (
+        refCast<const prescribedDisplacementPointPatchVectorField>(ptf).p0_
+    );
+}
+#else
 void Foam::prescribedDisplacementPointPatchVectorField::autoMap
 (
     const pointPatchFieldMapper& m
@@ -122,6 +150,7 @@ void Foam::prescribedDisplacementPointPatchVectorField::rmap
     fixedValuePointPatchField<vector>::rmap(pptf, addr);
     p0_.rmap(pptf.p0_, addr);
 }
+#endif
 
 
 void Foam::prescribedDisplacementPointPatchVectorField::updateCoeffs()
@@ -145,8 +174,8 @@ void Foam::prescribedDisplacementPointPatchVectorField::write
     Ostream& os
 ) const
 {
-    p0_.writeEntry("p0", os);
-    writeEntry("value", os);
+    foamCompat::writeFieldEntry(os, "p0", p0_);
+    foamCompat::writeFieldEntry(os, "value", *this);
 }
 
 

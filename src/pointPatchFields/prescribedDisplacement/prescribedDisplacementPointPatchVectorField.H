@@ -44,6 +44,7 @@ SourceFiles
 
 #include "fixedValuePointPatchField.H"
 #include "Function1.H"
+#include "foamCompat.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -68,17 +69,25 @@ protected:
 
     // Protected Member Functions
 
-        //- The Function1 entry key of dict, if there is one
+        //- The Function1 entry key of dict, if there is one, of the time
+        //  with values of dimensions dims (the Foundation's units)
         template<class Type>
-        static autoPtr<Function1<Type>> optionalFunction1
+        autoPtr<Function1<Type>> optionalFunction1
         (
             const word& key,
+            const dimensionSet& dims,
             const dictionary& dict
-        )
+        ) const
         {
             return
                 dict.found(key)
-              ? Function1<Type>::New(key, dict)
+              ? foamCompat::newFunction1<Type>
+                (
+                    key,
+                    this->internalField().mesh()().time(),
+                    dims,
+                    dict
+                )
               : autoPtr<Function1<Type>>();
         }
 
@@ -152,11 +161,23 @@ public:
             return p0_;
         }
 
+        #if defined(OPENFOAM_ORG)
+        //- Map the given pointPatchField onto this
+        virtual void map
+        (
+            const pointPatchField<vector>&,
+            const fieldMapper&
+        );
+
+        //- Reset the pointPatchField to the given pointPatchField
+        virtual void reset(const pointPatchField<vector>&);
+        #else
         //- Map (and resize as needed) from self given a mapping object
         virtual void autoMap(const pointPatchFieldMapper&);
 
         //- Reverse map the given pointPatchField onto this
         virtual void rmap(const pointPatchField<vector>&, const labelList&);
+        #endif
 
         //- Update the coefficients associated with the patch field
         virtual void updateCoeffs();
