@@ -18,6 +18,8 @@ License
 #include "displacementComponentDelaunayGraphMotionSolver.H"
 #include "addToRunTimeSelectionTable.H"
 
+#if !defined(OPENFOAM_ORG)
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -44,6 +46,9 @@ displacementComponentDelaunayGraphMotionSolver
 :
     velocityDelaunayGraphMotionSolver(mesh, dict, "pointDisplacement")
 {}
+
+
+#endif // !OPENFOAM_ORG
 
 
 // ************************************************************************* //

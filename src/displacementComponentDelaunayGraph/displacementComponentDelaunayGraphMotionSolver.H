@@ -60,6 +60,13 @@ SourceFiles
 
 #include "velocityDelaunayGraphMotionSolver.H"
 
+// The Foundation's displacement bases (displacementMotionSolver,
+// pointMeshMovers::displacement) read pointDisplacement from its file and
+// take no displacement of their own: these solvers, which make it from the
+// velocity's conditions, need an adapter of their own there (issue #25).
+// ESI only so far.
+#if !defined(OPENFOAM_ORG)
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -114,6 +121,8 @@ public:
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif // !OPENFOAM_ORG
 
 #endif
 

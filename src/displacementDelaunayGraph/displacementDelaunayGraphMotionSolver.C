@@ -14,22 +14,16 @@ License
     (at your option) any later version.
 
 Description
-    The step driver: which graph a step starts from, the motion, the accept
-    decision on the constrained displacement.
+    The adapter of delaunayGraphMotion to the family's OpenFOAM base:
+    selection, construction, and OpenFOAM's virtual functions.
 
 \*---------------------------------------------------------------------------*/
 
 #include "displacementDelaunayGraphMotionSolver.H"
-#include "delaunayGraph.H"
-#include "stopwatch.H"
 #include "addToRunTimeSelectionTable.H"
-#include "foamCompat.H"
-#include "mapPolyMesh.H"
-#include "cyclicAMIPolyPatch.H"
-#include "valuePointPatchFields.H"
-#include "syncTools.H"
-
-#include <utility>
+#if !defined(OPENFOAM_ORG)
+    #include "mapPolyMesh.H"
+#endif
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -37,522 +31,146 @@ namespace Foam
 {
     defineTypeNameAndDebug(displacementDelaunayGraphMotionSolver, 0);
 
+    #if defined(OPENFOAM_ORG) && OPENFOAM_ORG >= 14
+    addToRunTimeSelectionTable
+    (
+        pointMeshMover,
+        displacementDelaunayGraphMotionSolver,
+        dictionary
+    );
+    #else
     addToRunTimeSelectionTable
     (
         motionSolver,
         displacementDelaunayGraphMotionSolver,
         dictionary
     );
+    #endif
 
+    #if !defined(OPENFOAM_ORG)
     addToRunTimeSelectionTable
     (
         displacementMotionSolver,
         displacementDelaunayGraphMotionSolver,
         displacement
     );
+    #endif
 }
 
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 
-namespace
+const Foam::dictionary&
+Foam::displacementDelaunayGraphMotionSolver::solverDict() const
 {
-
-//- The elements that hold points on any processor, so that every processor
-//  sub-steps alike (and as the serial run)
-void combineOverProcessors(std::vector<char>& occupied)
-{
-    using namespace Foam;
-
-    boolList any(label(occupied.size()));
-    std::copy(occupied.begin(), occupied.end(), any.begin());
-    foamCompat::listCombineAllGather(any, orEqOp<bool>());
-    std::copy(any.begin(), any.end(), occupied.begin());
-}
-
-} // End anonymous namespace
-
-
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-void Foam::displacementDelaunayGraphMotionSolver::makeZone
-(
-    DynamicList<label>& heldPoints
-)
-{
-    zoneCells_.clear();
-    zonePoints_.clear();
-    heldAtRest_.clear();
-    if (cellZoneName_.empty())
-    {
-        return;
-    }
-
-    const polyMesh& m = mesh();
-    const label zonei = m.cellZones().findZoneID(cellZoneName_);
-    if (zonei < 0)
-    {
-        FatalIOErrorInFunction(*this)
-            << "Unknown cellZone '" << cellZoneName_ << "' in " << name()
-            << ". The cell zones of this mesh are "
-            << flatOutput(m.cellZones().names()) << exit(FatalIOError);
-    }
-
-    // The zone's points as dynamicMultiMotionSolverFvMesh takes them (of
-    // its cells' faces), and those of the other cells
-    zoneCells_.resize(m.nCells());
-    zoneCells_.set(m.cellZones()[zonei]);
-    zonePoints_.resize(m.nPoints());
-    bitSet others(m.nPoints());
-    const cellList& cells = m.cells();
-    forAll(cells, celli)
-    {
-        bitSet& points = zoneCells_.test(celli) ? zonePoints_ : others;
-        for (const label facei : cells[celli])
-        {
-            points.set(m.faces()[facei]);
-        }
-    }
-
-    syncTools::syncPointList(m, zonePoints_, orEqOp<unsigned int>(), 0u);
-    syncTools::syncPointList(m, others, orEqOp<unsigned int>(), 0u);
-
-    // Held: where the zone meets other cells, and its points on cyclicAMI
-    // patches (not point-coupled: the other side moves with another zone)
-    bitSet held(m.nPoints());
-    forAll(others, pointi)
-    {
-        if (others.test(pointi) && zonePoints_.test(pointi))
-        {
-            held.set(pointi);
-        }
-    }
-    for (const polyPatch& pp : foamCompat::boundary(m))
-    {
-        if (isA<cyclicAMIPolyPatch>(pp))
-        {
-            for (const label pointi : pp.meshPoints())
-            {
-                if (zonePoints_.test(pointi))
-                {
-                    held.set(pointi);
-                }
-            }
-        }
-    }
-    syncTools::syncPointList(m, held, orEqOp<unsigned int>(), 0u);
-
-    // At rest unless a condition prescribes them
-    bitSet prescribed(m.nPoints());
-    for (const pointPatchField<vector>& ppf : pointDisplacement_.boundaryField())
-    {
-        if (isA<valuePointPatchField<vector>>(ppf))
-        {
-            prescribed.set(ppf.patch().meshPoints());
-        }
-    }
-    DynamicList<label> atRest;
-    for (const label pointi : held)
-    {
-        heldPoints.append(pointi);
-        if (!prescribed.test(pointi))
-        {
-            atRest.append(pointi);
-        }
-    }
-    heldAtRest_.transfer(atRest);
-
-    Info<< typeName << ": cellZone " << cellZoneName_ << ", "
-        << returnReduce(label(zonePoints_.count()), sumOp<label>())
-        << " points, " << returnReduce(heldPoints.size(), sumOp<label>())
-        << " of them held where it ends" << endl;
+    #if defined(OPENFOAM_ORG)
+    return dict_;
+    #else
+    return *this;
+    #endif
 }
 
 
-void Foam::displacementDelaunayGraphMotionSolver::holdAtRest
-(
-    vectorField& U
-) const
+const Foam::dictionary&
+Foam::displacementDelaunayGraphMotionSolver::coeffDict() const
 {
-    for (const label pointi : heldAtRest_)
-    {
-        U[pointi] = Zero;
-    }
+    #if defined(OPENFOAM_ORG)
+    // As ESI's and the Foundation 12's motionSolver::coeffDict
+    return dict_.optionalSubDict(coeffsName());
+    #else
+    return delaunayGraphMotionBase::coeffDict();
+    #endif
 }
 
 
-void Foam::displacementDelaunayGraphMotionSolver::makeControls()
+Foam::fileName
+Foam::displacementDelaunayGraphMotionSolver::solverName() const
 {
-    clearGraphs();
-
-    DynamicList<label> heldPoints;
-    makeZone(heldPoints);
-
-    // A scaling taken from a diffusivity that cannot serve this mesh is
-    // dropped with a note (the user did not ask for it), a given one is an
-    // error
-    space_.reset
-    (
-        new delaunayGraphSpace
-        (
-            mesh(), points0(), graphScale_, coeffDict(),
-            graphScaleFromDiffusivity_
-        )
-    );
-    if (space_->scaleDropped().size())
-    {
-        Info<< typeName << ": the diffusivity's directional factors give "
-            << "the graph the scaling " << graphScale_ << ", which is not "
-            << "used: " << space_->scaleDropped().c_str() << "." << endl;
-        graphScale_ = space_->scale();
-        graphScaleFromDiffusivity_ = false;
-    }
-    constraints_.reset
-    (
-        new displacementConstraints
-        (
-            pointDisplacement_, points0(), mirrorSlipPatches_
-        )
-    );
-    controls_.reset
-    (
-        new delaunayGraphControls
-        (
-            mesh(), *space_, points0(), controlPatches_, cornerPatches_,
-            constraints_->boundingPlanes(), coeffDict(),
-            zonePoints_.size() ? &zonePoints_ : nullptr, heldPoints
-        )
-    );
-    motionCheck_.reset(new meshMotionCheck(mesh()));
-
-    // The graph policy, on this control set
-    delaunayGraphUpdate::graphWriter writer;
-    if (writeGraph_)
-    {
-        writer =
-            [this]
-            (
-                const delaunayGraph::graph& g,
-                const std::vector<double>& y,
-                const word& timeName
-            )
-            {
-                writeGraphVTK(g, y, timeName);
-            };
-    }
-    graphUpdate_ = delaunayGraphUpdate::New
-    (
-        graphUpdateType_, *space_, *controls_, points0(), time(), writer
-    );
-
-    // Sliding patches that cannot be mirrored: named where the user asked
-    // for images, they keep the constraint after the map
-    const bool askedForImages =
-        mirrorSlipPatches_ && coeffDict().found("mirrorSlipPatches");
-    if (askedForImages && constraints_->boundingPlanes().empty())
-    {
-        WarningInFunction
-            << "mirrorSlipPatches true in " << coeffDict().name()
-            << ", but no symmetryPlane, symmetry, slip or fixedNormalSlip "
-            << "patch is flat and bounds the mesh (every point on the "
-            << "inner side of its plane): no patch is mirrored." << endl;
-    }
-    else if (askedForImages && constraints_->unboundingPatchNames().size())
-    {
-        WarningInFunction
-            << "mirrorSlipPatches true in " << coeffDict().name()
-            << ": the sliding patches "
-            << flatOutput(constraints_->unboundingPatchNames())
-            << " are not flat or do not bound the mesh (every point on "
-            << "the inner side of their plane), so they have no images "
-            << "and follow their constraints after the map." << endl;
-    }
-
-    const polyBoundaryMesh& pbm = foamCompat::boundary(mesh());
-
-    // The control patches that give points (a zone's: those in it)
-    DynamicList<word> patchNames;
-    for (const label patchi : controlPatches_.sortedToc())
-    {
-        bool inZone = zonePoints_.empty();
-        for (const label pointi : pbm[patchi].meshPoints())
-        {
-            inZone = inZone || zonePoints_.test(pointi);
-        }
-        if (returnReduce(inZone, orOp<bool>()))
-        {
-            patchNames.append(pbm[patchi].name());
-        }
-    }
-
-    Info<< typeName << ": " << space_->nDim() << "D graph of "
-        << controls_->size() << " control points from patches "
-        << flatOutput(patchNames);
-    if (cornerPatches_.size())
-    {
-        Info<< ", corners of "
-            << flatOutput(wordList(pbm.names(), cornerPatches_.sortedToc()));
-    }
-    if (controls_->nImages())
-    {
-        Info<< ", " << controls_->nImages() << " of them images across "
-            << "the plane(s) of "
-            << flatOutput(constraints_->boundingPatchNames());
-    }
-    if (graphScale_ != vector::one)
-    {
-        Info<< ", coordinates scaled by " << graphScale_;
-        if (graphScaleFromDiffusivity_)
-        {
-            Info<< " (1/sqrt of the diffusivity's directional factors)";
-        }
-    }
-    Info<< ", graphUpdate " << graphUpdateType_
-        << ", mapping " << mappingTypeNames[mapping_];
-    if (mapping_ == delaunayGraph::mapping::type::adaptive)
-    {
-        Info<<
-        (
-            checkMeshMotion_
-          ? " (barycentric; rotationAware where the mesh check refuses it)"
-          : " (barycentric: no mesh check to refuse it)"
-        );
-    }
-    Info<< endl;
+    #if defined(OPENFOAM_ORG) && OPENFOAM_ORG >= 14
+    return dict_.name();
+    #else
+    return delaunayGraphMotionBase::name();
+    #endif
 }
 
 
-void Foam::displacementDelaunayGraphMotionSolver::clearGraphs()
+Foam::pointVectorField&
+Foam::displacementDelaunayGraphMotionSolver::pointDisplacement()
 {
-    graphUpdate_.clear();
+    return pointDisplacement_;
 }
 
 
-delaunayGraph::mapping
-Foam::displacementDelaunayGraphMotionSolver::motionMapping() const
+const Foam::pointVectorField&
+Foam::displacementDelaunayGraphMotionSolver::pointDisplacement() const
 {
-    delaunayGraph::mapping map;
-    map.kind = mapping_;
-    if (mapping_ != delaunayGraph::mapping::type::barycentric)
-    {
-        map.groups.assign
-        (
-            controls_->groups().begin(), controls_->groups().end()
-        );
-    }
-    return map;
+    return pointDisplacement_;
 }
 
 
-std::vector<double> Foam::displacementDelaunayGraphMotionSolver::moveFrom
-(
-    const locatedDelaunayGraph& from,
-    const std::vector<double>& Y,
-    delaunayGraph::motionStats& stats,
-    const delaunayGraph::mapping& map,
-    const delaunayGraph::combineFunction& combine
-)
+const Foam::pointField&
+Foam::displacementDelaunayGraphMotionSolver::points0() const
 {
-    delaunayGraph::motion mv
-    (
-        from.graph(), from.weights(), Y.data(), from.points().data(),
-        space_->mappedPoints().size()
-    );
-    mv.maxLevels = maxSubSteps_;
-    mv.map = map;
-    mv.hooks.combineOccupied = combine;
-    if (checkMeshMotion_)
-    {
-        mv.hooks.accept =
-            [this, &from]
-            (
-                const double* d,
-                const delaunayGraph::pointWeights* single
-            )
-            {
-                return accept(d, single, from);
-            };
-    }
-
-    // Whether the graph stays valid at Y, once: valid keeps the answer
-    // the fixed policy found (everyStep's new graph is checked here), and
-    // the motion does not count the inversions again
-    mv.validAtY = from.valid(Y);
-
-    try
-    {
-        return delaunayGraph::move(mv, from.disp().data(), stats).disp;
-    }
-    catch (const delaunayGraph::error& err)
-    {
-        FatalErrorInFunction
-            << "Delaunay graph motion of mesh " << mesh().name()
-            << " at time " << time().timeName() << ":" << nl
-            << "    " << err.what() << nl;
-        if (checkMeshMotion_ && constraints_->patchNames().size())
-        {
-            FatalError
-                << "    The points of the constraint patches "
-                << flatOutput(constraints_->patchNames()) << " follow "
-                << "their constraint after the map, which may squeeze the"
-                << nl << "    cells beside them: give such a patch a "
-                << "fixed-value condition (a control patch), or move the "
-                << "body less." << nl;
-        }
-        FatalError
-            << "    Nothing was written for this time."
-            << exit(FatalError);
-    }
-    return std::vector<double>();
-}
-
-
-Foam::tmp<Foam::vectorField>
-Foam::displacementDelaunayGraphMotionSolver::constrain(const double* disp)
-{
-    tmp<vectorField> tmapped(new vectorField);
-    space_->unproject(disp, tmapped.ref());
-
-    vectorField U(tmapped());
-    displacementConstraints::prescribe(pointDisplacement_, U);
-    holdAtRest(U);
-    pointDisplacement_.primitiveFieldRef() = U;
-    constraints_->apply(pointDisplacement_, U);
-
-    return tmapped;
-}
-
-
-bool Foam::displacementDelaunayGraphMotionSolver::accept
-(
-    const double* disp,
-    const delaunayGraph::pointWeights* single,
-    const locatedDelaunayGraph& from
-)
-{
-    // The displacement that would be used: mapped, back in 3D, constrained.
-    // OpenFOAM's constraints work on pointDisplacement_, which serves as
-    // the scratch space: solve() writes what is accepted
-    const tmp<vectorField> tmapped(constrain(disp));
-    const vectorField& D = pointDisplacement_.primitiveField();
-
-    if (!validMotion(D, tmapped(), single, from))
-    {
-        return false;
-    }
-
-    // What solve() writes if this is the motion's result
-    acceptedDisp_.assign(disp, disp + from.disp().size());
-    accepted_ = D;
-    return true;
-}
-
-
-bool Foam::displacementDelaunayGraphMotionSolver::validMotion
-(
-    const vectorField& D,
-    const vectorField& mapped,
-    const delaunayGraph::pointWeights* single,
-    const locatedDelaunayGraph& from
-) const
-{
-    const tmp<pointField> tnewPoints(movedPoints(D));
-    const pointField& newPoints = tnewPoints();
-
-    // One map of one valid graph (barycentric): a cell inside one element
-    // moves by one positive affine map, unless the constraints moved one of
-    // its points. The whole mesh's check is the faster where many cells
-    // need one (a graph as fine as the mesh)
-    const bitSet* straddling =
-        single ? &from.straddlingCells(mesh()) : nullptr;
-    const label nAll = returnReduce(mesh().nCells(), sumOp<label>());
-    if
-    (
-        straddling
-     && returnReduce(label(straddling->count()), sumOp<label>()) <= nAll/3
-    )
-    {
-        // And the cells of the points the constraints moved (only where
-        // the straddling cells alone leave the subset worth it)
-        bitSet cells(*straddling);
-        bitSet moved(D.size());
-        forAll(D, pointi)
-        {
-            if (D[pointi] != mapped[pointi])
-            {
-                moved.set(pointi);
-            }
-        }
-        if (moved.any())
-        {
-            motionCheck_->addPointCells(moved, cells);
-        }
-
-        if (zoneCells_.size())
-        {
-            cells &= zoneCells_;
-        }
-        if (returnReduce(label(cells.count()), sumOp<label>()) <= nAll/3)
-        {
-            return !motionCheck_->invalid(newPoints, cells);
-        }
-    }
-
-    // A zone's solver: its cells alone (the others' points are not its)
-    return
-        zoneCells_.size()
-      ? !motionCheck_->invalid(newPoints, zoneCells_)
-      : !motionCheck_->invalid(newPoints);
-}
-
-
-const Foam::IOdictionary&
-Foam::displacementDelaunayGraphMotionSolver::withDisplacement
-(
-    const polyMesh& mesh,
-    const IOdictionary& dict
-)
-{
-    const word time(mesh.time().timeName());
-    auto found = [&](const word& name)
-    {
-        return IOobject(name, time, mesh, IOobject::MUST_READ)
-            .typeHeaderOk<regIOobject>(false);
-    };
-
-    // The fields of OpenFOAM's other displacement and velocity solvers, and
-    // ours that read them
-    const std::pair<const char*, const char*> inputs[] =
-    {
-        {"pointMotionU", "velocityDelaunayGraph"},
-        {"pointMotionUx", "velocityDelaunayGraph"},
-        {"pointMotionUy", "velocityDelaunayGraph"},
-        {"pointMotionUz", "velocityDelaunayGraph"},
-        {"pointDisplacementx", "displacementComponentDelaunayGraph"},
-        {"pointDisplacementy", "displacementComponentDelaunayGraph"},
-        {"pointDisplacementz", "displacementComponentDelaunayGraph"},
-    };
-    if (!found("pointDisplacement"))
-    {
-        for (const auto& input : inputs)
-        {
-            if (found(input.first))
-            {
-                FatalErrorInFunction
-                    << "No pointDisplacement in " << mesh.time().timePath()
-                    << ", but " << input.first << ": this case is set up "
-                    << "for another of OpenFOAM's motion solvers. Use "
-                    << "motionSolver " << input.second << ", which moves "
-                    << "the mesh with that field and its conditions."
-                    << exit(FatalError);
-            }
-        }
-    }
-    return dict;
+    return delaunayGraphMotionBase::points0();
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+#if defined(OPENFOAM_ORG)
+
+Foam::displacementDelaunayGraphMotionSolver::
+displacementDelaunayGraphMotionSolver
+(
+    #if OPENFOAM_ORG < 14
+    const word& name,
+    #endif
+    const polyMesh& mesh,
+    const dictionary& dict
+)
+:
+    displacementDelaunayGraphMotionSolver
+    (
+        #if OPENFOAM_ORG < 14
+        name,
+        #endif
+        mesh,
+        dict,
+        typeName,
+        wordList()
+    )
+{}
+
+
+Foam::displacementDelaunayGraphMotionSolver::
+displacementDelaunayGraphMotionSolver
+(
+    #if OPENFOAM_ORG < 14
+    const word& name,
+    #endif
+    const polyMesh& mesh,
+    const dictionary& dict,
+    const word& type,
+    const wordList& extraEntries
+)
+:
+    delaunayGraphMotionBase
+    (
+        #if OPENFOAM_ORG < 14
+        name,
+        #endif
+        mesh,
+        withDisplacement(mesh, dict),
+        type
+    ),
+    delaunayGraphMotion(mesh, type, extraEntries),
+    dict_(dict)
+{
+    // The settings, with their defaults
+    readCoeffs();
+}
+
+#else
 
 Foam::displacementDelaunayGraphMotionSolver::
 displacementDelaunayGraphMotionSolver
@@ -574,9 +192,8 @@ displacementDelaunayGraphMotionSolver
     const wordList& extraEntries
 )
 :
-    displacementMotionSolver(mesh, withDisplacement(mesh, dict), type),
-    coeffsName_(type + "Coeffs"),
-    extraEntries_(extraEntries)
+    delaunayGraphMotionBase(mesh, withDisplacement(mesh, dict), type),
+    delaunayGraphMotion(mesh, type, extraEntries)
 {
     // The settings, with their defaults
     readCoeffs();
@@ -592,12 +209,17 @@ displacementDelaunayGraphMotionSolver
     const pointIOField& points0
 )
 :
-    displacementMotionSolver(mesh, dict, pointDisplacement, points0, typeName),
-    coeffsName_(typeName + "Coeffs")
+    delaunayGraphMotionBase
+    (
+        mesh, dict, pointDisplacement, points0, typeName
+    ),
+    delaunayGraphMotion(mesh, typeName, wordList())
 {
     // The settings, with their defaults
     readCoeffs();
 }
+
+#endif
 
 
 // * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
@@ -610,123 +232,76 @@ Foam::displacementDelaunayGraphMotionSolver::
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::tmp<Foam::pointField>
-Foam::displacementDelaunayGraphMotionSolver::movedPoints
-(
-    const vectorField& D
-) const
-{
-    return points0() + D;
-}
-
-
-Foam::tmp<Foam::pointField>
 Foam::displacementDelaunayGraphMotionSolver::curPoints() const
 {
-    // No twoDCorrectPoints: delaunayGraphSpace moves both layers alike
-    tmp<pointField> tnewPoints(movedPoints(pointDisplacement_));
-
-    // A zone's solver moves its points only
-    if (zonePoints_.size())
-    {
-        pointField& newPoints = tnewPoints.ref();
-        const pointField& current = mesh().points();
-        forAll(newPoints, pointi)
-        {
-            if (!zonePoints_.test(pointi))
-            {
-                newPoints[pointi] = current[pointi];
-            }
-        }
-    }
-    return tnewPoints;
+    return delaunayGraphMotion::curPoints();
 }
 
 
 void Foam::displacementDelaunayGraphMotionSolver::solve()
 {
-    if (!controls_)
-    {
-        makeControls();
-    }
-
-    // Displacement at the current configuration, before the update
-    const vectorField oldDisp(pointDisplacement_.primitiveField());
-
-    // The prescribed displacement, once a step: the constraints' evaluation
-    // inserts it (evaluating it here too computed a
-    // sixDoFRigidBodyDisplacement body's forces and motion twice a step)
-    pointDisplacement_.boundaryFieldRef().updateCoeffs();
-
-    // The control points' targets: the prescribed values themselves, not
-    // what OpenFOAM's constraint patches make of them where they meet
-    vectorField prescribed(oldDisp);
-    displacementConstraints::prescribe(pointDisplacement_, prescribed);
-    holdAtRest(prescribed);
-    const std::vector<double> Y(controls_->positions(prescribed));
-
-    delaunayGraph::motionStats stats;
-    const delaunayGraph::mapping map(motionMapping());
-    const delaunayGraph::combineFunction combine =
-        Pstream::parRun()
-      ? delaunayGraph::combineFunction(combineOverProcessors)
-      : delaunayGraph::combineFunction();
-    acceptedDisp_.clear();
-
-    // 1. The graph the step starts from (none: nothing moves)
-    const locatedDelaunayGraph* from =
-        graphUpdate_->start(Y, oldDisp, stats, combine);
-
-    // 2. The motion to Y, sub-stepped where the graph would invert,
-    //    accepted by the check of the constrained displacement
-    const std::vector<double> disp
-    (
-        from
-      ? moveFrom(*from, Y, stats, map, combine)
-      : space_->projectMapped(oldDisp)
-    );
-    if (from && writeGraph_ && time().writeTime())
-    {
-        writeGraphVTK(from->graph(), Y, time().timeName());
-    }
-
-    // 3. The displacement that is used, written once: the accepted one as
-    //    its check saw it, else the result constrained
-    if (from && checkMeshMotion_)
-    {
-        if (disp != acceptedDisp_)
-        {
-            FatalErrorInFunction
-                << "The motion's result is not the displacement its check "
-                << "accepted" << abort(FatalError);
-        }
-        pointDisplacement_.primitiveFieldRef().transfer(accepted_);
-    }
-    else
-    {
-        constrain(disp.data());
-    }
-
-    writeLog(stats, from);
+    delaunayGraphMotion::solve();
 }
 
+
+#if defined(OPENFOAM_ORG)
+
+void Foam::displacementDelaunayGraphMotionSolver::topoChange
+(
+    const polyTopoChangeMap& map
+)
+{
+    delaunayGraphMotionBase::topoChange(map);
+    topologyChanged();
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::distribute
+(
+    const polyDistributionMap& map
+)
+{
+    // Another processor's points: its control points and graphs are
+    // gathered again
+    delaunayGraphMotionBase::distribute(map);
+    topologyChanged();
+}
+
+
+void Foam::displacementDelaunayGraphMotionSolver::mapMesh
+(
+    const polyMeshMap& map
+)
+{
+    delaunayGraphMotionBase::mapMesh(map);
+    topologyChanged();
+}
+
+
+#if OPENFOAM_ORG >= 14
+Foam::tmp<Foam::pointField>
+Foam::displacementDelaunayGraphMotionSolver::newPoints()
+{
+    solve();
+    return curPoints();
+}
+#endif
+
+#else
 
 void Foam::displacementDelaunayGraphMotionSolver::updateMesh
 (
     const mapPolyMesh& mpm
 )
 {
-    displacementMotionSolver::updateMesh(mpm);
-
-    // Point labels and points0 changed: no stale indices
-    controls_.reset();
-    motionCheck_.reset();
-    clearGraphs();
+    delaunayGraphMotionBase::updateMesh(mpm);
+    topologyChanged();
 }
 
 
 bool Foam::displacementDelaunayGraphMotionSolver::read()
 {
-    if (displacementMotionSolver::read())
+    if (delaunayGraphMotionBase::read())
     {
         readCoeffs();
         return true;
@@ -734,6 +309,8 @@ bool Foam::displacementDelaunayGraphMotionSolver::read()
 
     return false;
 }
+
+#endif
 
 
 // ************************************************************************* //

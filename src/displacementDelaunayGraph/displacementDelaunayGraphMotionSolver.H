@@ -163,7 +163,19 @@ Usage
     affine map: meshMotionCheck); where those are more than a third of the
     mesh, and after sub-stepping, the whole mesh is.
 
+    The solver is a thin adapter: the work is delaunayGraphMotion's (which
+    derives from no OpenFOAM motion class); this class derives from it and
+    from its OpenFOAM family's base, which owns the displacement field and
+    points0: ESI's displacementMotionSolver (motionSolver and
+    displacementMotionSolver selection), the Foundation's
+    displacementMotionSolver (12, 13: motionSolver selection; topoChange,
+    distribute and mapMesh make the graphs again) and its
+    pointMeshMovers::displacement (14 on: pointMeshMover selection,
+    newPoints). On the Foundation, the solver's entries are in the mover
+    dictionary, the coefficients in its <type>Coeffs sub-dictionary.
+
 See also
+    Foam::delaunayGraphMotion
     Foam::displacementLaplacianFvMotionSolver
     Foam::pointConstraints
     Foam::meshMotionCheck
@@ -171,30 +183,30 @@ See also
 
 SourceFiles
     displacementDelaunayGraphMotionSolver.C
-    displacementDelaunayGraphMotionSolverIO.C
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef displacementDelaunayGraphMotionSolver_H
 #define displacementDelaunayGraphMotionSolver_H
 
-#include "displacementMotionSolver.H"
-#include "Enum.H"
-#include "HashSet.H"
-#include "delaunayGraphSpace.H"
-#include "delaunayGraphControls.H"
-#include "locatedDelaunayGraph.H"
-#include "delaunayGraphUpdate.H"
-#include "displacementConstraints.H"
-#include "meshMotionCheck.H"
-
-#include <memory>
-#include <vector>
+#if defined(OPENFOAM_ORG) && OPENFOAM_ORG >= 14
+    #include "displacement_pointMeshMover.H"
+#else
+    #include "displacementMotionSolver.H"
+#endif
+#include "delaunayGraphMotion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
+
+//- The OpenFOAM base of the family: it owns pointDisplacement and points0
+#if defined(OPENFOAM_ORG) && OPENFOAM_ORG >= 14
+typedef pointMeshMovers::displacement delaunayGraphMotionBase;
+#else
+typedef displacementMotionSolver delaunayGraphMotionBase;
+#endif
 
 /*---------------------------------------------------------------------------*\
             Class displacementDelaunayGraphMotionSolver Declaration
@@ -202,218 +214,19 @@ namespace Foam
 
 class displacementDelaunayGraphMotionSolver
 :
-    public displacementMotionSolver
+    public delaunayGraphMotionBase,
+    public delaunayGraphMotion
 {
-public:
-
-    // Public data types
-
-        //- Names of the maps (mapping)
-        static const Enum<delaunayGraph::mapping::type> mappingTypeNames;
-
-
-private:
-
     // Private data
 
-        //- The coefficients' dictionary name: <type>Coeffs
-        const word coeffsName_;
-
-        //- Entries of a derived solver's coefficients beside ours
-        const wordList extraEntries_;
-
-        // Settings
-
-            //- Control patches with all their points
-            labelHashSet controlPatches_;
-
-            //- Control patches reduced to their bounding-box corners
-            labelHashSet cornerPatches_;
-
-            //- Graph policy: a delaunayGraphUpdate type
-            word graphUpdateType_;
-
-            //- Maximum halving levels of a step
-            label maxSubSteps_;
-
-            //- Write the graph (VTK) at write times
-            bool writeGraph_;
-
-            //- Check the moved mesh (polyMesh::checkMeshMotion) and sub-step
-            //  a motion that would invert cells
-            bool checkMeshMotion_;
-
-            //- The map: barycentric, rotationAware, or adaptive (the
-            //  barycentric map, and rotation-aware where the mesh check
-            //  refuses it)
-            delaunayGraph::mapping::type mapping_;
-
-            //- mirrorSlipPatches: the control points' images across the
-            //  flat sliding patches that bound the mesh
-            bool mirrorSlipPatches_;
-
-            //- graphScale: factors of the graph's coordinates along x, y
-            //  and z
-            vector graphScale_;
-
-            //- No graphScale given: the factors came from a directional
-            //  diffusivity left by a Laplacian solver
-            bool graphScaleFromDiffusivity_;
-
-            //- The cell zone this solver moves (cellZone, as
-            //  dynamicMultiMotionSolverFvMesh gives it), else empty: the
-            //  whole mesh
-            word cellZoneName_;
-
-
-        // Made at the first step, again after a topology change
-
-            //- The graph's space: 2D plane or 3D, mapped points
-            std::unique_ptr<delaunayGraphSpace> space_;
-
-            //- The control points
-            std::unique_ptr<delaunayGraphControls> controls_;
-
-            //- The constraints on the displacement
-            std::unique_ptr<displacementConstraints> constraints_;
-
-            //- The check of the moved mesh
-            std::unique_ptr<meshMotionCheck> motionCheck_;
-
-            //- With a cell zone: its cells (the check's), its points (the
-            //  moved ones), and its held points that no condition
-            //  prescribes (where it meets other cells or a cyclicAMI
-            //  patch): control points that do not move
-            bitSet zoneCells_;
-            bitSet zonePoints_;
-            labelList heldAtRest_;
-
-
-            //- The graph policy (graphUpdate), with the graphs it built
-            autoPtr<delaunayGraphUpdate> graphUpdate_;
-
-
-        // The accepted motion of the step (checkMeshMotion)
-
-            //- The motion's result that the check accepted (nDim per
-            //  mapped point)
-            std::vector<double> acceptedDisp_;
-
-            //- That result constrained: the displacement that is used
-            vectorField accepted_;
+        #if defined(OPENFOAM_ORG)
+        //- The solver's dictionary: the Foundation's motion solvers keep
+        //  none
+        const dictionary dict_;
+        #endif
 
 
     // Private Member Functions
-
-        // I/O (displacementDelaunayGraphMotionSolverIO.C)
-
-            //- Read and check the coefficients
-            void readCoeffs();
-
-            //- The diffusivity entry a Laplacian solver would read, or
-            //  nullptr
-            const entry* findDiffusivity() const;
-
-            //- graphScale from 'diffusivity directional (kx ky kz)':
-            //  1/sqrt(k_i), relative; (1 1 1) without one
-            vector directionalDiffusivityScale() const;
-
-            //- Patch set from a coefficient entry, with checks
-            labelHashSet readPatchSet(const word& key) const;
-
-            //- Stop on a misspelt coefficients dictionary, and on patches
-            //  that neither prescribe nor constrain the displacement
-            void checkUserMistakes() const;
-
-            //- Write the log line of a step that started from graph g
-            void writeLog
-            (
-                const delaunayGraph::motionStats& stats,
-                const locatedDelaunayGraph* g
-            ) const;
-
-            //- Write graph g with its control points at y as legacy VTK
-            //  under postProcessing/delaunayGraph/<time>/graph.vtk (master
-            //  only)
-            void writeGraphVTK
-            (
-                const delaunayGraph::graph& g,
-                const std::vector<double>& y,
-                const word& timeName
-            ) const;
-
-
-        // The step
-
-            //- Make the space, the control points, the constraints and the
-            //  check, and forget the graphs (first step, topology change)
-            void makeControls();
-
-            //- Forget the graphs
-            void clearGraphs();
-
-            //- The map of the step (mapping), with the control points'
-            //  groups where it fits gradients
-            delaunayGraph::mapping motionMapping() const;
-
-            //- The motion from graph from to the control positions Y: the
-            //  mapped displacement it reaches, accepted by the check
-            //  (checkMeshMotion). A FatalError if it cannot be made valid
-            std::vector<double> moveFrom
-            (
-                const locatedDelaunayGraph& from,
-                const std::vector<double>& Y,
-                delaunayGraph::motionStats& stats,
-                const delaunayGraph::mapping& map,
-                const delaunayGraph::combineFunction& combine
-            );
-
-            //- With a cell zone: its cells, points and held points
-            void makeZone(DynamicList<label>& heldPoints);
-
-            //- The held points that no condition prescribes at rest in U
-            void holdAtRest(vectorField& U) const;
-
-            //- Put the mapped displacement (nDim per mapped point) into
-            //  pointDisplacement_, back in 3D, with the prescribed values
-            //  and constrained; returns it as mapped, back in 3D
-            tmp<vectorField> constrain(const double* disp);
-
-            //- The accept decision on a motion's result (the mapped
-            //  displacement): whether the mesh moved by it, constrained,
-            //  satisfies checkMeshMotion's criteria. pointDisplacement_ is
-            //  its scratch space (OpenFOAM's constraints work on it); an
-            //  accepted result and its constrained displacement are kept
-            //  (acceptedDisp_, accepted_) for solve() to write. single: the
-            //  location of the points if the result is one map of one valid
-            //  graph (from), else null.
-            bool accept
-            (
-                const double* disp,
-                const delaunayGraph::pointWeights* single,
-                const locatedDelaunayGraph& from
-            );
-
-            //- Whether the mesh moved by the constrained displacement D
-            //  (mapped: before the constraints) is valid; single as for
-            //  accept
-            bool validMotion
-            (
-                const vectorField& D,
-                const vectorField& mapped,
-                const delaunayGraph::pointWeights* single,
-                const locatedDelaunayGraph& from
-            ) const;
-
-
-        //- dict, after a check that the case gives a displacement: a case
-        //  of OpenFOAM's velocity solvers (pointMotionU, pointMotionUx, ...
-        //  and no pointDisplacement) is told to use velocityDelaunayGraph
-        static const IOdictionary& withDisplacement
-        (
-            const polyMesh& mesh,
-            const IOdictionary& dict
-        );
 
         //- No copy construct
         displacementDelaunayGraphMotionSolver
@@ -429,8 +242,25 @@ protected:
 
     // Protected Member Functions
 
-        //- The points moved by displacement D: points0 + D
-        virtual tmp<pointField> movedPoints(const vectorField& D) const;
+        // What delaunayGraphMotion is given
+
+            //- The solver's dictionary
+            virtual const dictionary& solverDict() const;
+
+            //- The coefficients: <type>Coeffs, else the solver's dictionary
+            virtual const dictionary& coeffDict() const;
+
+            //- The solver's name in messages
+            virtual fileName solverName() const;
+
+            //- The displacement field
+            virtual pointVectorField& pointDisplacement();
+
+            //- The displacement field
+            virtual const pointVectorField& pointDisplacement() const;
+
+            //- The points the displacement is from
+            virtual const pointField& points0() const;
 
 
     // Protected Constructors
@@ -441,8 +271,15 @@ protected:
         //  <function>Coeffs)
         displacementDelaunayGraphMotionSolver
         (
+            #if defined(OPENFOAM_ORG) && OPENFOAM_ORG < 14
+            const word& name,
+            #endif
             const polyMesh& mesh,
+            #if defined(OPENFOAM_ORG)
+            const dictionary& dict,
+            #else
             const IOdictionary& dict,
+            #endif
             const word& type,
             const wordList& extraEntries
         );
@@ -456,6 +293,17 @@ public:
 
     // Constructors
 
+        #if defined(OPENFOAM_ORG)
+        //- Construct from the mover's name (12, 13), mesh and dictionary
+        displacementDelaunayGraphMotionSolver
+        (
+            #if OPENFOAM_ORG < 14
+            const word& name,
+            #endif
+            const polyMesh& mesh,
+            const dictionary& dict
+        );
+        #else
         //- Construct from polyMesh and IOdictionary
         displacementDelaunayGraphMotionSolver
         (
@@ -471,6 +319,7 @@ public:
             const pointVectorField& pointDisplacement,
             const pointIOField& points0
         );
+        #endif
 
 
     //- Destructor
@@ -479,17 +328,38 @@ public:
 
     // Member Functions
 
+        //- The mesh and its time (both bases have them)
+        using delaunayGraphMotion::mesh;
+        using delaunayGraphMotion::time;
+
         //- Return point location obtained from the current motion field
         virtual tmp<pointField> curPoints() const;
 
         //- Move the graph with the boundary and map the points
         virtual void solve();
 
+        #if defined(OPENFOAM_ORG)
+        //- Update for a topology change: the graphs are made again
+        virtual void topoChange(const polyTopoChangeMap&);
+
+        //- Update for a redistribution (load balancing): the graphs are
+        //  made again
+        virtual void distribute(const polyDistributionMap&);
+
+        //- Update from another mesh: the graphs are made again
+        virtual void mapMesh(const polyMeshMap&);
+
+        #if OPENFOAM_ORG >= 14
+        //- The moved points: solve, then curPoints
+        virtual tmp<pointField> newPoints();
+        #endif
+        #else
         //- Update topology: the graph and the control set are rebuilt
         virtual void updateMesh(const mapPolyMesh&);
 
         //- Re-read the coefficients (e.g. a changed dynamicMeshDict)
         virtual bool read();
+        #endif
 };
 
 

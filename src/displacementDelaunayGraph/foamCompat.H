@@ -32,7 +32,8 @@ Description
     The Foundation's dictionary has lookup<T> and lookupOrDefault<T> (ESI:
     get<T>, getOrDefault<T>), a literal match is (key, false, false) (ESI:
     keyType::LITERAL); its Time::name() is ESI's timeName(), 14's
-    polyMesh::boundary() the boundaryMesh(); identityMap, findIndex,
+    polyMesh::boundary() and polyPatch::constraint() the boundaryMesh() and
+    polyPatch::constraintType(type()); identityMap, findIndex,
     face::area and plane::refPoint are ESI's identity, found,
     face::areaNormal and plane::origin; a Function1 takes the units of its
     argument (the user's time) and of its value from 12 on and is written
@@ -241,6 +242,18 @@ inline const polyBoundaryMesh& boundary(const polyMesh& mesh)
     return mesh.boundary();
     #else
     return mesh.boundaryMesh();
+    #endif
+}
+
+
+//- Whether pp is of a constraint type (wedge, empty, cyclic, processor,
+//  symmetry...; a virtual of the patch from the Foundation's 14)
+inline bool constraint(const polyPatch& pp)
+{
+    #if defined(OPENFOAM_ORG) && OPENFOAM_ORG >= 14
+    return pp.constraint();
+    #else
+    return polyPatch::constraintType(pp.type());
     #endif
 }
 

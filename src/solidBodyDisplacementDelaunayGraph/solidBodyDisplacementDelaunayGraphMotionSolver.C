@@ -25,12 +25,21 @@ namespace Foam
 {
     defineTypeNameAndDebug(solidBodyDisplacementDelaunayGraphMotionSolver, 0);
 
+    #if defined(OPENFOAM_ORG) && OPENFOAM_ORG >= 14
+    addToRunTimeSelectionTable
+    (
+        pointMeshMover,
+        solidBodyDisplacementDelaunayGraphMotionSolver,
+        dictionary
+    );
+    #else
     addToRunTimeSelectionTable
     (
         motionSolver,
         solidBodyDisplacementDelaunayGraphMotionSolver,
         dictionary
     );
+    #endif
 }
 
 
@@ -45,20 +54,21 @@ Foam::solidBodyDisplacementDelaunayGraphMotionSolver::motionDict() const
     }
 
     const word laplacian("solidBodyDisplacementLaplacianCoeffs");
+    const dictionary& dict = solverDict();
     if
     (
-        isDict(laplacian)
-     && subDict(laplacian).found("solidBodyMotionFunction")
+        dict.isDict(laplacian)
+     && dict.subDict(laplacian).found("solidBodyMotionFunction")
     )
     {
         Info<< typeName << ": the solid-body motion of " << laplacian
             << endl;
-        return subDict(laplacian);
+        return dict.subDict(laplacian);
     }
 
-    FatalIOErrorInFunction(*this)
+    FatalIOErrorInFunction(dict)
         << "No solidBodyMotionFunction in " << typeName << "Coeffs (or in "
-        << laplacian << ") of " << name() << ": give the solid-body motion "
+        << laplacian << ") of " << solverName() << ": give the solid-body motion "
         << "there (e.g. solidBodyMotionFunction rotatingMotion; "
         << "rotatingMotionCoeffs {...}), or use displacementDelaunayGraph "
         << "without one." << exit(FatalIOError);
@@ -72,13 +82,26 @@ Foam::solidBodyDisplacementDelaunayGraphMotionSolver::motionDict() const
 Foam::solidBodyDisplacementDelaunayGraphMotionSolver::
 solidBodyDisplacementDelaunayGraphMotionSolver
 (
+    #if defined(OPENFOAM_ORG) && OPENFOAM_ORG < 14
+    const word& name,
+    #endif
     const polyMesh& mesh,
+    #if defined(OPENFOAM_ORG)
+    const dictionary& dict
+    #else
     const IOdictionary& dict
+    #endif
 )
 :
     displacementDelaunayGraphMotionSolver
     (
-        mesh, dict, typeName, wordList({"solidBodyMotionFunction"})
+        #if defined(OPENFOAM_ORG) && OPENFOAM_ORG < 14
+        name,
+        #endif
+        mesh,
+        dict,
+        typeName,
+        wordList({"solidBodyMotionFunction"})
     ),
     SBMFPtr_(solidBodyMotionFunction::New(motionDict(), mesh.time()))
 {}

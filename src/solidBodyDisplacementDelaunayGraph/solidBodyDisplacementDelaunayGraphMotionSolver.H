@@ -141,11 +141,19 @@ public:
 
     // Constructors
 
-        //- Construct from a polyMesh and an IOdictionary
+        //- Construct from the mover's name (the Foundation's 12, 13), a
+        //  polyMesh and the dictionary (ESI: the IOdictionary)
         solidBodyDisplacementDelaunayGraphMotionSolver
         (
+            #if defined(OPENFOAM_ORG) && OPENFOAM_ORG < 14
+            const word& name,
+            #endif
             const polyMesh& mesh,
+            #if defined(OPENFOAM_ORG)
+            const dictionary& dict
+            #else
             const IOdictionary& dict
+            #endif
         );
 
 

@@ -22,6 +22,8 @@ License
 #include "IStringStream.H"
 #include "OStringStream.H"
 
+#if !defined(OPENFOAM_ORG)
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -349,6 +351,9 @@ void Foam::velocityDelaunayGraphMotionSolver::solve()
 
     displacementDelaunayGraphMotionSolver::solve();
 }
+
+
+#endif // !OPENFOAM_ORG
 
 
 // ************************************************************************* //

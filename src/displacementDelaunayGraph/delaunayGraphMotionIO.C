@@ -20,7 +20,8 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-#include "displacementDelaunayGraphMotionSolver.H"
+#include "delaunayGraphMotion.H"
+#include "foamCompat.H"
 #include "delaunayGraphOptions.H"
 #include "delaunayGraph.H"
 #include "Enum.H"
@@ -29,6 +30,7 @@ Description
 #include "zeroGradientPointPatchFields.H"
 #include "wallPolyPatch.H"
 #include "OFstream.H"
+#include "OSspecific.H"
 
 #include <sstream>
 
@@ -78,7 +80,7 @@ bool isCoeffsName(const Foam::word& key)
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 const Foam::Enum<delaunayGraph::mapping::type>
-Foam::displacementDelaunayGraphMotionSolver::mappingTypeNames
+Foam::delaunayGraphMotion::mappingTypeNames
 ({
     { delaunayGraph::mapping::type::barycentric, "barycentric" },
     { delaunayGraph::mapping::type::rotationAware, "rotationAware" },
@@ -89,7 +91,7 @@ Foam::displacementDelaunayGraphMotionSolver::mappingTypeNames
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::labelHashSet
-Foam::displacementDelaunayGraphMotionSolver::readPatchSet
+Foam::delaunayGraphMotion::readPatchSet
 (
     const word& key
 ) const
@@ -104,7 +106,7 @@ Foam::displacementDelaunayGraphMotionSolver::readPatchSet
         return ids;
     }
 
-    const wordRes names(dict.get<wordRes>(key));
+    const List<wordRe> names(foamCompat::get<List<wordRe>>(dict, key));
 
     for (const wordRe& name : names)
     {
@@ -116,7 +118,7 @@ Foam::displacementDelaunayGraphMotionSolver::readPatchSet
                 if
                 (
                     name.match(pbm[patchi].name())
-                 && !polyPatch::constraintType(pbm[patchi].type())
+                 && !foamCompat::constraint(pbm[patchi])
                 )
                 {
                     ids.insert(patchi);
@@ -125,7 +127,7 @@ Foam::displacementDelaunayGraphMotionSolver::readPatchSet
             continue;
         }
 
-        const label patchi = pbm.findPatchID(name);
+        const label patchi = foamCompat::findPatch(pbm, name);
 
         if (patchi < 0)
         {
@@ -136,7 +138,7 @@ Foam::displacementDelaunayGraphMotionSolver::readPatchSet
                 << exit(FatalIOError);
         }
 
-        if (polyPatch::constraintType(pbm[patchi].type()))
+        if (foamCompat::constraint(pbm[patchi]))
         {
             FatalIOErrorInFunction(dict)
                 << "Patch '" << name << "' in '" << key << "' is of "
@@ -163,22 +165,22 @@ Foam::displacementDelaunayGraphMotionSolver::readPatchSet
 
 
 const Foam::entry*
-Foam::displacementDelaunayGraphMotionSolver::findDiffusivity() const
+Foam::delaunayGraphMotion::findDiffusivity() const
 {
     // Where the Laplacian solvers read it: their coefficients (the top
     // level, or an old <solver>Coeffs dictionary left in the case)
-    const entry* ep = coeffDict().findEntry("diffusivity", keyType::LITERAL);
+    const entry* ep = foamCompat::findEntryLiteral(coeffDict(), "diffusivity");
     if (!ep)
     {
-        ep = findEntry("diffusivity", keyType::LITERAL);
+        ep = foamCompat::findEntryLiteral(solverDict(), "diffusivity");
     }
-    for (const entry& e : *this)
+    for (const entry& e : solverDict())
     {
         if (ep) break;
         const word& key = e.keyword();
         if (e.isDict() && key != coeffsName_ && isCoeffsName(key))
         {
-            ep = e.dict().findEntry("diffusivity", keyType::LITERAL);
+            ep = foamCompat::findEntryLiteral(e.dict(), "diffusivity");
         }
     }
     return ep;
@@ -186,7 +188,7 @@ Foam::displacementDelaunayGraphMotionSolver::findDiffusivity() const
 
 
 Foam::vector
-Foam::displacementDelaunayGraphMotionSolver::directionalDiffusivityScale()
+Foam::delaunayGraphMotion::directionalDiffusivityScale()
 const
 {
     // A directional diffusivity left by a Laplacian solver is the user's
@@ -233,21 +235,25 @@ const
 }
 
 
-void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
+void Foam::delaunayGraphMotion::readCoeffs()
 {
     const dictionary& dict = coeffDict();
 
     // A misspelt keyword is an error, not a silent default
-    if (found(coeffsName_))
+    if (solverDict().found(coeffsName_))
     {
         DynamicList<word> extra(extraEntries_);
         if
         (
-            extraEntries_.found("solidBodyMotionFunction")
+            foamCompat::found(extraEntries_, "solidBodyMotionFunction")
          && dict.found("solidBodyMotionFunction")
         )
         {
-            extra.append(dict.get<word>("solidBodyMotionFunction") + "Coeffs");
+            extra.append
+            (
+                foamCompat::get<word>(dict, "solidBodyMotionFunction")
+              + "Coeffs"
+            );
         }
         delaunayGraphOptions::checkEntries(dict, extra);
     }
@@ -273,7 +279,8 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
 
     // dynamicMultiMotionSolverFvMesh's zone: in the solver's dictionary,
     // beside motionSolver
-    cellZoneName_ = getOrDefault<word>("cellZone", word::null);
+    cellZoneName_ =
+        foamCompat::getOrDefault<word>(solverDict(), "cellZone", word::null);
 
     // Checked with the graph's space (delaunayGraphSpace), which knows a
     // 2D case's plane. Without it, a directional diffusivity's
@@ -281,7 +288,7 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
     graphScale_ =
         graphScaleFromDiffusivity_
       ? directionalDiffusivityScale()
-      : dict.get<vector>("graphScale");
+      : foamCompat::get<vector>(dict, "graphScale");
     graphScaleFromDiffusivity_ =
         graphScaleFromDiffusivity_ && graphScale_ != vector::one;
 
@@ -301,10 +308,10 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
         {
             if
             (
-                !polyPatch::constraintType(pbm[patchi].type())
+                !foamCompat::constraint(pbm[patchi])
              && isA<fixedValuePointPatchField<vector>>
                 (
-                    pointDisplacement_.boundaryField()[patchi]
+                    pointDisplacement().boundaryField()[patchi]
                 )
             )
             {
@@ -321,7 +328,7 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
         for (const label patchi : set->sortedToc())
         {
             const pointPatchField<vector>& ppf =
-                pointDisplacement_.boundaryField()[patchi];
+                pointDisplacement().boundaryField()[patchi];
 
             if (!isA<fixedValuePointPatchField<vector>>(ppf))
             {
@@ -354,11 +361,11 @@ void Foam::displacementDelaunayGraphMotionSolver::readCoeffs()
 }
 
 
-void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
+void Foam::delaunayGraphMotion::checkUserMistakes() const
 {
     // A misspelt coefficients dictionary would run the defaults silently
     const word& coeffsName = coeffsName_;
-    for (const entry& e : *this)
+    for (const entry& e : solverDict())
     {
         if
         (
@@ -367,8 +374,8 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
          && word(e.keyword()).find("elaunay") != std::string::npos
         )
         {
-            FatalIOErrorInFunction(*this)
-                << "Dictionary '" << e.keyword() << "' in " << name()
+            FatalIOErrorInFunction(solverDict())
+                << "Dictionary '" << e.keyword() << "' in " << solverName()
                 << " is not read: the coefficients are read from '"
                 << coeffsName << "' only. Rename it "
                 << "'" << coeffsName << "' (or remove it for the defaults)."
@@ -379,8 +386,12 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
     // What another solver's set-up left in the case has no effect: a note,
     // so that a user who changed only the solver's name knows
     DynamicList<word> unread;
-    const word meshCoeffs(getOrDefault<word>("dynamicFvMesh", "") + "Coeffs");
-    for (const entry& e : *this)
+    const word meshCoeffs
+    (
+        foamCompat::getOrDefault<word>(solverDict(), "dynamicFvMesh", "")
+      + "Coeffs"
+    );
+    for (const entry& e : solverDict())
     {
         const word& key = e.keyword();
         if
@@ -390,7 +401,7 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
              && key != coeffsName
              && !(
                     // A derived solver's solid-body motion read from there
-                    extraEntries_.found("solidBodyMotionFunction")
+                    foamCompat::found(extraEntries_, "solidBodyMotionFunction")
                  && e.dict().found("solidBodyMotionFunction")
                  )
              && isCoeffsName(key)
@@ -406,7 +417,8 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
     }
     if (unread.size())
     {
-        Info<< typeName << ": " << flatOutput(unread) << " in " << name()
+        Info<< typeName << ": " << flatOutput(unread) << " in "
+            << solverName()
             << " belong to other motion solvers and have no effect" << endl;
     }
 
@@ -421,7 +433,7 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
     forAll(pbm, patchi)
     {
         const pointPatchField<vector>& ppf =
-            pointDisplacement_.boundaryField()[patchi];
+            pointDisplacement().boundaryField()[patchi];
 
         if
         (
@@ -475,7 +487,7 @@ void Foam::displacementDelaunayGraphMotionSolver::checkUserMistakes() const
 }
 
 
-void Foam::displacementDelaunayGraphMotionSolver::writeLog
+void Foam::delaunayGraphMotion::writeLog
 (
     const delaunayGraph::motionStats& stats,
     const locatedDelaunayGraph* g
@@ -489,7 +501,7 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
     const scalar tCheck = returnReduce(stats.checkTime, maxOp<scalar>());
 
     Info<< typeName << ": graph ";
-    if (graphUpdate_ && graphUpdate_->rebuilt(g))
+    if (graphUpdate_.valid() && graphUpdate_->rebuilt(g))
     {
         Info<< "of time " << g->timeName() << ", ";
     }
@@ -539,7 +551,7 @@ void Foam::displacementDelaunayGraphMotionSolver::writeLog
 }
 
 
-void Foam::displacementDelaunayGraphMotionSolver::writeGraphVTK
+void Foam::delaunayGraphMotion::writeGraphVTK
 (
     const delaunayGraph::graph& g,
     const std::vector<double>& y,

@@ -1,0 +1,674 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | delaunayGraphMotion
+   \\    /   O peration     |
+    \\  /    A nd           | Delaunay graph mapping for OpenFOAM
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of delaunayGraphMotion, built on OpenFOAM.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+Description
+    The step driver: which graph a step starts from, the motion, the accept
+    decision on the constrained displacement.
+
+\*---------------------------------------------------------------------------*/
+
+#include "delaunayGraphMotion.H"
+#include "delaunayGraph.H"
+#include "stopwatch.H"
+#include "foamCompat.H"
+#include "cyclicAMIPolyPatch.H"
+#include "valuePointPatchFields.H"
+#include "syncTools.H"
+
+#include <utility>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::word Foam::delaunayGraphMotion::typeName
+(
+    "displacementDelaunayGraph"
+);
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The elements that hold points on any processor, so that every processor
+//  sub-steps alike (and as the serial run)
+void combineOverProcessors(std::vector<char>& occupied)
+{
+    using namespace Foam;
+
+    boolList any(label(occupied.size()));
+    std::copy(occupied.begin(), occupied.end(), any.begin());
+    foamCompat::listCombineAllGather(any, orEqOp<bool>());
+    std::copy(any.begin(), any.end(), occupied.begin());
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::delaunayGraphMotion::makeZone
+(
+    DynamicList<label>& heldPoints
+)
+{
+    zoneCells_.clear();
+    zonePoints_.clear();
+    heldAtRest_.clear();
+    if (cellZoneName_.empty())
+    {
+        return;
+    }
+
+    const polyMesh& m = mesh();
+    const label zonei = foamCompat::findZone(m.cellZones(), cellZoneName_);
+    if (zonei < 0)
+    {
+        FatalIOErrorInFunction(solverDict())
+            << "Unknown cellZone '" << cellZoneName_ << "' in "
+            << solverName()
+            << ". The cell zones of this mesh are "
+            << flatOutput(foamCompat::zoneNames(m.cellZones())) << exit(FatalIOError);
+    }
+
+    // The zone's points as dynamicMultiMotionSolverFvMesh takes them (of
+    // its cells' faces), and those of the other cells
+    zoneCells_.resize(m.nCells());
+    zoneCells_.set(m.cellZones()[zonei]);
+    zonePoints_.resize(m.nPoints());
+    bitSet others(m.nPoints());
+    const cellList& cells = m.cells();
+    forAll(cells, celli)
+    {
+        bitSet& points = zoneCells_.test(celli) ? zonePoints_ : others;
+        for (const label facei : cells[celli])
+        {
+            points.set(m.faces()[facei]);
+        }
+    }
+
+    syncTools::syncPointList(m, zonePoints_, orEqOp<unsigned int>(), 0u);
+    syncTools::syncPointList(m, others, orEqOp<unsigned int>(), 0u);
+
+    // Held: where the zone meets other cells, and its points on cyclicAMI
+    // patches (not point-coupled: the other side moves with another zone)
+    bitSet held(m.nPoints());
+    forAll(others, pointi)
+    {
+        if (others.test(pointi) && zonePoints_.test(pointi))
+        {
+            held.set(pointi);
+        }
+    }
+    for (const polyPatch& pp : foamCompat::boundary(m))
+    {
+        if (isA<cyclicAMIPolyPatch>(pp))
+        {
+            for (const label pointi : pp.meshPoints())
+            {
+                if (zonePoints_.test(pointi))
+                {
+                    held.set(pointi);
+                }
+            }
+        }
+    }
+    syncTools::syncPointList(m, held, orEqOp<unsigned int>(), 0u);
+
+    // At rest unless a condition prescribes them
+    bitSet prescribed(m.nPoints());
+    for
+    (
+        const pointPatchField<vector>& ppf
+      : pointDisplacement().boundaryField()
+    )
+    {
+        if (isA<valuePointPatchField<vector>>(ppf))
+        {
+            prescribed.set(ppf.patch().meshPoints());
+        }
+    }
+    DynamicList<label> atRest;
+    for (const label pointi : held)
+    {
+        heldPoints.append(pointi);
+        if (!prescribed.test(pointi))
+        {
+            atRest.append(pointi);
+        }
+    }
+    heldAtRest_.transfer(atRest);
+
+    Info<< typeName << ": cellZone " << cellZoneName_ << ", "
+        << returnReduce(label(zonePoints_.count()), sumOp<label>())
+        << " points, " << returnReduce(heldPoints.size(), sumOp<label>())
+        << " of them held where it ends" << endl;
+}
+
+
+void Foam::delaunayGraphMotion::holdAtRest
+(
+    vectorField& U
+) const
+{
+    for (const label pointi : heldAtRest_)
+    {
+        U[pointi] = Zero;
+    }
+}
+
+
+void Foam::delaunayGraphMotion::makeControls()
+{
+    clearGraphs();
+
+    DynamicList<label> heldPoints;
+    makeZone(heldPoints);
+
+    // A scaling taken from a diffusivity that cannot serve this mesh is
+    // dropped with a note (the user did not ask for it), a given one is an
+    // error
+    space_.reset
+    (
+        new delaunayGraphSpace
+        (
+            mesh(), points0(), graphScale_, coeffDict(),
+            graphScaleFromDiffusivity_
+        )
+    );
+    if (space_->scaleDropped().size())
+    {
+        Info<< typeName << ": the diffusivity's directional factors give "
+            << "the graph the scaling " << graphScale_ << ", which is not "
+            << "used: " << space_->scaleDropped().c_str() << "." << endl;
+        graphScale_ = space_->scale();
+        graphScaleFromDiffusivity_ = false;
+    }
+    constraints_.reset
+    (
+        new displacementConstraints
+        (
+            pointDisplacement(), points0(), mirrorSlipPatches_
+        )
+    );
+    controls_.reset
+    (
+        new delaunayGraphControls
+        (
+            mesh(), *space_, points0(), controlPatches_, cornerPatches_,
+            constraints_->boundingPlanes(), coeffDict(),
+            zonePoints_.size() ? &zonePoints_ : nullptr, heldPoints
+        )
+    );
+    motionCheck_.reset(new meshMotionCheck(mesh()));
+
+    // The graph policy, on this control set
+    delaunayGraphUpdate::graphWriter writer;
+    if (writeGraph_)
+    {
+        writer =
+            [this]
+            (
+                const delaunayGraph::graph& g,
+                const std::vector<double>& y,
+                const word& timeName
+            )
+            {
+                writeGraphVTK(g, y, timeName);
+            };
+    }
+    graphUpdate_ = delaunayGraphUpdate::New
+    (
+        graphUpdateType_, *space_, *controls_, points0(), time(), writer
+    );
+
+    // Sliding patches that cannot be mirrored: named where the user asked
+    // for images, they keep the constraint after the map
+    const bool askedForImages =
+        mirrorSlipPatches_ && coeffDict().found("mirrorSlipPatches");
+    if (askedForImages && constraints_->boundingPlanes().empty())
+    {
+        WarningInFunction
+            << "mirrorSlipPatches true in " << coeffDict().name()
+            << ", but no symmetryPlane, symmetry, slip or fixedNormalSlip "
+            << "patch is flat and bounds the mesh (every point on the "
+            << "inner side of its plane): no patch is mirrored." << endl;
+    }
+    else if (askedForImages && constraints_->unboundingPatchNames().size())
+    {
+        WarningInFunction
+            << "mirrorSlipPatches true in " << coeffDict().name()
+            << ": the sliding patches "
+            << flatOutput(constraints_->unboundingPatchNames())
+            << " are not flat or do not bound the mesh (every point on "
+            << "the inner side of their plane), so they have no images "
+            << "and follow their constraints after the map." << endl;
+    }
+
+    const polyBoundaryMesh& pbm = foamCompat::boundary(mesh());
+
+    // The control patches that give points (a zone's: those in it)
+    DynamicList<word> patchNames;
+    for (const label patchi : controlPatches_.sortedToc())
+    {
+        bool inZone = zonePoints_.empty();
+        for (const label pointi : pbm[patchi].meshPoints())
+        {
+            inZone = inZone || zonePoints_.test(pointi);
+        }
+        if (returnReduce(inZone, orOp<bool>()))
+        {
+            patchNames.append(pbm[patchi].name());
+        }
+    }
+
+    Info<< typeName << ": " << space_->nDim() << "D graph of "
+        << controls_->size() << " control points from patches "
+        << flatOutput(patchNames);
+    if (cornerPatches_.size())
+    {
+        Info<< ", corners of "
+            << flatOutput(wordList(pbm.names(), cornerPatches_.sortedToc()));
+    }
+    if (controls_->nImages())
+    {
+        Info<< ", " << controls_->nImages() << " of them images across "
+            << "the plane(s) of "
+            << flatOutput(constraints_->boundingPatchNames());
+    }
+    if (graphScale_ != vector::one)
+    {
+        Info<< ", coordinates scaled by " << graphScale_;
+        if (graphScaleFromDiffusivity_)
+        {
+            Info<< " (1/sqrt of the diffusivity's directional factors)";
+        }
+    }
+    Info<< ", graphUpdate " << graphUpdateType_
+        << ", mapping " << mappingTypeNames[mapping_];
+    if (mapping_ == delaunayGraph::mapping::type::adaptive)
+    {
+        Info<<
+        (
+            checkMeshMotion_
+          ? " (barycentric; rotationAware where the mesh check refuses it)"
+          : " (barycentric: no mesh check to refuse it)"
+        );
+    }
+    Info<< endl;
+}
+
+
+void Foam::delaunayGraphMotion::clearGraphs()
+{
+    graphUpdate_.clear();
+}
+
+
+delaunayGraph::mapping
+Foam::delaunayGraphMotion::motionMapping() const
+{
+    delaunayGraph::mapping map;
+    map.kind = mapping_;
+    if (mapping_ != delaunayGraph::mapping::type::barycentric)
+    {
+        map.groups.assign
+        (
+            controls_->groups().begin(), controls_->groups().end()
+        );
+    }
+    return map;
+}
+
+
+std::vector<double> Foam::delaunayGraphMotion::moveFrom
+(
+    const locatedDelaunayGraph& from,
+    const std::vector<double>& Y,
+    delaunayGraph::motionStats& stats,
+    const delaunayGraph::mapping& map,
+    const delaunayGraph::combineFunction& combine
+)
+{
+    delaunayGraph::motion mv
+    (
+        from.graph(), from.weights(), Y.data(), from.points().data(),
+        space_->mappedPoints().size()
+    );
+    mv.maxLevels = maxSubSteps_;
+    mv.map = map;
+    mv.hooks.combineOccupied = combine;
+    if (checkMeshMotion_)
+    {
+        mv.hooks.accept =
+            [this, &from]
+            (
+                const double* d,
+                const delaunayGraph::pointWeights* single
+            )
+            {
+                return accept(d, single, from);
+            };
+    }
+
+    // Whether the graph stays valid at Y, once: valid keeps the answer
+    // the fixed policy found (everyStep's new graph is checked here), and
+    // the motion does not count the inversions again
+    mv.validAtY = from.valid(Y);
+
+    try
+    {
+        return delaunayGraph::move(mv, from.disp().data(), stats).disp;
+    }
+    catch (const delaunayGraph::error& err)
+    {
+        FatalErrorInFunction
+            << "Delaunay graph motion of mesh " << mesh().name()
+            << " at time " << foamCompat::timeName(time()) << ":" << nl
+            << "    " << err.what() << nl;
+        if (checkMeshMotion_ && constraints_->patchNames().size())
+        {
+            FatalError
+                << "    The points of the constraint patches "
+                << flatOutput(constraints_->patchNames()) << " follow "
+                << "their constraint after the map, which may squeeze the"
+                << nl << "    cells beside them: give such a patch a "
+                << "fixed-value condition (a control patch), or move the "
+                << "body less." << nl;
+        }
+        FatalError
+            << "    Nothing was written for this time."
+            << exit(FatalError);
+    }
+    return std::vector<double>();
+}
+
+
+Foam::tmp<Foam::vectorField>
+Foam::delaunayGraphMotion::constrain(const double* disp)
+{
+    tmp<vectorField> tmapped(new vectorField);
+    space_->unproject(disp, tmapped.ref());
+
+    vectorField U(tmapped());
+    displacementConstraints::prescribe(pointDisplacement(), U);
+    holdAtRest(U);
+    pointDisplacement().primitiveFieldRef() = U;
+    constraints_->apply(pointDisplacement(), U);
+
+    return tmapped;
+}
+
+
+bool Foam::delaunayGraphMotion::accept
+(
+    const double* disp,
+    const delaunayGraph::pointWeights* single,
+    const locatedDelaunayGraph& from
+)
+{
+    // The displacement that would be used: mapped, back in 3D, constrained.
+    // OpenFOAM's constraints work on pointDisplacement(), which serves as
+    // the scratch space: solve() writes what is accepted
+    const tmp<vectorField> tmapped(constrain(disp));
+    const vectorField& D = pointDisplacement().primitiveField();
+
+    if (!validMotion(D, tmapped(), single, from))
+    {
+        return false;
+    }
+
+    // What solve() writes if this is the motion's result
+    acceptedDisp_.assign(disp, disp + from.disp().size());
+    accepted_ = D;
+    return true;
+}
+
+
+bool Foam::delaunayGraphMotion::validMotion
+(
+    const vectorField& D,
+    const vectorField& mapped,
+    const delaunayGraph::pointWeights* single,
+    const locatedDelaunayGraph& from
+) const
+{
+    const tmp<pointField> tnewPoints(movedPoints(D));
+    const pointField& newPoints = tnewPoints();
+
+    // One map of one valid graph (barycentric): a cell inside one element
+    // moves by one positive affine map, unless the constraints moved one of
+    // its points. The whole mesh's check is the faster where many cells
+    // need one (a graph as fine as the mesh)
+    const bitSet* straddling =
+        single ? &from.straddlingCells(mesh()) : nullptr;
+    const label nAll = returnReduce(mesh().nCells(), sumOp<label>());
+    if
+    (
+        straddling
+     && returnReduce(label(straddling->count()), sumOp<label>()) <= nAll/3
+    )
+    {
+        // And the cells of the points the constraints moved (only where
+        // the straddling cells alone leave the subset worth it)
+        bitSet cells(*straddling);
+        bitSet moved(D.size());
+        forAll(D, pointi)
+        {
+            if (D[pointi] != mapped[pointi])
+            {
+                moved.set(pointi);
+            }
+        }
+        if (moved.any())
+        {
+            motionCheck_->addPointCells(moved, cells);
+        }
+
+        if (zoneCells_.size())
+        {
+            cells &= zoneCells_;
+        }
+        if (returnReduce(label(cells.count()), sumOp<label>()) <= nAll/3)
+        {
+            return !motionCheck_->invalid(newPoints, cells);
+        }
+    }
+
+    // A zone's solver: its cells alone (the others' points are not its)
+    return
+        zoneCells_.size()
+      ? !motionCheck_->invalid(newPoints, zoneCells_)
+      : !motionCheck_->invalid(newPoints);
+}
+
+
+void Foam::delaunayGraphMotion::checkDisplacement(const polyMesh& mesh)
+{
+    const word time(foamCompat::timeName(mesh.time()));
+    auto found = [&](const word& name)
+    {
+        return foamCompat::headerOk<regIOobject>
+        (
+            IOobject(name, time, mesh, IOobject::MUST_READ),
+            false
+        );
+    };
+
+    // The fields of OpenFOAM's other displacement and velocity solvers, and
+    // ours that read them
+    const std::pair<const char*, const char*> inputs[] =
+    {
+        {"pointMotionU", "velocityDelaunayGraph"},
+        {"pointMotionUx", "velocityDelaunayGraph"},
+        {"pointMotionUy", "velocityDelaunayGraph"},
+        {"pointMotionUz", "velocityDelaunayGraph"},
+        {"pointDisplacementx", "displacementComponentDelaunayGraph"},
+        {"pointDisplacementy", "displacementComponentDelaunayGraph"},
+        {"pointDisplacementz", "displacementComponentDelaunayGraph"},
+    };
+    if (!found("pointDisplacement"))
+    {
+        for (const auto& input : inputs)
+        {
+            if (found(input.first))
+            {
+                FatalErrorInFunction
+                    << "No pointDisplacement in " << mesh.time().timePath()
+                    << ", but " << input.first << ": this case is set up "
+                    << "for another of OpenFOAM's motion solvers. Use "
+                    << "motionSolver " << input.second << ", which moves "
+                    << "the mesh with that field and its conditions."
+                    << exit(FatalError);
+            }
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::delaunayGraphMotion::delaunayGraphMotion
+(
+    const polyMesh& mesh,
+    const word& type,
+    const wordList& extraEntries
+)
+:
+    mesh_(mesh),
+    coeffsName_(type + "Coeffs"),
+    extraEntries_(extraEntries)
+{}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::delaunayGraphMotion::~delaunayGraphMotion()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::pointField>
+Foam::delaunayGraphMotion::movedPoints
+(
+    const vectorField& D
+) const
+{
+    return points0() + D;
+}
+
+
+Foam::tmp<Foam::pointField>
+Foam::delaunayGraphMotion::curPoints() const
+{
+    // No twoDCorrectPoints: delaunayGraphSpace moves both layers alike
+    tmp<pointField> tnewPoints(movedPoints(pointDisplacement()));
+
+    // A zone's solver moves its points only
+    if (zonePoints_.size())
+    {
+        pointField& newPoints = tnewPoints.ref();
+        const pointField& current = mesh().points();
+        forAll(newPoints, pointi)
+        {
+            if (!zonePoints_.test(pointi))
+            {
+                newPoints[pointi] = current[pointi];
+            }
+        }
+    }
+    return tnewPoints;
+}
+
+
+void Foam::delaunayGraphMotion::solve()
+{
+    if (!controls_)
+    {
+        makeControls();
+    }
+
+    // Displacement at the current configuration, before the update
+    const vectorField oldDisp(pointDisplacement().primitiveField());
+
+    // The prescribed displacement, once a step: the constraints' evaluation
+    // inserts it (evaluating it here too computed a
+    // sixDoFRigidBodyDisplacement body's forces and motion twice a step)
+    pointDisplacement().boundaryFieldRef().updateCoeffs();
+
+    // The control points' targets: the prescribed values themselves, not
+    // what OpenFOAM's constraint patches make of them where they meet
+    vectorField prescribed(oldDisp);
+    displacementConstraints::prescribe(pointDisplacement(), prescribed);
+    holdAtRest(prescribed);
+    const std::vector<double> Y(controls_->positions(prescribed));
+
+    delaunayGraph::motionStats stats;
+    const delaunayGraph::mapping map(motionMapping());
+    const delaunayGraph::combineFunction combine =
+        Pstream::parRun()
+      ? delaunayGraph::combineFunction(combineOverProcessors)
+      : delaunayGraph::combineFunction();
+    acceptedDisp_.clear();
+
+    // 1. The graph the step starts from (none: nothing moves)
+    const locatedDelaunayGraph* from =
+        graphUpdate_->start(Y, oldDisp, stats, combine);
+
+    // 2. The motion to Y, sub-stepped where the graph would invert,
+    //    accepted by the check of the constrained displacement
+    const std::vector<double> disp
+    (
+        from
+      ? moveFrom(*from, Y, stats, map, combine)
+      : space_->projectMapped(oldDisp)
+    );
+    if (from && writeGraph_ && time().writeTime())
+    {
+        writeGraphVTK(from->graph(), Y, foamCompat::timeName(time()));
+    }
+
+    // 3. The displacement that is used, written once: the accepted one as
+    //    its check saw it, else the result constrained
+    if (from && checkMeshMotion_)
+    {
+        if (disp != acceptedDisp_)
+        {
+            FatalErrorInFunction
+                << "The motion's result is not the displacement its check "
+                << "accepted" << abort(FatalError);
+        }
+        pointDisplacement().primitiveFieldRef().transfer(accepted_);
+    }
+    else
+    {
+        constrain(disp.data());
+    }
+
+    writeLog(stats, from);
+}
+
+
+void Foam::delaunayGraphMotion::topologyChanged()
+{
+    // Point labels and points0 changed: no stale indices
+    controls_.reset();
+    motionCheck_.reset();
+    clearGraphs();
+}
+
+
+// ************************************************************************* //
