@@ -80,7 +80,8 @@ void Foam::delaunayGraphMotion::makeZone
             << "Unknown cellZone '" << cellZoneName_ << "' in "
             << solverName()
             << ". The cell zones of this mesh are "
-            << flatOutput(foamCompat::zoneNames(m.cellZones())) << exit(FatalIOError);
+            << flatOutput(foamCompat::zoneNames(m.cellZones()))
+            << exit(FatalIOError);
     }
 
     // The zone's points as dynamicMultiMotionSolverFvMesh takes them (of

@@ -171,7 +171,7 @@ private:
 
     // Private Member Functions
 
-        // I/O (displacementDelaunayGraphMotionSolverIO.C)
+        // I/O (delaunayGraphMotionIO.C)
 
             //- The diffusivity entry a Laplacian solver would read, or
             //  nullptr

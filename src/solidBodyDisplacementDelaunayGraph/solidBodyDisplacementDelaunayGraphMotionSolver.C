@@ -68,8 +68,8 @@ Foam::solidBodyDisplacementDelaunayGraphMotionSolver::motionDict() const
 
     FatalIOErrorInFunction(dict)
         << "No solidBodyMotionFunction in " << typeName << "Coeffs (or in "
-        << laplacian << ") of " << solverName() << ": give the solid-body motion "
-        << "there (e.g. solidBodyMotionFunction rotatingMotion; "
+        << laplacian << ") of " << solverName() << ": give the solid-body "
+        << "motion there (e.g. solidBodyMotionFunction rotatingMotion; "
         << "rotatingMotionCoeffs {...}), or use displacementDelaunayGraph "
         << "without one." << exit(FatalIOError);
 
