@@ -291,7 +291,7 @@ protected:
             virtual const dictionary& coeffDict() const = 0;
 
             //- The solver's name in messages
-            virtual fileName solverName() const = 0;
+            virtual word solverName() const = 0;
 
             //- The displacement field
             virtual pointVectorField& pointDisplacement() = 0;

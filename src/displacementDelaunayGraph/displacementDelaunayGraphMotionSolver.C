@@ -83,11 +83,12 @@ Foam::displacementDelaunayGraphMotionSolver::coeffDict() const
 }
 
 
-Foam::fileName
+Foam::word
 Foam::displacementDelaunayGraphMotionSolver::solverName() const
 {
     #if defined(OPENFOAM_ORG) && OPENFOAM_ORG >= 14
-    return dict_.name();
+    // No name of its own: its dictionary's (a word, written unquoted)
+    return dict_.name().name();
     #else
     return delaunayGraphMotionBase::name();
     #endif

@@ -251,7 +251,7 @@ protected:
             virtual const dictionary& coeffDict() const;
 
             //- The solver's name in messages
-            virtual fileName solverName() const;
+            virtual word solverName() const;
 
             //- The displacement field
             virtual pointVectorField& pointDisplacement();
