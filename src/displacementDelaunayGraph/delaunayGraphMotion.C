@@ -414,16 +414,15 @@ Foam::delaunayGraphMotion::constrain(const double* disp)
 }
 
 
-const double* Foam::delaunayGraphMotion::blended
+std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
 (
-    const double* disp,
     const locatedDelaunayGraph& from,
-    std::vector<double>& buffer
-) const
+    const std::vector<double>& Y
+)
 {
-    if (nearWallScale_ <= 0 || !stepTargets_)
+    if (nearWallScale_ <= 0)
     {
-        return nullptr;
+        return std::vector<double>();
     }
     // The walls: every control point by its patch, the mirror images
     // with their originals' (so that the fits are symmetric about the
@@ -441,12 +440,12 @@ const double* Foam::delaunayGraphMotion::blended
         delaunayGraph::nearWall::moving
         (
             from.graph().dim(), from.graph().points().data(), nc,
-            groups.data(), stepTargets_->data()
+            groups.data(), Y.data()
         )
     );
     if (std::find(moving.begin(), moving.end(), 1) == moving.end())
     {
-        return nullptr;
+        return std::vector<double>();
     }
     bool covered = nearWallGraph_ == &from.graph();
     for (std::size_t g = 0; covered && g < moving.size(); ++g)
@@ -484,12 +483,31 @@ const double* Foam::delaunayGraphMotion::blended
             << " (point, wall) pairs (nearWall " << nearWallScale_ << ")"
             << endl;
     }
-    buffer.assign(disp, disp + from.disp().size());
-    // Its time is the step's check time (the accept hook's)
-    return
-        nearWall_->apply(stepTargets_->data(), from.weights(), buffer.data())
-      ? buffer.data()
-      : nullptr;
+    std::vector<double> increment(from.disp().size(), 0.0);
+    if (!nearWall_->apply(Y.data(), from.weights(), increment.data()))
+    {
+        increment.clear();
+    }
+    return increment;
+}
+
+
+const double* Foam::delaunayGraphMotion::blended
+(
+    const double* disp,
+    std::vector<double>& buffer
+) const
+{
+    if (nearWallStep_.empty())
+    {
+        return nullptr;
+    }
+    buffer.resize(nearWallStep_.size());
+    for (std::size_t i = 0; i < buffer.size(); ++i)
+    {
+        buffer[i] = disp[i] + nearWallStep_[i];
+    }
+    return buffer.data();
 }
 
 
@@ -504,7 +522,7 @@ bool Foam::delaunayGraphMotion::accept
     // OpenFOAM's constraints work on pointDisplacement(), which serves as
     // the scratch space: solve() writes what is accepted
     std::vector<double> buffer;
-    const double* withBlend = blended(disp, from, buffer);
+    const double* withBlend = blended(disp, buffer);
     bool valid = false;
     if (withBlend)
     {
@@ -722,7 +740,6 @@ void Foam::delaunayGraphMotion::solve()
     displacementConstraints::prescribe(pointDisplacement(), prescribed);
     holdAtRest(prescribed);
     const std::vector<double> Y(controls_->positions(prescribed));
-    stepTargets_ = &Y;
 
     delaunayGraph::motionStats stats;
     const delaunayGraph::mapping map(motionMapping());
@@ -742,6 +759,10 @@ void Foam::delaunayGraphMotion::solve()
     {
         nearWallGraph_ = nullptr;
     }
+
+    // The near-wall blend of this step, once for every candidate
+    nearWallStep_ =
+        from ? nearWallDisplacement(*from, Y) : std::vector<double>();
 
     // 2. The motion to Y, sub-stepped where the graph would invert,
     //    accepted by the check of the constrained displacement
@@ -772,11 +793,10 @@ void Foam::delaunayGraphMotion::solve()
     {
         // Unchecked: the blend as it comes
         std::vector<double> buffer;
-        const double* withBlend =
-            from ? blended(disp.data(), *from, buffer) : nullptr;
+        const double* withBlend = blended(disp.data(), buffer);
         constrain(withBlend ? withBlend : disp.data());
     }
-    stepTargets_ = nullptr;
+    nearWallStep_.clear();
 
     writeLog(stats, from);
 }

@@ -176,21 +176,30 @@ private:
             scalar nearWallScale_ = 0;
 
             //- The blend of the graph it was made for
-            mutable std::unique_ptr<delaunayGraph::nearWall> nearWall_;
-            mutable const delaunayGraph::graph* nearWallGraph_ = nullptr;
+            std::unique_ptr<delaunayGraph::nearWall> nearWall_;
+            const delaunayGraph::graph* nearWallGraph_ = nullptr;
 
             //- The wall groups it blends (those found deforming)
-            mutable std::vector<char> nearWallGroups_;
+            std::vector<char> nearWallGroups_;
 
-            //- The control points' targets of the step
-            const std::vector<double>* stepTargets_ = nullptr;
+            //- The blend's displacement of the step's mapped points (it
+            //  depends on the control points' targets alone), the same for
+            //  every candidate the motion tries; empty: no blend
+            std::vector<double> nearWallStep_;
 
-            //- disp with the blend for the graph of from, or nullptr
-            //  where it adds nothing
+            //- The blend's displacement for the graph of from and the
+            //  control points at Y, or empty where it adds nothing
+            std::vector<double> nearWallDisplacement
+            (
+                const locatedDelaunayGraph& from,
+                const std::vector<double>& Y
+            );
+
+            //- disp with the step's blend (nearWallStep_), or nullptr
+            //  where there is none
             const double* blended
             (
                 const double* disp,
-                const locatedDelaunayGraph& from,
                 std::vector<double>& buffer
             ) const;
 

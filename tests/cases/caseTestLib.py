@@ -106,6 +106,15 @@ class Case:
         with open(self.file(relPath), 'w') as f:
             f.write(text)
 
+    def setConditions(self, patches, condition):
+        """The pointDisplacement conditions of the patches replaced by
+        the text condition (a dictionary, its braces indented by 4)"""
+        pd = open(self.file('0', 'pointDisplacement')).read()
+        for patch in patches:
+            pd = re.sub(r'(\n    %s\n)    \{.*?\n    \}\n' % patch,
+                        lambda m: m.group(1) + condition, pd, flags=re.S)
+        self.write('0/pointDisplacement', pd)
+
     def points(self, time_='constant'):
         return readPoints(self.file(time_, 'polyMesh', 'points'))
 

@@ -303,12 +303,12 @@ def channel2D_mirroredSymmetryPlaneLetsTheBodyApproach(runDir):
     # moves by it): every point moves by it
     slid = channelFolding(runDir, 'mirrored-slide', True)
     pd = open(slid.file('0', 'pointDisplacement')).read()
-    pd = pd.replace('(0.5  (0.3 0.3 0))', '(0.5  (0.25 0 0))')
-    pd = re.sub(r'(\n    bottom\n)    \{.*?\n    \}\n',
-                r'\1    {\n        type uniformFixedValue;\n'
-                r'        uniformValue table ((0 (0 0 0)) (0.5 (0.25 0 0)) '
-                r'(1 (0 0 0)));\n    }\n', pd, flags=re.S)
-    slid.write('0/pointDisplacement', pd)
+    slid.write('0/pointDisplacement',
+               pd.replace('(0.5  (0.3 0.3 0))', '(0.5  (0.25 0 0))'))
+    slid.setConditions(['bottom'],
+                       '    {\n        type uniformFixedValue;\n'
+                       '        uniformValue table ((0 (0 0 0)) '
+                       '(0.5 (0.25 0 0)) (1 (0 0 0)));\n    }\n')
     slid.set('system/controlDict', 'endTime', '0.5')
     slid.run('moveDynamicMesh')
     err = np.abs(slid.points('0.5') - p0 - [0.25, 0, 0]).max()/6

@@ -84,10 +84,7 @@ def box2D_dictionaryErrorsNameTheEntry(runDir):
 
     # A control patch whose condition does not prescribe the displacement
     case = newCase('box2D', runDir, 'badCondition')
-    pd = open(case.file('0', 'pointDisplacement')).read()
-    pd = re.sub(r'(\n    farField\n)    \{.*?\n    \}\n',
-                r'\1    {\n        type slip;\n    }\n', pd, flags=re.S)
-    case.write('0/pointDisplacement', pd)
+    case.setConditions(['farField'], '    {\n        type slip;\n    }\n')
     case.set('constant/dynamicMeshDict',
              'displacementDelaunayGraphCoeffs/patches', '(body farField)')
     log = case.run('moveDynamicMesh', fail=True)
@@ -234,11 +231,8 @@ def box2D_userMistakesAreNamed(runDir):
 
     def withCondition(label, patch, condition):
         case = newCase('box2D', runDir, label)
-        pd = open(case.file('0', 'pointDisplacement')).read()
-        pd = re.sub(r'(\n    %s\n)    \{.*?\n    \}\n' % patch,
-                    r'\1    {\n        %s\n    }\n' % condition, pd,
-                    flags=re.S)
-        case.write('0/pointDisplacement', pd)
+        case.setConditions([patch],
+                           '    {\n        %s\n    }\n' % condition)
         return case
 
     case = withCondition('calculatedBody', 'body',

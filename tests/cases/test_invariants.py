@@ -78,13 +78,8 @@ def affineRotation(runDir, name, patches, axis, origin, graphUpdate='fixed'):
     case = newCase(name, runDir, 'affine-' + graphUpdate)
     case.set('constant/dynamicMeshDict',
              'displacementDelaunayGraphCoeffs/graphUpdate', graphUpdate)
-    pd = open(case.file('0', 'pointDisplacement')).read()
-    for patch in patches:
-        pd = re.sub(r'(\n    %s\n)    \{.*?\n    \}\n' % patch,
-                    r'\1' + ANGULAR.format(axis=axis, origin=origin,
-                                           amp=0.6).replace('\\', r'\\')[1:],
-                    pd, flags=re.S)
-    case.write('0/pointDisplacement', pd)
+    case.setConditions(patches,
+                  ANGULAR.format(axis=axis, origin=origin, amp=0.6)[1:])
     case.set('system/controlDict', 'endTime', '0.5')
     log = case.run('moveDynamicMesh')
     check(len(stepLines(log)) == 2, 'expected 2 step log lines')
@@ -132,10 +127,7 @@ def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
     for case in (serial, par):
         case.set('system/controlDict', 'endTime', '0.5')
         if bodyCondition:
-            pd = open(case.file('0', 'pointDisplacement')).read()
-            pd = re.sub(r'(\n    (body|sphere)\n)    \{.*?\n    \}\n',
-                        r'\1' + bodyCondition, pd, flags=re.S)
-            case.write('0/pointDisplacement', pd)
+            case.setConditions(['body', 'sphere'], bodyCondition)
         for entry, value in options:
             case.set('constant/dynamicMeshDict',
                      'displacementDelaunayGraphCoeffs/' + entry, value)
@@ -213,10 +205,7 @@ def sphere3D_bentSphereParallelMatchesSerial(runDir):
     blended = Case(os.path.join(runDir, 'sphere3D-serial-hierarchical2-body'))
     plain = newCase('sphere3D', runDir, 'bent-default')
     plain.set('system/controlDict', 'endTime', '0.5')
-    pd = open(plain.file('0', 'pointDisplacement')).read()
-    pd = re.sub(r'(\n    sphere\n)    \{.*?\n    \}\n', r'\1' + BENT, pd,
-                flags=re.S)
-    plain.write('0/pointDisplacement', pd)
+    plain.setConditions(['sphere'], BENT)
     plain.run('moveDynamicMesh')
     change = np.abs(blended.points('0.5') - plain.points('0.5')).max()
     check(change > 1e-4, 'the blend moved no point (%.3g)' % change)
@@ -242,11 +231,7 @@ def sphere3D_generalAffineMotionIsExactInside(runDir):
     """Stretch, rotation and translation of the whole boundary
     (affineMotionDisplacement): the inside follows exactly."""
     case = newCase('sphere3D', runDir, 'generalAffine')
-    pd = open(case.file('0', 'pointDisplacement')).read()
-    for patch in ['sphere', 'farField']:
-        pd = re.sub(r'(\n    %s\n)    \{.*?\n    \}\n' % patch,
-                    r'\1' + AFFINE[1:], pd, flags=re.S)
-    case.write('0/pointDisplacement', pd)
+    case.setConditions(['sphere', 'farField'], AFFINE[1:])
     case.set('system/controlDict', 'endTime', '0.5')
     case.run('moveDynamicMesh')
 
