@@ -253,7 +253,142 @@ struct voxelHash
     }
 };
 
+
+//- The k (at most 3) nearest points of the grid's (positions X) to x that
+//  accept takes: their squared distances (ascending) and indices; how
+//  many there are
+template<class Accept>
+int ringNearest
+(
+    const pointGrid& grid,
+    const double* X,
+    const double* x,
+    const int k,
+    const Accept& accept,
+    double d2[3],
+    int j[3]
+)
+{
+    const int dim = grid.dim;
+    int found = 0;
+    int cp[3] = {0, 0, 0};
+    grid.cellIndex(x, cp);
+    const int maxRing = std::max(grid.n[0], std::max(grid.n[1], grid.n[2]));
+    for (int ring = 0; ring <= maxRing; ++ring)
+    {
+        int r0[3] = {0, 0, 0}, r1[3] = {0, 0, 0};
+        for (int a = 0; a < dim; ++a)
+        {
+            r0[a] = std::max(0, cp[a] - ring);
+            r1[a] = std::min(grid.n[a] - 1, cp[a] + ring);
+        }
+        for (int i2 = r0[2]; i2 <= r1[2]; ++i2)
+        for (int i1 = r0[1]; i1 <= r1[1]; ++i1)
+        for (int i0 = r0[0]; i0 <= r1[0]; ++i0)
+        {
+            // The ring's shell only
+            const int m = std::max
+            (
+                std::max(std::abs(i0 - cp[0]), std::abs(i1 - cp[1])),
+                std::abs(i2 - cp[2])
+            );
+            if (m != ring) continue;
+            const long c = i0 + long(grid.n[0])*(i1 + long(grid.n[1])*i2);
+            for (int s = grid.cellStart[c]; s < grid.cellStart[c + 1]; ++s)
+            {
+                const int w = grid.items[s];
+                if (!accept(w)) continue;
+                double e2 = 0;
+                for (int a = 0; a < dim; ++a)
+                {
+                    const double e = x[a] - X[dim*w + a];
+                    e2 += e*e;
+                }
+                // Insert, ascending; a tie keeps the first found
+                if (found == k && e2 >= d2[k - 1]) continue;
+                int i = found < k ? found++ : k - 1;
+                for (; i > 0 && d2[i - 1] > e2; --i)
+                {
+                    d2[i] = d2[i - 1];
+                    j[i] = j[i - 1];
+                }
+                d2[i] = e2;
+                j[i] = w;
+            }
+        }
+        // Every point beyond this ring is farther than ring*h
+        if (found == k && d2[k - 1] <= sqr(ring*grid.h)) break;
+    }
+    return found;
+}
+
 } // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * pointGrid * * * * * * * * * * * * * * * * //
+
+void pointGrid::build(const int d, const double* X, const std::size_t np)
+{
+    dim = d;
+    double hi[3] = {0, 0, 0};
+    for (int a = 0; a < dim; ++a)
+    {
+        lo[a] = np ? std::numeric_limits<double>::max() : 0;
+        hi[a] = np ? -lo[a] : 0;
+    }
+    for (std::size_t j = 0; j < np; ++j)
+    {
+        for (int a = 0; a < dim; ++a)
+        {
+            lo[a] = std::min(lo[a], X[dim*j + a]);
+            hi[a] = std::max(hi[a], X[dim*j + a]);
+        }
+    }
+    extent = 0;
+    for (int a = 0; a < dim; ++a) extent = std::max(extent, hi[a] - lo[a]);
+    h = np ? extent*std::pow(4.0/np, 1.0/(dim - 1)) : 1;
+    if (!(h > 0)) h = 1;
+    long nCells = 1;
+    for (;;)
+    {
+        nCells = 1;
+        for (int a = 0; a < dim; ++a)
+        {
+            n[a] = std::max(1, int((hi[a] - lo[a])/h) + 1);
+            nCells *= n[a];
+        }
+        if (nCells <= 8*long(np) + 64) break;
+        h *= 1.5;
+    }
+    cellStart.assign(nCells + 1, 0);
+    std::vector<long> cellOf(np);
+    int c[3];
+    for (std::size_t j = 0; j < np; ++j)
+    {
+        cellOf[j] = cellIndex(&X[dim*j], c);
+        ++cellStart[cellOf[j] + 1];
+    }
+    for (long k = 0; k < nCells; ++k) cellStart[k + 1] += cellStart[k];
+    items.resize(np);
+    std::vector<int> fill(cellStart.begin(), cellStart.end() - 1);
+    for (std::size_t j = 0; j < np; ++j)
+    {
+        items[fill[cellOf[j]]++] = int(j);
+    }
+}
+
+
+long pointGrid::cellIndex(const double* x, int c[3]) const
+{
+    long k = 0, stride = 1;
+    for (int a = 0; a < dim; ++a)
+    {
+        c[a] = std::min(n[a] - 1, std::max(0, int((x[a] - lo[a])/h)));
+        k += stride*c[a];
+        stride *= n[a];
+    }
+    return k;
+}
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -264,6 +399,7 @@ nearWall::nearWall
     const double* X,
     std::size_t nc,
     const int* groups,
+    const char* obstacles,
     const pointWeights& w,
     const double* P,
     std::size_t n,
@@ -287,50 +423,22 @@ nearWall::nearWall
     if (!nw) return;
 
     // The grid: a few wall points a cell on a wall (a surface in 3D)
-    double hi[3] = {0, 0, 0};
-    for (int a = 0; a < dim; ++a)
+    grid_.build(dim, X_.data(), nw);
+    const double L = grid_.extent;
+
+    // The walls that hold another motion (the fixed or rigidly moving
+    // patches, not the sliding ones), whose nearness fades the blend out
+    std::vector<double> obstacleX;
+    for (std::size_t i = 0; obstacles && i < nc; ++i)
     {
-        lo_[a] = std::numeric_limits<double>::max();
-        hi[a] = -lo_[a];
-    }
-    for (std::size_t j = 0; j < nw; ++j)
-    {
-        for (int a = 0; a < dim; ++a)
+        if (obstacles[i])
         {
-            lo_[a] = std::min(lo_[a], X_[dim*j + a]);
-            hi[a] = std::max(hi[a], X_[dim*j + a]);
+            obstacleX.insert(obstacleX.end(), X + dim*i, X + dim*(i + 1));
         }
     }
-    double L = 0;
-    for (int a = 0; a < dim; ++a) L = std::max(L, hi[a] - lo_[a]);
-    h_ = L*std::pow(4.0/nw, 1.0/(dim - 1));
-    long nCells = 1;
-    for (;;)
-    {
-        nCells = 1;
-        for (int a = 0; a < dim; ++a)
-        {
-            n_[a] = std::max(1, int((hi[a] - lo_[a])/h_) + 1);
-            nCells *= n_[a];
-        }
-        if (nCells <= 8*long(nw) + 64) break;
-        h_ *= 1.5;
-    }
-    cellStart_.assign(nCells + 1, 0);
-    std::vector<long> cellOf(nw);
-    int c[3];
-    for (std::size_t j = 0; j < nw; ++j)
-    {
-        cellOf[j] = cellIndex(&X_[dim*j], c);
-        ++cellStart_[cellOf[j] + 1];
-    }
-    for (long k = 0; k < nCells; ++k) cellStart_[k + 1] += cellStart_[k];
-    cellWalls_.resize(nw);
-    std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
-    for (std::size_t j = 0; j < nw; ++j)
-    {
-        cellWalls_[fill[cellOf[j]]++] = int(j);
-    }
+    const std::size_t nObstacles = obstacleX.size()/dim;
+    pointGrid obstacleGrid;
+    obstacleGrid.build(dim, obstacleX.data(), nObstacles);
 
     // Each point, for each wall it has a weight on: that wall's nearest
     // point (ring search of the grid). A point between two walls follows
@@ -377,10 +485,33 @@ nearWall::nearWall
                 }
             }
 
+            // The blend's share: the weight squared (SnakeRiverCanyon's
+            // lowest determinant 0.0230 with the weight, 0.0276 squared),
+            // faded out where another wall is as near as this one (from
+            // 3 times this distance down to it): there the wall's local
+            // motion is not the motion beside it (a wing's root on a
+            // fixed body)
+            const double d = std::sqrt(best2);
+            double share = lambda*lambda;
+            if (nObstacles)
+            {
+                double o2 = 0;
+                int oJ = -1;
+                ringNearest
+                (
+                    obstacleGrid, obstacleX.data(), x, 1,
+                    [](int) { return true; }, &o2, &oJ
+                );
+                const double t =
+                    std::min(1.0, std::max(0.0, (std::sqrt(o2)/d - 1)/2));
+                share *= t*t*(3 - 2*t);
+            }
+            if (share <= 0) continue;
+
             points_.push_back(int(p));
             foot_.push_back(bestJ);
-            dist_.push_back(std::sqrt(best2));
-            lambda_.push_back(lambda);
+            dist_.push_back(d);
+            share_.push_back(share);
             for (int a = 0; a < dim; ++a)
             {
                 xRel_.push_back(x[a] - X_[dim*bestJ + a]);
@@ -449,7 +580,7 @@ nearWall::nearWall
             const int o[3] = {o0, o1, o2};
             for (int a = 0; a < dim; ++a)
             {
-                c[a] = long(std::floor((x[a] - lo_[a])/v)) + o[a];
+                c[a] = long(std::floor((x[a] - grid_.lo[a])/v)) + o[a];
             }
             return c;
         };
@@ -658,85 +789,33 @@ int nearWall::nearest
     int j[3]
 ) const
 {
-    const int dim = dim_;
-    int found = 0;
-    int cp[3] = {0, 0, 0};
-    cellIndex(x, cp);
-    const int maxRing = std::max(n_[0], std::max(n_[1], n_[2]));
-    for (int ring = 0; ring <= maxRing; ++ring)
-    {
-        int r0[3] = {0, 0, 0}, r1[3] = {0, 0, 0};
-        for (int a = 0; a < dim; ++a)
-        {
-            r0[a] = std::max(0, cp[a] - ring);
-            r1[a] = std::min(n_[a] - 1, cp[a] + ring);
-        }
-        for (int i2 = r0[2]; i2 <= r1[2]; ++i2)
-        for (int i1 = r0[1]; i1 <= r1[1]; ++i1)
-        for (int i0 = r0[0]; i0 <= r1[0]; ++i0)
-        {
-            // The ring's shell only
-            const int m = std::max
-            (
-                std::max(std::abs(i0 - cp[0]), std::abs(i1 - cp[1])),
-                std::abs(i2 - cp[2])
-            );
-            if (m != ring) continue;
-            const long c = i0 + long(n_[0])*(i1 + long(n_[1])*i2);
-            for (int s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
+    return
+        ringNearest
+        (
+            grid_, X_.data(), x, k,
+            [&](const int w)
             {
-                const int w = cellWalls_[s];
-                if (w == exclude || groups_[walls_[w]] != g) continue;
-                double e2 = 0;
-                for (int a = 0; a < dim; ++a)
-                {
-                    const double e = x[a] - X_[dim*w + a];
-                    e2 += e*e;
-                }
-                // Insert, ascending; a tie keeps the first found
-                if (found == k && e2 >= d2[k - 1]) continue;
-                int i = found < k ? found++ : k - 1;
-                for (; i > 0 && d2[i - 1] > e2; --i)
-                {
-                    d2[i] = d2[i - 1];
-                    j[i] = j[i - 1];
-                }
-                d2[i] = e2;
-                j[i] = w;
-            }
-        }
-        // Every point beyond this ring is farther than ring*h_
-        if (found == k && d2[k - 1] <= (ring*h_)*(ring*h_)) break;
-    }
-    return found;
-}
-
-
-long nearWall::cellIndex(const double* x, int c[3]) const
-{
-    long k = 0, stride = 1;
-    for (int a = 0; a < dim_; ++a)
-    {
-        c[a] = std::min(n_[a] - 1, std::max(0, int((x[a] - lo_[a])/h_)));
-        k += stride*c[a];
-        stride *= n_[a];
-    }
-    return k;
+                return w != exclude && groups_[walls_[w]] == g;
+            },
+            d2, j
+        );
 }
 
 
 bool nearWall::apply
 (
     const double* Y,
-    const pointWeights& w,
-    double* disp
+    const double* disp0,
+    double* target,
+    double* share
 ) const
 {
     const int dim = dim_;
     const std::size_t nw = walls_.size();
     if (points_.empty()) return false;
 
-    // The walls' residuals, group by group
+    // The walls' motions, and which walls do not move affinely now (those
+    // that do, at a neutral position for one, are not blended)
     std::vector<double> D(dim*nw), r(dim*nw, 0.0);
     std::vector<int> wallGroups(nw);
     for (std::size_t j = 0; j < nw; ++j)
@@ -747,23 +826,19 @@ bool nearWall::apply
         }
         wallGroups[j] = groups_[walls_[j]];
     }
-    const bool anyResidual =
-        groupResiduals(dim, X_.data(), D.data(), wallGroups, r.data());
-    if (!anyResidual) return false;
-
-    // The residual of each control point (zero off the walls)
-    std::vector<double> rc(dim*nc_, 0.0);
-    for (std::size_t j = 0; j < nw; ++j)
+    std::vector<char> deforming;
+    if (!groupResiduals(dim, X_.data(), D.data(), wallGroups, r.data(), &deforming))
     {
-        for (int a = 0; a < dim; ++a) rc[dim*walls_[j] + a] = r[dim*j + a];
+        return false;
     }
 
-    // The rigid fit of the residual at each anchor: rotation (dim x dim),
-    // the weighted centroid relative to the anchor, the mean residual
+    // The rigid fit of the walls' motion at each anchor: rotation (dim x
+    // dim), the weighted centroid relative to the anchor, the mean
+    // displacement
     const std::size_t na = anchorWall_.size();
     const int np = dim*dim + 2*dim;
     std::vector<double> fits(np*na, 0.0);
-    // The anchors' residual moments about their origins
+    // The anchors' displacement moments about their origins
     std::vector<double> Sr(dim*na, 0.0), Sar(dim*dim*na, 0.0);
     for (std::size_t an = 0; an < na; ++an)
     {
@@ -771,14 +846,14 @@ bool nearWall::apply
         for (int s = memberStart_[an]; s < memberStart_[an + 1]; ++s)
         {
             const int j = members_[s];
-            const double* rj = &r[dim*j];
+            const double* Dj = &D[dim*j];
             for (int b = 0; b < dim; ++b)
             {
                 const double a = X_[dim*j + b] - o[b];
-                Sr[dim*an + b] += rj[b];
+                Sr[dim*an + b] += Dj[b];
                 for (int e = 0; e < dim; ++e)
                 {
-                    Sar[dim*dim*an + dim*b + e] += a*rj[e];
+                    Sar[dim*dim*an + dim*b + e] += a*Dj[e];
                 }
             }
         }
@@ -849,11 +924,10 @@ bool nearWall::apply
         }
     }
 
-    const int nv = w.nVerts;
     for (std::size_t q = 0; q < points_.size(); ++q)
     {
         const int f = foot_[q];
-        const int g = groups_[walls_[f]];
+        if (!deforming[groups_[walls_[f]]]) continue;
         const int p = points_[q];
 
         // The anchors' rigid motions of x, interpolated
@@ -877,21 +951,12 @@ bool nearWall::apply
                 rigid[b] += blendWeight_[s]*m;
             }
         }
-
-        // Less the residual as the graph maps it
-        for (int k = 0; k < nv; ++k)
-        {
-            const int v = w.vertices[nv*p + k];
-            if (v >= int(nc_) || groups_[v] != g) continue;
-            for (int b = 0; b < dim; ++b)
-            {
-                rigid[b] -= w.weights[nv*p + k]*rc[dim*v + b];
-            }
-        }
         for (int b = 0; b < dim; ++b)
         {
-            disp[dim*p + b] += lambda_[q]*rigid[b];
+            target[dim*p + b] +=
+                share_[q]*(rigid[b] + (disp0 ? disp0[dim*p + b] : 0));
         }
+        share[p] += share_[q];
     }
     return true;
 }

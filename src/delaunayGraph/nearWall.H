@@ -17,9 +17,9 @@ Class
     delaunayGraph::nearWall
 
 Description
-    The near-wall blend: points near a wall whose motion is not affine
-    follow the wall's local rigid motion, faded into the graph's map by the
-    graph's own weights.
+    The near-wall blend: points near a wall that deforms follow the wall's
+    local rigid motion, faded into the graph's map by the graph's own
+    weights.
 
     Any map that combines the control points' displacements convexly keeps
     the cells above a wall that moves along one direction (a terrain's
@@ -28,24 +28,29 @@ Description
     (displacementSBRStress) instead moves the first layers rigidly with the
     floor beneath them: they turn with the floor's local slope.
 
-    Each wall's (control group's) motion is split into its affine
-    least-squares fit and a residual r. For a mesh point x and each wall W
-    it has a weight on, with foot f (W's nearest point at the graph's build
-    configuration) at distance d, the residual of W's points around f,
-    weighted over a radius of 3 sigma (sigma = scale d), gives a rigid
-    motion (R, c, t) (Horn's quaternion fit; c the weighted centroid, t the
-    weighted mean residual). The point's displacement gains
+    For a mesh point x and each wall W (control group) that it has a
+    weight on and whose motion is not affine, with foot f (W's nearest
+    point at the graph's build configuration) at distance d: W's points
+    around f, weighted over a radius of 3 sigma (sigma = scale d, at least
+    0.6 of W's spacing there), give a rigid motion (R, c, t) of their
+    displacements (Horn's quaternion fit; c the weighted centroid, t the
+    weighted mean displacement). The point's displacement is
 
-        lambda_W (R (x - c) + c + t - x  -  sum_k l_k r_k)
+        (1 - s) u  +  s (R (x - c) + c + t - x)
 
-    with lambda_W the point's barycentric weight on W's vertices and
-    sum_k l_k r_k W's residual as the graph maps it. The fits are made at
-    anchors (voxels a quarter of the radius wide, on levels of sigma a
-    factor sqrt(2) apart) and interpolated to the point.
+    with u the graph's map and s, the blend's share, the square of the
+    point's barycentric weight on W's vertices, faded to zero where a wall
+    of another motion (a fixed or rigid patch's control points, not a
+    sliding one's) is nearer than 3 d: there W's local motion is not the
+    motion beside it (a wing's root on a fixed body). A point with weights
+    on two such walls takes both shares. The fits are made at anchors
+    (voxels a quarter of the radius wide, on levels of sigma a factor
+    sqrt(2) apart) and interpolated to the point.
 
-    A wall moving affinely (rigidly) has r = 0 to round-off, treated as
-    zero: the blend adds nothing, for zero motion and for an affine motion
-    of the whole boundary in particular. Plain C++, no CGAL, no OpenFOAM.
+    A wall moving affinely (rigidly) has no residual from its affine
+    least-squares fit (to round-off, treated as zero) and is not blended:
+    the blend changes nothing for zero motion, for rigid bodies and for an
+    affine motion of the whole boundary. Plain C++, no CGAL, no OpenFOAM.
 
 SourceFiles
     nearWall.C
@@ -61,6 +66,30 @@ SourceFiles
 
 namespace delaunayGraph
 {
+
+//- A uniform grid of points (a few a cell on a surface), for nearest
+//  searches by rings of cells
+struct pointGrid
+{
+    int dim = 3;
+
+    //- Cell size, the points' lowest corner and extent, cells per axis
+    double h = 1;
+    double lo[3] = {0, 0, 0};
+    double extent = 0;
+    int n[3] = {1, 1, 1};
+
+    //- The points of each cell (CSR)
+    std::vector<int> cellStart;
+    std::vector<int> items;
+
+    //- Grid the np points X (dim each)
+    void build(int dim, const double* X, std::size_t np);
+
+    //- The cell of x, clamped to the grid, and its index
+    long cellIndex(const double* x, int c[3]) const;
+};
+
 
 /*---------------------------------------------------------------------------*\
                           Class nearWall Declaration
@@ -81,18 +110,17 @@ class nearWall
         std::vector<double> X_;
 
         //- The blended (point, wall) pairs: the point, its foot on the
-        //  wall (a wall index), the distance and the point's weight on
-        //  that wall
+        //  wall (a wall index), the distance and the blend's share
         std::vector<int> points_;
         std::vector<int> foot_;
         std::vector<double> dist_;
-        std::vector<double> lambda_;
+        std::vector<double> share_;
 
         //- Their positions relative to their feet, dim each
         std::vector<double> xRel_;
 
         //- Anchors: the voxels (a quarter of 3 sigma of their level) of
-        //  each wall's points, each carrying a rigid fit of the residual
+        //  each wall's points, each carrying a rigid fit of the wall's motion
         //  over 3 sigma. Its first wall point (the origin of its moments)
         //  and its members, CSR
         std::vector<int> anchorWall_;
@@ -118,19 +146,13 @@ class nearWall
         std::vector<int> blendAnchor_;
         std::vector<double> blendWeight_;
 
-        //- Uniform grid of the wall points, cell size h_
-        double h_ = 0;
-        double lo_[3] = {0, 0, 0};
-        int n_[3] = {1, 1, 1};
-        std::vector<int> cellStart_;
-        std::vector<int> cellWalls_;
+        //- Grid of the wall points
+        pointGrid grid_;
 
         double scale_;
 
 
     // Private Member Functions
-
-        long cellIndex(const double* x, int c[3]) const;
 
         //- The k (at most 3) nearest points of wall g to x, other than
         //  the wall point exclude: their squared distances (ascending) and
@@ -152,13 +174,16 @@ public:
     // Constructors
 
         //- From the graph's control points at build (nc, dim each), their
-        //  wall groups (-1: not a wall), the n mesh points P located in w
+        //  wall groups (-1: not blended), the control points of the walls
+        //  of other motions (a flag each, or nullptr: none), the n mesh
+        //  points P located in w
         nearWall
         (
             int dim,
             const double* X,
             std::size_t nc,
             const int* groups,
+            const char* obstacles,
             const pointWeights& w,
             const double* P,
             std::size_t n,
@@ -186,15 +211,19 @@ public:
             return points_.size();
         }
 
-        //- Add the blend to disp (n points, dim each; increments from the
-        //  build configuration) for control points at Y; the points' weights
-        //  w as at construction. False (disp untouched) where no wall's
-        //  motion has a residual.
+        //- The blend for control points at Y (nc, dim each): for each
+        //  point, its share (added to share, n) and the walls' rigid
+        //  motions of it by their shares (added to target, n points, dim
+        //  each), as displacements from the build configuration plus
+        //  disp0 (the points' there, or nullptr: zero). The blended
+        //  displacement is (1 - share) times the graph's plus target.
+        //  False (nothing added) where no wall's motion has a residual.
         bool apply
         (
             const double* Y,
-            const pointWeights& w,
-            double* disp
+            const double* disp0,
+            double* target,
+            double* share
         ) const;
 };
 

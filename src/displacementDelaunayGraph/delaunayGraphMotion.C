@@ -464,6 +464,26 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
         {
             nearWallGroups_[g] = nearWallGroups_[g] || moving[g];
         }
+        // The walls of other motions: the control points (not images) of
+        // the patches not blended that do not slide
+        std::vector<char> obstacles(nc, 0);
+        {
+            labelHashSet sliding;
+            for (const word& name : constraints_->patchNames())
+            {
+                const label patchi = mesh().boundaryMesh().findPatchID(name);
+                if (patchi >= 0) sliding.insert(patchi);
+            }
+            const label nOwn =
+                min(label(nc), controls_->size() - controls_->nImages());
+            for (label i = 0; i < nOwn; ++i)
+            {
+                const label g = groups[i];
+                obstacles[i] =
+                    g >= 0 && !sliding.found(g)
+                 && !(g < label(nearWallGroups_.size()) && nearWallGroups_[g]);
+            }
+        }
         for (int& g : groups)
         {
             if (g >= 0 && !nearWallGroups_[g]) g = -1;
@@ -473,7 +493,8 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
             new delaunayGraph::nearWall
             (
                 from.graph().dim(), from.graph().points().data(), nc,
-                groups.data(), from.weights(), from.points().data(),
+                groups.data(), obstacles.data(), from.weights(),
+                from.points().data(),
                 from.weights().size(), nearWallScale_
             )
         );
@@ -483,12 +504,23 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
             << " (point, wall) pairs (nearWall " << nearWallScale_ << ")"
             << endl;
     }
-    std::vector<double> increment(from.disp().size(), 0.0);
-    if (!nearWall_->apply(Y.data(), from.weights(), increment.data()))
+    // The rigid motions are from the graph's configuration, the graph's
+    // map from points0
+    std::vector<double> target(from.disp().size(), 0.0);
+    nearWallShare_.assign(from.weights().size(), 0.0);
+    if
+    (
+        !nearWall_->apply
+        (
+            Y.data(), from.disp().data(), target.data(),
+            nearWallShare_.data()
+        )
+    )
     {
-        increment.clear();
+        target.clear();
+        nearWallShare_.clear();
     }
-    return increment;
+    return target;
 }
 
 
@@ -503,9 +535,16 @@ const double* Foam::delaunayGraphMotion::blended
         return nullptr;
     }
     buffer.resize(nearWallStep_.size());
-    for (std::size_t i = 0; i < buffer.size(); ++i)
+    const std::size_t n = nearWallShare_.size();
+    const std::size_t dim = nearWallStep_.size()/n;
+    for (std::size_t p = 0; p < n; ++p)
     {
-        buffer[i] = disp[i] + nearWallStep_[i];
+        const double s = nearWallShare_[p];
+        for (std::size_t b = 0; b < dim; ++b)
+        {
+            const std::size_t i = dim*p + b;
+            buffer[i] = s > 0 ? (1 - s)*disp[i] + nearWallStep_[i] : disp[i];
+        }
     }
     return buffer.data();
 }
@@ -797,6 +836,7 @@ void Foam::delaunayGraphMotion::solve()
         constrain(withBlend ? withBlend : disp.data());
     }
     nearWallStep_.clear();
+    nearWallShare_.clear();
 
     writeLog(stats, from);
 }

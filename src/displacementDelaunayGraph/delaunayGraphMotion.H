@@ -182,21 +182,24 @@ private:
             //- The wall groups it blends (those found deforming)
             std::vector<char> nearWallGroups_;
 
-            //- The blend's displacement of the step's mapped points (it
-            //  depends on the control points' targets alone), the same for
-            //  every candidate the motion tries; empty: no blend
+            //- The blend of the step's mapped points (it depends on the
+            //  control points' targets alone), the same for every
+            //  candidate the motion tries: the walls' rigid motions by
+            //  each point's share, and the shares; empty: no blend
             std::vector<double> nearWallStep_;
+            std::vector<double> nearWallShare_;
 
-            //- The blend's displacement for the graph of from and the
-            //  control points at Y, or empty where it adds nothing
+            //- The blend's rigid motions by share for the graph of from
+            //  and the control points at Y (nearWallShare_ set), or empty
+            //  where it adds nothing
             std::vector<double> nearWallDisplacement
             (
                 const locatedDelaunayGraph& from,
                 const std::vector<double>& Y
             );
 
-            //- disp with the step's blend (nearWallStep_), or nullptr
-            //  where there is none
+            //- disp with the step's blend: (1 - share) disp + the rigid
+            //  motions, or nullptr where there is none
             const double* blended
             (
                 const double* disp,

@@ -1457,21 +1457,24 @@ TEST_P(coreTest, nearWallAddsNothingForAffineOrZeroMotions)
     const std::vector<int> groups = boxBodyGroups(dim, X);
     const nearWall blend
     (
-        dim, X.data(), X.size()/dim, groups.data(), w, P.data(), n
+        dim, X.data(), X.size()/dim, groups.data(), nullptr, w, P.data(), n
     );
     ASSERT_GT(blend.size(), 0u);
 
     for (const affineMotion& mo : affineMotions())
     {
         const field Y = affine(dim, X, mo.A, mo.b);
-        field disp(P.size(), 0.25);
-        const field before(disp);
-        EXPECT_FALSE(blend.apply(Y.data(), w, disp.data())) << mo.name;
-        EXPECT_TRUE(disp == before) << mo.name;
+        field target(P.size(), 0.25), share(n, 0.5);
+        const field before(target), shareBefore(share);
+        EXPECT_FALSE
+        (
+            blend.apply(Y.data(), nullptr, target.data(), share.data())
+        ) << mo.name;
+        EXPECT_TRUE(target == before && share == shareBefore) << mo.name;
     }
-    field disp(P.size(), 0.0);
-    EXPECT_FALSE(blend.apply(X.data(), w, disp.data()));
-    EXPECT_TRUE(disp == field(P.size(), 0.0));
+    field target(P.size(), 0.0), share(n, 0.0);
+    EXPECT_FALSE(blend.apply(X.data(), nullptr, target.data(), share.data()));
+    EXPECT_TRUE(target == field(P.size(), 0.0) && share == field(n, 0.0));
 }
 
 
@@ -1515,8 +1518,21 @@ TEST_P(coreTest, nearWallTurnsTheCellsAboveARaisedFloorWithIt)
     field disp(P.size(), 0.0);
     mapIncrement(g, w, Y.data(), disp.data());
     const field plain(disp);
-    const nearWall blend(dim, X.data(), nc, groups.data(), w, P.data(), n);
-    ASSERT_TRUE(blend.apply(Y.data(), w, disp.data()));
+    const nearWall blend
+    (
+        dim, X.data(), nc, groups.data(), nullptr, w, P.data(), n
+    );
+    field target(P.size(), 0.0), share(n, 0.0);
+    ASSERT_TRUE(blend.apply(Y.data(), nullptr, target.data(), share.data()));
+    for (std::size_t p = 0; p < n; ++p)
+    {
+        EXPECT_GE(share[p], 0);
+        EXPECT_LE(share[p], 1);
+        for (int a = 0; a < dim; ++a)
+        {
+            disp[dim*p + a] = (1 - share[p])*disp[dim*p + a] + target[dim*p + a];
+        }
+    }
 
     // The floor's slope at xc: the normal's tilt, outwards
     const double slope =
@@ -1536,6 +1552,85 @@ TEST_P(coreTest, nearWallTurnsTheCellsAboveARaisedFloorWithIt)
     const double nearTop = std::abs(disp[dim*6] - plain[dim*6]);
     EXPECT_GT(nearFloor, 0);
     EXPECT_LT(nearTop, 0.2*nearFloor);
+}
+
+
+TEST_P(coreTest, nearWallFadesOutBesideAWallOfAnotherMotion)
+{
+    // The floor's bump as above, the fixed top now a wall of another
+    // motion: points nearer the top than the floor keep the graph's map
+    // exactly (share 0), points near the floor blend as without it
+    const int dim = GetParam();
+    std::vector<int> groups;
+    const field X = floorAndTop(dim, 21, groups);
+    const std::size_t nc = X.size()/dim;
+    field Y(X);
+    for (std::size_t i = 0; i < nc; ++i)
+    {
+        double r2 = (X[dim*i] - 0.5)*(X[dim*i] - 0.5);
+        if (dim == 3) r2 += (X[dim*i + 1] - 0.5)*(X[dim*i + 1] - 0.5);
+        if (groups[i] == 0) Y[dim*i + dim - 1] += 0.05*std::exp(-r2/0.02);
+    }
+    std::vector<int> floorOnly(groups);
+    std::vector<char> top(nc, 0);
+    for (std::size_t i = 0; i < nc; ++i)
+    {
+        if (groups[i] == 1)
+        {
+            floorOnly[i] = -1;
+            top[i] = 1;
+        }
+    }
+
+    field P;
+    const std::vector<double> heights({0.01, 0.04, 0.08, 0.55, 0.7, 0.95});
+    for (const double h : heights)
+    {
+        P.push_back(0.63);
+        if (dim == 3) P.push_back(0.47);
+        P.push_back(h);
+    }
+    const std::size_t n = P.size()/dim;
+    const graph g(dim, X.data(), nc);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+
+    field shares[2], targets[2];
+    for (int withTop = 0; withTop < 2; ++withTop)
+    {
+        const nearWall blend
+        (
+            dim, X.data(), nc, floorOnly.data(),
+            withTop ? top.data() : nullptr, w, P.data(), n
+        );
+        shares[withTop].assign(n, 0.0);
+        targets[withTop].assign(P.size(), 0.0);
+        ASSERT_TRUE
+        (
+            blend.apply
+            (
+                Y.data(), nullptr, targets[withTop].data(),
+                shares[withTop].data()
+            )
+        );
+    }
+    for (std::size_t p = 0; p < n; ++p)
+    {
+        if (heights[p] < 0.25)
+        {
+            EXPECT_GT(shares[1][p], 0) << "height " << heights[p];
+            EXPECT_EQ(shares[1][p], shares[0][p]) << "height " << heights[p];
+        }
+        else if (heights[p] > 0.5)
+        {
+            EXPECT_GT(shares[0][p], 0) << "height " << heights[p];
+            EXPECT_EQ(shares[1][p], 0) << "height " << heights[p];
+            for (int a = 0; a < dim; ++a)
+            {
+                EXPECT_EQ(targets[1][dim*p + a], 0);
+            }
+        }
+    }
 }
 
 
