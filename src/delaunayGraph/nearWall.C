@@ -254,140 +254,191 @@ struct voxelHash
 };
 
 
-//- The k (at most 3) nearest points of the grid's (positions X) to x that
-//  accept takes: their squared distances (ascending) and indices; how
-//  many there are
-template<class Accept>
-int ringNearest
-(
-    const pointGrid& grid,
-    const double* X,
-    const double* x,
-    const int k,
-    const Accept& accept,
-    double d2[3],
-    int j[3]
-)
-{
-    const int dim = grid.dim;
-    int found = 0;
-    int cp[3] = {0, 0, 0};
-    grid.cellIndex(x, cp);
-    const int maxRing = std::max(grid.n[0], std::max(grid.n[1], grid.n[2]));
-    for (int ring = 0; ring <= maxRing; ++ring)
-    {
-        int r0[3] = {0, 0, 0}, r1[3] = {0, 0, 0};
-        for (int a = 0; a < dim; ++a)
-        {
-            r0[a] = std::max(0, cp[a] - ring);
-            r1[a] = std::min(grid.n[a] - 1, cp[a] + ring);
-        }
-        for (int i2 = r0[2]; i2 <= r1[2]; ++i2)
-        for (int i1 = r0[1]; i1 <= r1[1]; ++i1)
-        for (int i0 = r0[0]; i0 <= r1[0]; ++i0)
-        {
-            // The ring's shell only
-            const int m = std::max
-            (
-                std::max(std::abs(i0 - cp[0]), std::abs(i1 - cp[1])),
-                std::abs(i2 - cp[2])
-            );
-            if (m != ring) continue;
-            const long c = i0 + long(grid.n[0])*(i1 + long(grid.n[1])*i2);
-            for (int s = grid.cellStart[c]; s < grid.cellStart[c + 1]; ++s)
-            {
-                const int w = grid.items[s];
-                if (!accept(w)) continue;
-                double e2 = 0;
-                for (int a = 0; a < dim; ++a)
-                {
-                    const double e = x[a] - X[dim*w + a];
-                    e2 += e*e;
-                }
-                // Insert, ascending; a tie keeps the first found
-                if (found == k && e2 >= d2[k - 1]) continue;
-                int i = found < k ? found++ : k - 1;
-                for (; i > 0 && d2[i - 1] > e2; --i)
-                {
-                    d2[i] = d2[i - 1];
-                    j[i] = j[i - 1];
-                }
-                d2[i] = e2;
-                j[i] = w;
-            }
-        }
-        // Every point beyond this ring is farther than ring*h
-        if (found == k && d2[k - 1] <= sqr(ring*grid.h)) break;
-    }
-    return found;
-}
-
 } // End anonymous namespace
 
 
-// * * * * * * * * * * * * * * * * pointGrid * * * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * * pointTree * * * * * * * * * * * * * * * * //
 
-void pointGrid::build(const int d, const double* X, const std::size_t np)
+void pointTree::build
+(
+    const int dim,
+    const double* X,
+    const int* ids,
+    const std::size_t n
+)
 {
-    dim = d;
-    double hi[3] = {0, 0, 0};
-    for (int a = 0; a < dim; ++a)
+    dim_ = dim;
+    nodes_.clear();
+    P_.resize(dim*n);
+    ids_.assign(ids, ids + n);
+    for (std::size_t i = 0; i < n; ++i)
     {
-        lo[a] = np ? std::numeric_limits<double>::max() : 0;
-        hi[a] = np ? -lo[a] : 0;
+        for (int a = 0; a < dim; ++a) P_[dim*i + a] = X[dim*ids[i] + a];
     }
-    for (std::size_t j = 0; j < np; ++j)
+    if (!n) return;
+
+    // Split the order at medians, then put the points in it
+    std::vector<int> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = int(i);
+    order_ = &order;
+    build(0, int(n));
+    order_ = nullptr;
+    std::vector<double> P(dim*n);
+    std::vector<int> I(n);
+    for (std::size_t i = 0; i < n; ++i)
     {
-        for (int a = 0; a < dim; ++a)
-        {
-            lo[a] = std::min(lo[a], X[dim*j + a]);
-            hi[a] = std::max(hi[a], X[dim*j + a]);
-        }
+        I[i] = ids_[order[i]];
+        for (int a = 0; a < dim; ++a) P[dim*i + a] = P_[dim*order[i] + a];
     }
-    extent = 0;
-    for (int a = 0; a < dim; ++a) extent = std::max(extent, hi[a] - lo[a]);
-    h = np ? extent*std::pow(4.0/np, 1.0/(dim - 1)) : 1;
-    if (!(h > 0)) h = 1;
-    long nCells = 1;
-    for (;;)
-    {
-        nCells = 1;
-        for (int a = 0; a < dim; ++a)
-        {
-            n[a] = std::max(1, int((hi[a] - lo[a])/h) + 1);
-            nCells *= n[a];
-        }
-        if (nCells <= 8*long(np) + 64) break;
-        h *= 1.5;
-    }
-    cellStart.assign(nCells + 1, 0);
-    std::vector<long> cellOf(np);
-    int c[3];
-    for (std::size_t j = 0; j < np; ++j)
-    {
-        cellOf[j] = cellIndex(&X[dim*j], c);
-        ++cellStart[cellOf[j] + 1];
-    }
-    for (long k = 0; k < nCells; ++k) cellStart[k + 1] += cellStart[k];
-    items.resize(np);
-    std::vector<int> fill(cellStart.begin(), cellStart.end() - 1);
-    for (std::size_t j = 0; j < np; ++j)
-    {
-        items[fill[cellOf[j]]++] = int(j);
-    }
+    P_.swap(P);
+    ids_.swap(I);
 }
 
 
-long pointGrid::cellIndex(const double* x, int c[3]) const
+int pointTree::build(const int begin, const int end)
 {
-    long k = 0, stride = 1;
-    for (int a = 0; a < dim; ++a)
+    constexpr int leafSize = 8;
+    std::vector<int>& order = *order_;
+    const int me = int(nodes_.size());
+    nodes_.push_back(node());
+    node& nd = nodes_.back();
+    nd.begin = begin;
+    nd.end = end;
+    nd.left = nd.right = -1;
+    for (int a = 0; a < 3; ++a)
     {
-        c[a] = std::min(n[a] - 1, std::max(0, int((x[a] - lo[a])/h)));
-        k += stride*c[a];
-        stride *= n[a];
+        nd.lo[a] = a < dim_ ? std::numeric_limits<double>::max() : 0;
+        nd.hi[a] = a < dim_ ? -nd.lo[a] : 0;
     }
-    return k;
+    for (int i = begin; i < end; ++i)
+    {
+        for (int a = 0; a < dim_; ++a)
+        {
+            const double c = P_[dim_*order[i] + a];
+            nd.lo[a] = std::min(nd.lo[a], c);
+            nd.hi[a] = std::max(nd.hi[a], c);
+        }
+    }
+    if (end - begin <= leafSize) return me;
+
+    // Across the widest extent
+    int axis = 0;
+    for (int a = 1; a < dim_; ++a)
+    {
+        if (nd.hi[a] - nd.lo[a] > nd.hi[axis] - nd.lo[axis]) axis = a;
+    }
+    const int mid = begin + (end - begin)/2;
+    std::nth_element
+    (
+        order.begin() + begin, order.begin() + mid, order.begin() + end,
+        [&](const int a, const int b)
+        {
+            const double ca = P_[dim_*a + axis], cb = P_[dim_*b + axis];
+            return ca < cb || (ca == cb && a < b);
+        }
+    );
+    const int left = build(begin, mid);
+    const int right = build(mid, end);
+    nodes_[me].left = left;
+    nodes_[me].right = right;
+    return me;
+}
+
+
+double pointTree::boxDistance2(const double* x, const int i) const
+{
+    const node& nd = nodes_[i];
+    double d2 = 0;
+    for (int a = 0; a < dim_; ++a)
+    {
+        const double e =
+            x[a] < nd.lo[a] ? nd.lo[a] - x[a]
+          : x[a] > nd.hi[a] ? x[a] - nd.hi[a]
+          : 0;
+        d2 += e*e;
+    }
+    return d2;
+}
+
+
+int pointTree::nearest
+(
+    const double* x,
+    const int k,
+    const int exclude,
+    double d2[3],
+    int j[3],
+    const double max2
+) const
+{
+    int found = 0;
+    if (nodes_.empty()) return 0;
+    const int dim = dim_;
+    struct pending
+    {
+        int node;
+        double bound;
+    };
+    pending stack[128];
+    int top = 0;
+    stack[top++] = {0, boxDistance2(x, 0)};
+    while (top)
+    {
+        const pending q = stack[--top];
+        if (q.bound >= max2 || (found == k && q.bound >= d2[k - 1])) continue;
+        const node& nd = nodes_[q.node];
+        if (nd.left < 0)
+        {
+            for (int i = nd.begin; i < nd.end; ++i)
+            {
+                if (ids_[i] == exclude) continue;
+                double e2 = 0;
+                for (int a = 0; a < dim; ++a)
+                {
+                    const double e = x[a] - P_[dim*i + a];
+                    e2 += e*e;
+                }
+                // Insert, ascending; a tie keeps the lower index
+                if
+                (
+                    found == k
+                 && (e2 > d2[k - 1] || (e2 == d2[k - 1] && ids_[i] > j[k - 1]))
+                )
+                {
+                    continue;
+                }
+                int s = found < k ? found++ : k - 1;
+                for
+                (
+                    ;
+                    s > 0
+                 && (d2[s - 1] > e2 || (d2[s - 1] == e2 && j[s - 1] > ids_[i]));
+                    --s
+                )
+                {
+                    d2[s] = d2[s - 1];
+                    j[s] = j[s - 1];
+                }
+                d2[s] = e2;
+                j[s] = ids_[i];
+            }
+            continue;
+        }
+        // The nearer child first
+        const double bl = boxDistance2(x, nd.left);
+        const double br = boxDistance2(x, nd.right);
+        if (bl <= br)
+        {
+            stack[top++] = {nd.right, br};
+            stack[top++] = {nd.left, bl};
+        }
+        else
+        {
+            stack[top++] = {nd.left, bl};
+            stack[top++] = {nd.right, br};
+        }
+    }
+    return found;
 }
 
 
@@ -422,9 +473,35 @@ nearWall::nearWall
     const std::size_t nw = walls_.size();
     if (!nw) return;
 
-    // The grid: a few wall points a cell on a wall (a surface in 3D)
-    grid_.build(dim, X_.data(), nw);
-    const double L = grid_.extent;
+    // The walls' lowest corner and extent, and a tree of each group's
+    double hi[3] = {0, 0, 0};
+    for (int a = 0; a < dim; ++a)
+    {
+        lo_[a] = std::numeric_limits<double>::max();
+        hi[a] = -lo_[a];
+    }
+    std::vector<std::vector<int>> groupWalls;
+    for (std::size_t j = 0; j < nw; ++j)
+    {
+        for (int a = 0; a < dim; ++a)
+        {
+            lo_[a] = std::min(lo_[a], X_[dim*j + a]);
+            hi[a] = std::max(hi[a], X_[dim*j + a]);
+        }
+        const int g = groups[walls_[j]];
+        if (g >= int(groupWalls.size())) groupWalls.resize(g + 1);
+        groupWalls[g].push_back(int(j));
+    }
+    double L = 0;
+    for (int a = 0; a < dim; ++a) L = std::max(L, hi[a] - lo_[a]);
+    trees_.resize(groupWalls.size());
+    for (std::size_t g = 0; g < groupWalls.size(); ++g)
+    {
+        trees_[g].build
+        (
+            dim, X_.data(), groupWalls[g].data(), groupWalls[g].size()
+        );
+    }
 
     // The walls that hold another motion (the fixed or rigidly moving
     // patches, not the sliding ones), whose nearness fades the blend out
@@ -437,11 +514,13 @@ nearWall::nearWall
         }
     }
     const std::size_t nObstacles = obstacleX.size()/dim;
-    pointGrid obstacleGrid;
-    obstacleGrid.build(dim, obstacleX.data(), nObstacles);
+    std::vector<int> obstacleIds(nObstacles);
+    for (std::size_t i = 0; i < nObstacles; ++i) obstacleIds[i] = int(i);
+    pointTree obstacleTree;
+    obstacleTree.build(dim, obstacleX.data(), obstacleIds.data(), nObstacles);
 
     // Each point, for each wall it has a weight on: that wall's nearest
-    // point (ring search of the grid). A point between two walls follows
+    // point (by the group's tree). A point between two walls follows
     // both, each by its weight, so that its motion is continuous where
     // the nearest wall changes
     const int nv = w.nVerts;
@@ -467,13 +546,22 @@ nearWall::nearWall
         }
 
         const double* x = P + dim*p;
-        for (int gi = 0; gi < nGroups; ++gi)
+
+        // The nearest wall of another motion: a wall no nearer than it
+        // adds nothing, and is searched no farther
+        double o2 = std::numeric_limits<double>::infinity();
+        if (nGroups && nObstacles)
+        {
+            int oJ = -1;
+            obstacleTree.nearest(x, 1, -1, &o2, &oJ);
+        }
+        for (int gi = 0; gi < nGroups && o2 > 0; ++gi)
         {
             const int g = pointGroups[gi];
             double best2 = 0;
             int bestJ = -1;
-            if (!nearest(x, g, 1, -1, &best2, &bestJ)) continue;
-            if (bestJ < 0 || best2 == 0) continue;
+            if (!nearest(x, g, 1, -1, &best2, &bestJ, o2)) continue;
+            if (bestJ < 0 || best2 == 0 || best2 >= o2) continue;
 
             double lambda = 0;
             for (int k = 0; k < nv; ++k)
@@ -492,20 +580,9 @@ nearWall::nearWall
             // motion is not the motion beside it (a wing's root on a
             // fixed body)
             const double d = std::sqrt(best2);
-            double share = lambda*lambda;
-            if (nObstacles)
-            {
-                double o2 = 0;
-                int oJ = -1;
-                ringNearest
-                (
-                    obstacleGrid, obstacleX.data(), x, 1,
-                    [](int) { return true; }, &o2, &oJ
-                );
-                const double t =
-                    std::min(1.0, std::max(0.0, (std::sqrt(o2)/d - 1)/2));
-                share *= t*t*(3 - 2*t);
-            }
+            const double t =
+                std::min(1.0, std::max(0.0, (std::sqrt(o2)/d - 1)/2));
+            const double share = lambda*lambda*t*t*(3 - 2*t);
             if (share <= 0) continue;
 
             points_.push_back(int(p));
@@ -574,13 +651,12 @@ nearWall::nearWall
         if (!used[k]) continue;
         const double sigma = sigma0*std::pow(2.0, 0.5*k);
         const double R = 3*sigma, v = R/voxelsPerRadius;
-        auto key = [&](const double* x, int g, int o0, int o1, int o2)
+        auto key = [&](const double* x, int g)
         {
             voxelKey c = {{0, 0, 0, g}};
-            const int o[3] = {o0, o1, o2};
             for (int a = 0; a < dim; ++a)
             {
-                c[a] = long(std::floor((x[a] - grid_.lo[a])/v)) + o[a];
+                c[a] = long(std::floor((x[a] - lo_[a])/v));
             }
             return c;
         };
@@ -593,7 +669,7 @@ nearWall::nearWall
             const auto ins =
                 voxelAnchor.emplace
                 (
-                    key(&X_[dim*j], g, 0, 0, 0), int(anchorWall_.size())
+                    key(&X_[dim*j], g), int(anchorWall_.size())
                 );
             if (ins.second)
             {
@@ -629,7 +705,36 @@ nearWall::nearWall
             }
         }
 
-        std::vector<char> referenced(anchorWall_.size() - first, 0);
+        // Trees of the level's anchors by group: their origins (a foot's
+        // anchors) and centroids (an anchor's neighbours)
+        const std::size_t nLevel = anchorWall_.size() - first;
+        std::vector<double> origins(dim*nLevel), centroids(dim*nLevel);
+        std::vector<std::vector<int>> groupAnchors(trees_.size());
+        for (std::size_t i = 0; i < nLevel; ++i)
+        {
+            const std::size_t an = first + i;
+            const int j = anchorWall_[an];
+            for (int b = 0; b < dim; ++b)
+            {
+                origins[dim*i + b] = X_[dim*j + b];
+                centroids[dim*i + b] =
+                    X_[dim*j + b] + anchorSa_[dim*an + b]/anchorW_[an];
+            }
+            groupAnchors[groups[walls_[j]]].push_back(int(i));
+        }
+        std::vector<pointTree> originTrees(trees_.size());
+        std::vector<pointTree> centroidTrees(trees_.size());
+        for (std::size_t g = 0; g < trees_.size(); ++g)
+        {
+            const std::vector<int>& ids = groupAnchors[g];
+            originTrees[g].build(dim, origins.data(), ids.data(), ids.size());
+            centroidTrees[g].build
+            (
+                dim, centroids.data(), ids.data(), ids.size()
+            );
+        }
+
+        std::vector<char> referenced(nLevel, 0);
 
         // A point's anchors at this level: those within 2 voxels of its
         // foot, weighted by a compact bump (a partition of unity). Points
@@ -653,27 +758,19 @@ nearWall::nearWall
                 const double* xf = &X_[dim*f];
                 const int start = int(cachedAnchors.size());
                 double sum = 0;
-                const int r2 = dim == 3 ? 2 : 0;
-                for (int o2 = -r2; o2 <= r2; ++o2)
-                for (int o1 = -2; o1 <= 2; ++o1)
-                for (int o0 = -2; o0 <= 2; ++o0)
-                {
-                    const auto it = voxelAnchor.find(key(xf, g, o0, o1, o2));
-                    if (it == voxelAnchor.end()) continue;
-                    const int j = anchorWall_[it->second];
-                    double d2 = 0;
-                    for (int a = 0; a < dim; ++a)
+                originTrees[g].within
+                (
+                    xf, 4*v*v,
+                    [&](const int i, const double d2)
                     {
-                        const double e = X_[dim*j + a] - xf[a];
-                        d2 += e*e;
+                        const double t = 1 - d2/(4*v*v);
+                        if (t <= 0) return;
+                        cachedAnchors.push_back(int(first) + i);
+                        referenced[i] = 1;
+                        cachedWeights.push_back(t*t);
+                        sum += t*t;
                     }
-                    const double t = 1 - d2/(4*v*v);
-                    if (t <= 0) continue;
-                    cachedAnchors.push_back(it->second);
-                    referenced[it->second - first] = 1;
-                    cachedWeights.push_back(t*t);
-                    sum += t*t;
-                }
+                );
                 for (std::size_t i = start; i < cachedWeights.size(); ++i)
                 {
                     cachedWeights[i] /= sum;
@@ -696,7 +793,6 @@ nearWall::nearWall
 
         // The neighbours within R (their centroids), weighted, of each
         // anchor a point uses (the others' lists are empty)
-        const int rv = voxelsPerRadius, rz = dim == 3 ? rv : 0;
         for (std::size_t an = first; an < anchorWall_.size(); ++an)
         {
             if (!referenced[an - first])
@@ -706,31 +802,16 @@ nearWall::nearWall
             }
             const double* o = &X_[dim*anchorWall_[an]];
             const int g = groups[walls_[anchorWall_[an]]];
-            for (int o2 = -rz; o2 <= rz; ++o2)
-            for (int o1 = -rv; o1 <= rv; ++o1)
-            for (int o0 = -rv; o0 <= rv; ++o0)
-            {
-                // Voxels wholly outside R (with a voxel's margin) skipped
-                const double m0 = std::max(0, std::abs(o0) - 1);
-                const double m1 = std::max(0, std::abs(o1) - 1);
-                const double m2 = std::max(0, std::abs(o2) - 1);
-                if ((m0*m0 + m1*m1 + m2*m2)*v*v >= R*R) continue;
-                const auto it = voxelAnchor.find(key(o, g, o0, o1, o2));
-                if (it == voxelAnchor.end()) continue;
-                const int bn = it->second;
-                const double* ob = &X_[dim*anchorWall_[bn]];
-                double d2 = 0;
-                for (int b = 0; b < dim; ++b)
+            centroidTrees[g].within
+            (
+                o, R*R,
+                [&](const int i, const double d2)
                 {
-                    const double e =
-                        ob[b] + anchorSa_[dim*bn + b]/anchorW_[bn] - o[b];
-                    d2 += e*e;
+                    const double t = 1 - d2/(R*R);
+                    nbr_.push_back(int(first) + i);
+                    nbrWeight_.push_back(t*t*t);
                 }
-                if (d2 >= R*R) continue;
-                const double t = 1 - d2/(R*R);
-                nbr_.push_back(bn);
-                nbrWeight_.push_back(t*t*t);
-            }
+            );
             nbrStart_.push_back(int(nbr_.size()));
         }
 
@@ -786,19 +867,14 @@ int nearWall::nearest
     const int k,
     const int exclude,
     double d2[3],
-    int j[3]
+    int j[3],
+    const double max2
 ) const
 {
     return
-        ringNearest
-        (
-            grid_, X_.data(), x, k,
-            [&](const int w)
-            {
-                return w != exclude && groups_[walls_[w]] == g;
-            },
-            d2, j
-        );
+        g >= 0 && g < int(trees_.size())
+      ? trees_[g].nearest(x, k, exclude, d2, j, max2)
+      : 0;
 }
 
 

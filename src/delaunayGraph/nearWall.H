@@ -62,32 +62,95 @@ SourceFiles
 
 #include "delaunayGraph.H"
 
+#include <limits>
 #include <vector>
 
 namespace delaunayGraph
 {
 
-//- A uniform grid of points (a few a cell on a surface), for nearest
-//  searches by rings of cells
-struct pointGrid
+//- A k-d tree of points, for nearest searches whatever their spread (a
+//  finely graded wing inside a far field)
+class pointTree
 {
-    int dim = 3;
+    //- A node: its points (begin to end of the order), children (-1: a
+    //  leaf) and bounding box
+    struct node
+    {
+        int begin, end;
+        int left, right;
+        double lo[3], hi[3];
+    };
 
-    //- Cell size, the points' lowest corner and extent, cells per axis
-    double h = 1;
-    double lo[3] = {0, 0, 0};
-    double extent = 0;
-    int n[3] = {1, 1, 1};
+    //- Squared distance from x to node i's box
+    double boxDistance2(const double* x, const int i) const;
 
-    //- The points of each cell (CSR)
-    std::vector<int> cellStart;
-    std::vector<int> items;
+    int dim_ = 3;
 
-    //- Grid the np points X (dim each)
-    void build(int dim, const double* X, std::size_t np);
+    //- The points in the tree's order (dim each) and their indices
+    std::vector<double> P_;
+    std::vector<int> ids_;
 
-    //- The cell of x, clamped to the grid, and its index
-    long cellIndex(const double* x, int c[3]) const;
+    std::vector<node> nodes_;
+
+    //- The order being split while building
+    std::vector<int>* order_ = nullptr;
+
+    //- The node of order_'s points from begin to end, split at medians
+    int build(int begin, int end);
+
+public:
+
+    //- Of the points X (dim each) listed in ids (n of them)
+    void build(int dim, const double* X, const int* ids, std::size_t n);
+
+    std::size_t size() const
+    {
+        return ids_.size();
+    }
+
+    //- Visit (index, squared distance) each point nearer x than sqrt(r2)
+    template<class Visit>
+    void within(const double* x, const double r2, const Visit& visit) const
+    {
+        if (nodes_.empty()) return;
+        int stack[128];
+        int top = 0;
+        stack[top++] = 0;
+        while (top)
+        {
+            const node& nd = nodes_[stack[--top]];
+            if (boxDistance2(x, int(&nd - nodes_.data())) >= r2) continue;
+            if (nd.left >= 0)
+            {
+                stack[top++] = nd.right;
+                stack[top++] = nd.left;
+                continue;
+            }
+            for (int i = nd.begin; i < nd.end; ++i)
+            {
+                double e2 = 0;
+                for (int a = 0; a < dim_; ++a)
+                {
+                    const double e = x[a] - P_[dim_*i + a];
+                    e2 += e*e;
+                }
+                if (e2 < r2) visit(ids_[i], e2);
+            }
+        }
+    }
+
+    //- The k (at most 3) nearest points to x other than exclude, out to
+    //  the distance sqrt(max2): their squared distances (ascending) and
+    //  indices; how many there are
+    int nearest
+    (
+        const double* x,
+        const int k,
+        const int exclude,
+        double d2[3],
+        int j[3],
+        const double max2 = std::numeric_limits<double>::infinity()
+    ) const;
 };
 
 
@@ -146,8 +209,10 @@ class nearWall
         std::vector<int> blendAnchor_;
         std::vector<double> blendWeight_;
 
-        //- Grid of the wall points
-        pointGrid grid_;
+        //- A tree of each wall group's points (wall indices), and the
+        //  walls' lowest corner
+        std::vector<pointTree> trees_;
+        double lo_[3] = {0, 0, 0};
 
         double scale_;
 
@@ -155,8 +220,9 @@ class nearWall
     // Private Member Functions
 
         //- The k (at most 3) nearest points of wall g to x, other than
-        //  the wall point exclude: their squared distances (ascending) and
-        //  wall indices; how many there are
+        //  the wall point exclude, searched out to the distance
+        //  sqrt(max2): their squared distances (ascending) and wall
+        //  indices; how many there are
         int nearest
         (
             const double* x,
@@ -164,7 +230,8 @@ class nearWall
             const int k,
             const int exclude,
             double d2[3],
-            int j[3]
+            int j[3],
+            const double max2 = std::numeric_limits<double>::infinity()
         ) const;
 
 
