@@ -642,8 +642,7 @@ nearWall::nearWall
 
     // Per level: anchors by voxel (one a voxel and wall group), and a hash
     // of them by voxel to find a point's
-    std::vector<std::vector<int>> pointAnchors(2*points_.size());
-    std::vector<std::vector<double>> pointWeights(2*points_.size());
+    blendSlot_.assign(4*points_.size(), 0);
     memberStart_.assign(1, 0);
     nbrStart_.assign(1, 0);
     for (int k = 0; k <= nLevels; ++k)
@@ -782,13 +781,14 @@ nearWall::nearWall
                         std::make_pair(start, int(cachedAnchors.size()))
                     ).first;
             }
-            std::vector<int>& an = pointAnchors[2*q + (k - k0)];
-            std::vector<double>& aw = pointWeights[2*q + (k - k0)];
+            int* slot = &blendSlot_[4*q + 2*(k - k0)];
+            slot[0] = int(blendAnchor_.size());
             for (int i = cached->second.first; i < cached->second.second; ++i)
             {
-                an.push_back(cachedAnchors[i]);
-                aw.push_back(levelWeight*cachedWeights[i]);
+                blendAnchor_.push_back(cachedAnchors[i]);
+                blendWeight_.push_back(levelWeight*cachedWeights[i]);
             }
+            slot[1] = int(blendAnchor_.size());
         }
 
         // The neighbours within R (their centroids), weighted, of each
@@ -814,25 +814,6 @@ nearWall::nearWall
             );
             nbrStart_.push_back(int(nbr_.size()));
         }
-
-    }
-    blendStart_.assign(1, 0);
-    for (std::size_t q = 0; q < points_.size(); ++q)
-    {
-        for (int l = 0; l < 2; ++l)
-        {
-            blendAnchor_.insert
-            (
-                blendAnchor_.end(),
-                pointAnchors[2*q + l].begin(), pointAnchors[2*q + l].end()
-            );
-            blendWeight_.insert
-            (
-                blendWeight_.end(),
-                pointWeights[2*q + l].begin(), pointWeights[2*q + l].end()
-            );
-        }
-        blendStart_.push_back(int(blendAnchor_.size()));
     }
 }
 
@@ -1008,7 +989,8 @@ bool nearWall::apply
 
         // The anchors' rigid motions of x, interpolated
         double rigid[3] = {0, 0, 0};
-        for (int s = blendStart_[q]; s < blendStart_[q + 1]; ++s)
+        for (int l = 0; l < 2; ++l)
+        for (int s = blendSlot_[4*q + 2*l]; s < blendSlot_[4*q + 2*l + 1]; ++s)
         {
             const int an = blendAnchor_[s];
             const double* fit = &fits[np*an];

@@ -202,10 +202,11 @@ class nearWall
         std::vector<int> nbr_;
         std::vector<double> nbrWeight_;
 
-        //- Each blended point's anchors (CSR) and their weights: a
-        //  partition of unity over the anchors of the two levels around
-        //  its sigma, interpolated between them
-        std::vector<int> blendStart_;
+        //- Each blended point's anchors and their weights: a partition of
+        //  unity over the anchors of the two levels around its sigma,
+        //  interpolated between them. The ranges of blendAnchor_ of each
+        //  point's two levels: begin and end of the first, of the second
+        std::vector<int> blendSlot_;
         std::vector<int> blendAnchor_;
         std::vector<double> blendWeight_;
 

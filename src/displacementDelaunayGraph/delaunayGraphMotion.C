@@ -488,6 +488,8 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
         {
             if (g >= 0 && !nearWallGroups_[g]) g = -1;
         }
+        // The old blend freed first: the two are not held at once
+        nearWall_.reset();
         nearWall_.reset
         (
             new delaunayGraph::nearWall
