@@ -379,6 +379,7 @@ int pointTree::nearest
         int node;
         double bound;
     };
+    // Median splits: depth log2(n/8) + 1, each level one pending node more
     pending stack[128];
     int top = 0;
     stack[top++] = {0, boxDistance2(x, 0)};
@@ -458,7 +459,6 @@ nearWall::nearWall
 )
 :
     dim_(dim),
-    nc_(nc),
     groups_(groups, groups + nc),
     scale_(scale)
 {
@@ -560,7 +560,7 @@ nearWall::nearWall
             const int g = pointGroups[gi];
             double best2 = 0;
             int bestJ = -1;
-            if (!nearest(x, g, 1, -1, &best2, &bestJ, o2)) continue;
+            if (!trees_[g].nearest(x, 1, -1, &best2, &bestJ, o2)) continue;
             if (bestJ < 0 || best2 == 0 || best2 >= o2) continue;
 
             double lambda = 0;
@@ -616,7 +616,7 @@ nearWall::nearWall
         const double* xf = &X_[dim*f];
         double near[3];
         int nearJ[3];
-        const int nNearest = nearest(xf, g, 3, f, near, nearJ);
+        const int nNearest = trees_[g].nearest(xf, 3, f, near, nearJ);
         double mean = 0;
         for (int i = 0; i < nNearest; ++i) mean += std::sqrt(near[i]);
         const double sp = nNearest ? 0.6*mean/nNearest : 0;
@@ -640,8 +640,8 @@ nearWall::nearWall
         used[k] = used[k + 1] = 1;
     }
 
-    // Per level: anchors by voxel (one a voxel and wall group), and a hash
-    // of them by voxel to find a point's
+    // Per level: anchors by voxel (one a voxel and wall group, found by a
+    // hash of the voxels), and trees of them to find a point's
     blendSlot_.assign(4*points_.size(), 0);
     memberStart_.assign(1, 0);
     nbrStart_.assign(1, 0);
@@ -838,24 +838,6 @@ std::vector<char> nearWall::moving
         &flags
     );
     return flags;
-}
-
-
-int nearWall::nearest
-(
-    const double* x,
-    const int g,
-    const int k,
-    const int exclude,
-    double d2[3],
-    int j[3],
-    const double max2
-) const
-{
-    return
-        g >= 0 && g < int(trees_.size())
-      ? trees_[g].nearest(x, k, exclude, d2, j, max2)
-      : 0;
 }
 
 

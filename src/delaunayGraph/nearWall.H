@@ -163,7 +163,6 @@ class nearWall
     // Private Data
 
         int dim_;
-        std::size_t nc_;
 
         //- Wall group of each control point (-1: none, e.g. an image)
         std::vector<int> groups_;
@@ -216,25 +215,6 @@ class nearWall
         double lo_[3] = {0, 0, 0};
 
         double scale_;
-
-
-    // Private Member Functions
-
-        //- The k (at most 3) nearest points of wall g to x, other than
-        //  the wall point exclude, searched out to the distance
-        //  sqrt(max2): their squared distances (ascending) and wall
-        //  indices; how many there are
-        int nearest
-        (
-            const double* x,
-            const int g,
-            const int k,
-            const int exclude,
-            double d2[3],
-            int j[3],
-            const double max2 = std::numeric_limits<double>::infinity()
-        ) const;
-
 
 
 public:

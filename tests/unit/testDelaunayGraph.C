@@ -1445,6 +1445,30 @@ field floorAndTop(int dim, int nPer, std::vector<int>& groups)
 }
 
 
+//- Points of a column above (x, y) at the given heights (y unused in 2D),
+//  located in g
+field column
+(
+    int dim,
+    const graph& g,
+    double x,
+    double y,
+    const std::vector<double>& heights,
+    pointWeights& w
+)
+{
+    field P;
+    for (const double h : heights)
+    {
+        P.push_back(x);
+        if (dim == 3) P.push_back(y);
+        P.push_back(h);
+    }
+    g.locate(P.data(), P.size()/dim, w);
+    return P;
+}
+
+
 TEST_P(coreTest, nearWallAddsNothingForAffineOrZeroMotions)
 {
     const int dim = GetParam();
@@ -1502,18 +1526,11 @@ TEST_P(coreTest, nearWallTurnsTheCellsAboveARaisedFloorWithIt)
     }
 
     // A column above x = xc (y = 0.5), from the floor up
-    field P;
     const std::vector<double> heights({0, 0.01, 0.02, 0.04, 0.08, 0.5, 0.95});
-    for (const double h : heights)
-    {
-        P.push_back(xc);
-        if (dim == 3) P.push_back(0.5);
-        P.push_back(h);
-    }
-    const std::size_t n = P.size()/dim;
     const graph g(dim, X.data(), nc);
     pointWeights w;
-    g.locate(P.data(), n, w);
+    const field P = column(dim, g, xc, 0.5, heights, w);
+    const std::size_t n = P.size()/dim;
 
     field disp(P.size(), 0.0);
     mapIncrement(g, w, Y.data(), disp.data());
@@ -1582,18 +1599,11 @@ TEST_P(coreTest, nearWallFadesOutBesideAWallOfAnotherMotion)
         }
     }
 
-    field P;
     const std::vector<double> heights({0.01, 0.04, 0.08, 0.55, 0.7, 0.95});
-    for (const double h : heights)
-    {
-        P.push_back(0.63);
-        if (dim == 3) P.push_back(0.47);
-        P.push_back(h);
-    }
-    const std::size_t n = P.size()/dim;
     const graph g(dim, X.data(), nc);
     pointWeights w;
-    g.locate(P.data(), n, w);
+    const field P = column(dim, g, 0.63, 0.47, heights, w);
+    const std::size_t n = P.size()/dim;
 
     field shares[2], targets[2];
     for (int withTop = 0; withTop < 2; ++withTop)
