@@ -83,12 +83,12 @@ const option options[] =
         true
     },
     {
-        "nearWall", "a scale from 0 (off) to 10", "0", "0",
+        "nearWall", "a scale from 0 (off) to 10", "2", "2",
         "points near a wall whose motion is not affine (a terrain, a "
         "deforming body) follow the wall's local rigid motion, fitted over "
         "3 scale times their distance from it and faded into the graph's "
-        "map, so that the cells beside it turn with it (2 serves "
-        "SnakeRiverCanyon); 0: the graph's map alone",
+        "map, so that the cells beside it turn with it; 0: the graph's map "
+        "alone",
         true
     },
     {

@@ -37,11 +37,12 @@ Description
        the motion), then the step is halved (the graph rebuilt at the midway
        configuration), up to maxSubSteps levels.
     4. Every mesh point moves with the weighted sum of its element's vertex
-       displacements. With nearWall above 0, near a wall whose motion is
-       not affine (a terrain, a deforming body) points also follow the
-       wall's local rigid motion, faded by their weight on that wall
-       (delaunayGraph::nearWall): the cells beside it turn with it, as an
-       elastic solver's do. Walls moving affinely are mapped without it.
+       displacements. Near a wall whose motion is not affine (a terrain, a
+       deforming body) points also follow the wall's local rigid motion,
+       by the square of their weight on that wall, faded out beside walls
+       of other motions (delaunayGraph::nearWall, nearWall 0 turns it off):
+       the cells beside it turn with it, as an elastic solver's do. Walls
+       moving affinely (rigid bodies) are mapped without it.
     5. The displacement is constrained (displacementConstraints): OpenFOAM's
        pointConstraints (fixed values, slip, symmetry, wedge, cyclic,
        processor, corners), then the sliding points are put back on their
@@ -112,8 +113,8 @@ Usage
         // Points near a wall whose motion is not affine (a terrain, a
         // deforming body) follow its local rigid motion, fitted over 3
         // nearWall times their distance from it: the cells beside it turn
-        // with it. 0: off; 2 serves OpenFOAM's SnakeRiverCanyon
-        nearWall            0;
+        // with it. 0: off
+        nearWall            2;
 
         // Mirror the control points across the flat sliding patches that
         // bound the mesh: their points slide with the motion beside them
@@ -146,7 +147,7 @@ Usage
         writeGraph      | Write the graph as VTK       | no | false
         graphScale      | Factors of the graph's axes  | no | a directional diffusivity's, else (1 1 1)
         cornerPointPatches | Patches by their corners  | no | ()
-        nearWall           | Near-wall blend's scale (0: off) | no | 0
+        nearWall           | Near-wall blend's scale (0: off) | no | 2
         mirrorSlipPatches  | Images across sliding planes | no | true
     \endtable
 

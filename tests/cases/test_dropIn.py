@@ -276,16 +276,17 @@ def worstOverTime(case):
 
 
 @test
-def SnakeRiverCanyon_nearWallMeetsTheDropInGoal(runDir):
+def SnakeRiverCanyon_dropInMeetsTheGoal(runDir):
     """OpenFOAM's SnakeRiverCanyon (25 steps, the floor projected onto a
-    terrain, the sides fixedNormalSlip): the drop-in goal against its
-    displacementSBRStress (worst max non-orthogonality over the written
-    times within 3 degrees, skewness within 1.2 times, min determinant at
-    least 0.8 times) is met with nearWall 2, the solver's name changed and
-    that one entry added; the default (nearWall 0) is reported beside it"""
+    terrain, the sides fixedNormalSlip), only the solver's name changed:
+    the drop-in goal against its displacementSBRStress (worst max
+    non-orthogonality over the written times within 3 degrees, skewness
+    within 1.2 times, min determinant at least 0.8 times) is met by the
+    defaults (the near-wall blend, nearWall 2); the graph's map alone
+    (nearWall 0) is reported beside it"""
     cases = {}
     for label, coeffs in [('sbrStress', None), ('default', ''),
-                          ('nearWall', 'nearWall 2;')]:
+                          ('noBlend', 'nearWall 0;')]:
         case = openfoamTutorial(
             runDir, os.path.join('mesh', 'moveDynamicMesh',
                                  'SnakeRiverCanyon'), label)
@@ -302,8 +303,8 @@ def SnakeRiverCanyon_nearWallMeetsTheDropInGoal(runDir):
         case.run('blockMesh')
         case.run('moveMesh')
         cases[label] = worstOverTime(case)
-    sbr, ours, default = cases['sbrStress'], cases['nearWall'], \
-        cases['default']
+    sbr, ours, plain = cases['sbrStress'], cases['default'], \
+        cases['noBlend']
     check(ours['nonOrth'] <= sbr['nonOrth'] + 3
           and ours['skewness'] <= 1.2 * sbr['skewness']
           and ours['determinant'] >= 0.8 * sbr['determinant'],
@@ -313,5 +314,5 @@ def SnakeRiverCanyon_nearWallMeetsTheDropInGoal(runDir):
             '%.3g, %.3g)' % (ours['nonOrth'], ours['skewness'],
                              ours['determinant'], sbr['nonOrth'],
                              sbr['skewness'], sbr['determinant'],
-                             default['nonOrth'], default['skewness'],
-                             default['determinant']))
+                             plain['nonOrth'], plain['skewness'],
+                             plain['determinant']))

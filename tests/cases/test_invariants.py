@@ -116,8 +116,7 @@ def sphere3D_affineMotionIsExactInside(runDir):
 
 
 def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
-                          corners=False, bodyCondition=None, mustLog=None,
-                          options=()):
+                          corners=False, bodyCondition=None, mustLog=None):
     """Decomposed runs give the serial points (reconstructPar); mustLog:
     a regular expression both logs must match"""
     label = '%s%d%s%s' % (method, nProcs, '-corners' if corners else '',
@@ -128,9 +127,6 @@ def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
         case.set('system/controlDict', 'endTime', '0.5')
         if bodyCondition:
             case.setConditions(['body', 'sphere'], bodyCondition)
-        for entry, value in options:
-            case.set('constant/dynamicMeshDict',
-                     'displacementDelaunayGraphCoeffs/' + entry, value)
         if corners:
             # Only the body and the far field's corners: most processors
             # hold no control point
@@ -192,20 +188,21 @@ BENT = """
 
 @test
 def sphere3D_bentSphereParallelMatchesSerial(runDir):
-    """A sphere bent and twisted (not affine) with nearWall 2: the
-    near-wall blend acts (the points differ from the default's, nearWall
-    0), and decomposed runs blend as the serial one"""
+    """A sphere bent and twisted (not affine), the default nearWall 2: the
+    near-wall blend acts (the points differ from nearWall 0's), and
+    decomposed runs blend as the serial one"""
     result = parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
                                    'n (1 2 1); order xyz;',
                                    bodyCondition=BENT,
-                                   options=[('nearWall', '2')],
                                    mustLog=r'near-wall blend of [1-9]\d* '
                                            r'\(point, wall\) pairs')
     # The blend acted: without it the points differ
     blended = Case(os.path.join(runDir, 'sphere3D-serial-hierarchical2-body'))
-    plain = newCase('sphere3D', runDir, 'bent-default')
+    plain = newCase('sphere3D', runDir, 'bent-noBlend')
     plain.set('system/controlDict', 'endTime', '0.5')
     plain.setConditions(['sphere'], BENT)
+    plain.set('constant/dynamicMeshDict',
+              'displacementDelaunayGraphCoeffs/nearWall', '0')
     plain.run('moveDynamicMesh')
     change = np.abs(blended.points('0.5') - plain.points('0.5')).max()
     check(change > 1e-4, 'the blend moved no point (%.3g)' % change)
