@@ -450,6 +450,7 @@ nearWall::nearWall
     int dim,
     const double* X,
     std::size_t nc,
+    std::size_t nOwn,
     const int* groups,
     const char* obstacles,
     const pointWeights& w,
@@ -459,6 +460,7 @@ nearWall::nearWall
 )
 :
     dim_(dim),
+    nOwn_(nOwn),
     groups_(groups, groups + nc),
     scale_(scale)
 {
@@ -854,7 +856,8 @@ bool nearWall::apply
     if (points_.empty()) return false;
 
     // The walls' motions, and which walls do not move affinely now (those
-    // that do, at a neutral position for one, are not blended)
+    // that do, at a neutral position for one, are not blended), by their
+    // own points
     std::vector<double> D(dim*nw), r(dim*nw, 0.0);
     std::vector<int> wallGroups(nw);
     for (std::size_t j = 0; j < nw; ++j)
@@ -863,7 +866,8 @@ bool nearWall::apply
         {
             D[dim*j + a] = Y[dim*walls_[j] + a] - X_[dim*j + a];
         }
-        wallGroups[j] = groups_[walls_[j]];
+        wallGroups[j] =
+            std::size_t(walls_[j]) < nOwn_ ? groups_[walls_[j]] : -1;
     }
     std::vector<char> deforming;
     if (!groupResiduals(dim, X_.data(), D.data(), wallGroups, r.data(), &deforming))

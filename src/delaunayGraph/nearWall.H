@@ -164,6 +164,11 @@ class nearWall
 
         int dim_;
 
+        //- Control points before it are the walls' own, those after it
+        //  mirror images (fitted with their originals; whether a wall
+        //  deforms is told by its own)
+        std::size_t nOwn_;
+
         //- Wall group of each control point (-1: none, e.g. an image)
         std::vector<int> groups_;
 
@@ -221,15 +226,16 @@ public:
 
     // Constructors
 
-        //- From the graph's control points at build (nc, dim each), their
-        //  wall groups (-1: not blended), the control points of the walls
-        //  of other motions (a flag each, or nullptr: none), the n mesh
-        //  points P located in w
+        //- From the graph's control points at build (nc, dim each; those
+        //  from nOwn on mirror images), their wall groups (-1: not
+        //  blended), the control points of the walls of other motions (a
+        //  flag each, or nullptr: none), the n mesh points P located in w
         nearWall
         (
             int dim,
             const double* X,
             std::size_t nc,
+            std::size_t nOwn,
             const int* groups,
             const char* obstacles,
             const pointWeights& w,

@@ -433,13 +433,16 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
     std::vector<int> groups(patchOf.begin(), patchOf.end());
     groups.resize(nc, -1);
 
-    // Only the walls whose motion is not affine: none, no blend (and no
-    // set-up); one that starts to deform later, a blend made anew
+    // Only the walls whose own motion is not affine (their images'
+    // aside: an affine wall's mirrored is not affine): none, no blend
+    // (and no set-up); one that starts to deform later, a blend made anew
+    const label nOwn =
+        min(label(nc), controls_->size() - controls_->nImages());
     const std::vector<char> moving
     (
         delaunayGraph::nearWall::moving
         (
-            from.graph().dim(), from.graph().points().data(), nc,
+            from.graph().dim(), from.graph().points().data(), nOwn,
             groups.data(), Y.data()
         )
     );
@@ -474,8 +477,6 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
                 const label patchi = mesh().boundaryMesh().findPatchID(name);
                 if (patchi >= 0) sliding.insert(patchi);
             }
-            const label nOwn =
-                min(label(nc), controls_->size() - controls_->nImages());
             for (label i = 0; i < nOwn; ++i)
             {
                 const label g = groups[i];
@@ -495,7 +496,7 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
             new delaunayGraph::nearWall
             (
                 from.graph().dim(), from.graph().points().data(), nc,
-                groups.data(), obstacles.data(), from.weights(),
+                nOwn, groups.data(), obstacles.data(), from.weights(),
                 from.points().data(),
                 from.weights().size(), nearWallScale_
             )

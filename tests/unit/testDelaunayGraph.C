@@ -1481,7 +1481,8 @@ TEST_P(coreTest, nearWallAddsNothingForAffineOrZeroMotions)
     const std::vector<int> groups = boxBodyGroups(dim, X);
     const nearWall blend
     (
-        dim, X.data(), X.size()/dim, groups.data(), nullptr, w, P.data(), n
+        dim, X.data(), X.size()/dim, X.size()/dim, groups.data(), nullptr, w,
+        P.data(), n
     );
     ASSERT_GT(blend.size(), 0u);
 
@@ -1537,7 +1538,7 @@ TEST_P(coreTest, nearWallTurnsTheCellsAboveARaisedFloorWithIt)
     const field plain(disp);
     const nearWall blend
     (
-        dim, X.data(), nc, groups.data(), nullptr, w, P.data(), n
+        dim, X.data(), nc, nc, groups.data(), nullptr, w, P.data(), n
     );
     field target(P.size(), 0.0), share(n, 0.0);
     ASSERT_TRUE(blend.apply(Y.data(), nullptr, target.data(), share.data()));
@@ -1569,6 +1570,53 @@ TEST_P(coreTest, nearWallTurnsTheCellsAboveARaisedFloorWithIt)
     const double nearTop = std::abs(disp[dim*6] - plain[dim*6]);
     EXPECT_GT(nearFloor, 0);
     EXPECT_LT(nearTop, 0.2*nearFloor);
+}
+
+
+TEST_P(coreTest, nearWallTellsADeformingWallByItsOwnPoints)
+{
+    // The floor moved affinely, its mirror images across x = 0 (after the
+    // own points, in the floor's group) mirrored: floor and images
+    // together do not move affinely, the floor alone does, so nothing is
+    // blended; counted as the floor's own points, they would be
+    const int dim = GetParam();
+    std::vector<int> groups;
+    field X = floorAndTop(dim, 11, groups);
+    const std::size_t nOwn = X.size()/dim;
+    for (std::size_t i = 0; i < nOwn; ++i)
+    {
+        if (groups[i] != 0 || X[dim*i] == 0) continue;
+        X.push_back(-X[dim*i]);
+        for (int a = 1; a < dim; ++a) X.push_back(X[dim*i + a]);
+        groups.push_back(0);
+    }
+    const std::size_t nc = X.size()/dim;
+    field Y(X);
+    for (std::size_t i = 0; i < nc; ++i)
+    {
+        if (groups[i] != 0) continue;
+        const double x = i < nOwn ? X[dim*i] : -X[dim*i];
+        const double sign = i < nOwn ? 1 : -1;
+        Y[dim*i] += sign*0.1*x;
+        Y[dim*i + dim - 1] += 0.05*x;
+    }
+    const graph g(dim, X.data(), nc);
+    pointWeights w;
+    const field P = column(dim, g, 0.3, 0.5, {0.02, 0.1, 0.4}, w);
+    const std::size_t n = P.size()/dim;
+    for (const std::size_t own : {nOwn, nc})
+    {
+        const nearWall blend
+        (
+            dim, X.data(), nc, own, groups.data(), nullptr, w, P.data(), n
+        );
+        field target(P.size(), 0.0), share(n, 0.0);
+        EXPECT_EQ
+        (
+            blend.apply(Y.data(), nullptr, target.data(), share.data()),
+            own == nc
+        ) << own << " own points of " << nc;
+    }
 }
 
 
@@ -1610,7 +1658,7 @@ TEST_P(coreTest, nearWallFadesOutBesideAWallOfAnotherMotion)
     {
         const nearWall blend
         (
-            dim, X.data(), nc, floorOnly.data(),
+            dim, X.data(), nc, nc, floorOnly.data(),
             withTop ? top.data() : nullptr, w, P.data(), n
         );
         shares[withTop].assign(n, 0.0);
