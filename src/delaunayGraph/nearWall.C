@@ -870,7 +870,13 @@ bool nearWall::apply
             std::size_t(walls_[j]) < nOwn_ ? groups_[walls_[j]] : -1;
     }
     std::vector<char> deforming;
-    if (!groupResiduals(dim, X_.data(), D.data(), wallGroups, r.data(), &deforming))
+    if
+    (
+        !groupResiduals
+        (
+            dim, X_.data(), D.data(), wallGroups, r.data(), &deforming
+        )
+    )
     {
         return false;
     }

@@ -566,10 +566,14 @@ bool Foam::delaunayGraphMotion::accept
     std::vector<double> buffer;
     const double* withBlend = blended(disp, buffer);
     bool valid = false;
-    if (withBlend)
+
+    // Decided by all processors together: one may hold no blended point
+    // (its share of the mesh away from the deforming walls) and checks its
+    // plain map with the others' blended ones
+    if (returnReduce(withBlend != nullptr, orOp<bool>()))
     {
         // Not one affine map per element: the whole check
-        const tmp<vectorField> tmapped(constrain(withBlend));
+        const tmp<vectorField> tmapped(constrain(withBlend ? withBlend : disp));
         valid =
             validMotion
             (
