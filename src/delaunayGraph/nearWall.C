@@ -231,11 +231,6 @@ void rigidRotation(int dim, const double M[3][3], double R[3][3])
     R[2][2] = w*w - x*x - y*y + z*z;
 }
 
-inline double sqr(const double x)
-{
-    return x*x;
-}
-
 
 //- A voxel of a level and a wall group
 typedef std::array<long, 4> voxelKey;
@@ -524,7 +519,9 @@ nearWall::nearWall
     // Each point, for each wall it has a weight on: that wall's nearest
     // point (by the group's tree). A point between two walls follows
     // both, each by its weight, so that its motion is continuous where
-    // the nearest wall changes
+    // the nearest wall changes. Each pair's distance from its wall sets
+    // its fit's radius below
+    std::vector<double> dist;
     const int nv = w.nVerts;
     for (std::size_t p = 0; p < n; ++p)
     {
@@ -589,7 +586,7 @@ nearWall::nearWall
 
             points_.push_back(int(p));
             foot_.push_back(bestJ);
-            dist_.push_back(d);
+            dist.push_back(d);
             share_.push_back(share);
             for (int a = 0; a < dim; ++a)
             {
@@ -631,7 +628,7 @@ nearWall::nearWall
     for (std::size_t q = 0; q < points_.size(); ++q)
     {
         const double sigma =
-            std::max(scale_*dist_[q], spacing(foot_[q]));
+            std::max(scale_*dist[q], spacing(foot_[q]));
         levelPos[q] =
             std::max
             (

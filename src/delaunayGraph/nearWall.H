@@ -103,11 +103,6 @@ public:
     //- Of the points X (dim each) listed in ids (n of them)
     void build(int dim, const double* X, const int* ids, std::size_t n);
 
-    std::size_t size() const
-    {
-        return ids_.size();
-    }
-
     //- Visit (index, squared distance) each point nearer x than sqrt(r2)
     template<class Visit>
     void within(const double* x, const double r2, const Visit& visit) const
@@ -177,10 +172,9 @@ class nearWall
         std::vector<double> X_;
 
         //- The blended (point, wall) pairs: the point, its foot on the
-        //  wall (a wall index), the distance and the blend's share
+        //  wall (a wall index) and the blend's share
         std::vector<int> points_;
         std::vector<int> foot_;
-        std::vector<double> dist_;
         std::vector<double> share_;
 
         //- Their positions relative to their feet, dim each
