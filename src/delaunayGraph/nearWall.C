@@ -35,6 +35,13 @@ namespace
 //  motions are mapped as without it, to the bit
 constexpr double affineTolerance = 1e-9;
 
+//- Nor below this fraction of its largest displacement: a wall moving
+//  rigidly but for noise is a rigid wall, and a rigid wall's blend pushes
+//  the cells between it and a fixed wall rigidly into them (movingCone's
+//  cone, graphUpdate everyStep: each step's translation fitted to 7e-7 of
+//  itself, blended and refused by the check in 285 of 295 steps)
+constexpr double motionTolerance = 1e-4;
+
 //- Voxels (anchors) per fit radius: the fits' weights are taken at the
 //  voxels' centroids (SnakeRiverCanyon: 2 gives 34.3 degrees at worst, 3
 //  28.6, 4 28.2)
@@ -130,7 +137,8 @@ void affineResidual
 
 //- The residuals r (dim per point) of the points X with displacements D,
 //  by the affine fit of each group (groups: one per point, -1 none); a
-//  group's residual below affineTolerance of its extent is zero. Which
+//  group's residual below affineTolerance of its extent or
+//  motionTolerance of its displacement is zero. Which
 //  groups have one, if flags is given; whether any has.
 bool groupResiduals
 (
@@ -158,7 +166,7 @@ bool groupResiduals
         if (idx.size() < 2) continue;
         affineResidual(dim, idx, X, D, r);
 
-        double lo[3], hi[3], rMax = 0;
+        double lo[3], hi[3], rMax = 0, dMax = 0;
         for (int a = 0; a < dim; ++a)
         {
             lo[a] = std::numeric_limits<double>::max();
@@ -171,11 +179,16 @@ bool groupResiduals
                 lo[a] = std::min(lo[a], X[dim*j + a]);
                 hi[a] = std::max(hi[a], X[dim*j + a]);
                 rMax = std::max(rMax, std::abs(r[dim*j + a]));
+                dMax = std::max(dMax, std::abs(D[dim*j + a]));
             }
         }
         double extent = 0;
         for (int a = 0; a < dim; ++a) extent = std::max(extent, hi[a] - lo[a]);
-        if (rMax <= affineTolerance*extent)
+        if
+        (
+            rMax <= affineTolerance*extent
+         || rMax <= motionTolerance*dMax
+        )
         {
             for (const int j : idx)
             {

@@ -1620,6 +1620,36 @@ TEST_P(coreTest, nearWallTellsADeformingWallByItsOwnPoints)
 }
 
 
+TEST_P(coreTest, nearWallTellsARigidWallByItsMotionNotItsNoise)
+{
+    // The floor translated by 0.01 of the domain, each point off the
+    // translation by 1e-6 of it (the noise of constraints and round-off:
+    // 1e-8 of the floor's extent, far above round-off of it): a rigid
+    // wall, not blended. Off by 1e-2 of it, the floor deforms
+    const int dim = GetParam();
+    std::vector<int> groups;
+    const field X = floorAndTop(dim, 11, groups);
+    const std::size_t nc = X.size()/dim;
+    for (const double noise : {1e-6, 1e-2})
+    {
+        field Y(X);
+        for (std::size_t i = 0; i < nc; ++i)
+        {
+            if (groups[i] != 0) continue;
+            for (int a = 0; a < dim; ++a)
+            {
+                Y[dim*i + a] +=
+                    0.01*(1 + noise*std::sin(7.0*double(i) + a));
+            }
+        }
+        const std::vector<char> moving =
+            nearWall::moving(dim, X.data(), nc, groups.data(), Y.data());
+        ASSERT_FALSE(moving.empty());
+        EXPECT_EQ(moving[0], noise > 1e-4) << "noise " << noise;
+    }
+}
+
+
 TEST_P(coreTest, nearWallFadesOutBesideAWallOfAnotherMotion)
 {
     // The floor's bump as above, the fixed top now a wall of another
