@@ -59,6 +59,31 @@ def movingCone_slipTopStaysValid(runDir):
         '%.1g, %.1g of the domain' % (nSteps, topDrift, wedgeDrift)
 
 
+@test
+def movingCone_everyStepRigidConeIsNotBlended(runDir):
+    """The cone moves rigidly: with graphUpdate everyStep each step's
+    motion, from the graph built on the last step's points, is a
+    translation fitted to 7e-7 of itself (constraints, round-off). The
+    near-wall blend (on by default) must take the cone for the rigid wall
+    it is: no blend made, none refused (over the tutorial's 600 steps it
+    was made on 295 and refused by the check on 285); every step valid,
+    the cone moved by its translation."""
+    case = movingCone(runDir, 'everyStepMirrored', 'type slip;', '0.002',
+                      'graphUpdate everyStep; mirrorSlipPatches true;')
+    log = case.run('moveDynamicMesh')
+    nSteps = stepsAllValid(log)
+    blends = len(re.findall(r'near-wall blend of', log))
+    refused = len(re.findall(r'near-wall blend refused', log))
+    check(blends == 0 and refused == 0,
+          '%d blends made, %d refused in %d steps' % (blends, refused, nSteps))
+    p0 = case.points()
+    p = case.points(case.times()[-1])
+    cone = readPatchPointLabels(case, 'movingWall')
+    check(np.abs(p[cone, 0] - p0[cone, 0] - 0.002).max() < 1e-15,
+          'the cone did not move 2 mm')
+    return '%d steps Mesh OK, no near-wall blend made or refused' % nSteps
+
+
 def movingConeOnPlanes(case):
     """At the last time: the cone moved 3 mm, the top and wedge points on
     their planes (their drifts, of the domain's size)"""
