@@ -48,9 +48,10 @@ Description
     sqrt(2) apart) and interpolated to the point.
 
     A wall moving affinely (rigidly) has no residual from its affine
-    least-squares fit (to round-off, treated as zero) and is not blended:
-    the blend changes nothing for zero motion, for rigid bodies and for an
-    affine motion of the whole boundary. Plain C++, no CGAL, no OpenFOAM.
+    least-squares fit (to round-off, or below 1e-4 of its displacement:
+    treated as zero) and is not blended: the blend changes nothing for
+    zero motion, for rigid bodies and for an affine motion of the whole
+    boundary. Plain C++, no CGAL, no OpenFOAM.
 
 SourceFiles
     nearWall.C
