@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "velocityDelaunayGraphMotionSolver.H"
+#include "foamCompat.H"
 #include "addToRunTimeSelectionTable.H"
 #include "fixedValuePointPatchFields.H"
 #include "valuePointPatchFields.H"
@@ -297,7 +298,16 @@ Foam::velocityDelaunayGraphMotionSolver::velocityDelaunayGraphMotionSolver
         pointMotionUc_.reset(new pointScalarField(io, pointMesh::New(mesh)));
     }
 
-    Info<< typeName << ": the displacement "
+    // Named as the case selected it (the component solver is one of these)
+    const word solverName
+    (
+        foamCompat::getOrDefault<word>
+        (
+            dict, "motionSolver",
+            foamCompat::getOrDefault<word>(dict, "solver", typeName)
+        )
+    );
+    Info<< solverName << ": the displacement "
         << (integrate_ ? "integrated from " : "of ") << name
         << " on the patches where it is prescribed" << endl;
 }
