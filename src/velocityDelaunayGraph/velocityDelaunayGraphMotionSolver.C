@@ -29,14 +29,9 @@ License
 
 namespace Foam
 {
+    // Selected by velocityVectorDelaunayGraphMotionSolver::New, which
+    // takes the cases with pointMotionU itself
     defineTypeNameAndDebug(velocityDelaunayGraphMotionSolver, 0);
-
-    addToRunTimeSelectionTable
-    (
-        motionSolver,
-        velocityDelaunayGraphMotionSolver,
-        dictionary
-    );
 }
 
 
@@ -232,11 +227,11 @@ Foam::velocityDelaunayGraphMotionSolver::patchVelocity
     const label patchi
 ) const
 {
-    if (pointMotionU_)
+    if (velocity_)
     {
         return refCast<const valuePointPatchField<vector>>
         (
-            pointMotionU_->boundaryField()[patchi]
+            velocity_->boundaryField()[patchi]
         );
     }
 
@@ -266,7 +261,8 @@ Foam::velocityDelaunayGraphMotionSolver::velocityDelaunayGraphMotionSolver
 (
     const polyMesh& mesh,
     const IOdictionary& dict,
-    const word& base
+    const word& base,
+    pointVectorField* velocity
 )
 :
     displacementDelaunayGraphMotionSolver
@@ -276,6 +272,7 @@ Foam::velocityDelaunayGraphMotionSolver::velocityDelaunayGraphMotionSolver
         initialDisplacement(mesh, base)(),
         pointIOField(points0MotionSolver::points0IO(mesh))
     ),
+    velocity_(velocity),
     integrate_(base == "pointMotionU"),
     component_(vector::nComponents),
     timeIndex_(mesh.time().timeIndex())
@@ -291,7 +288,14 @@ Foam::velocityDelaunayGraphMotionSolver::velocityDelaunayGraphMotionSolver
     );
     if (component_ == vector::nComponents)
     {
-        pointMotionU_.reset(new pointVectorField(io, pointMesh::New(mesh)));
+        if (!velocity_)
+        {
+            pointMotionU_.reset
+            (
+                new pointVectorField(io, pointMesh::New(mesh))
+            );
+            velocity_ = pointMotionU_.get();
+        }
     }
     else
     {
@@ -323,15 +327,18 @@ Foam::velocityDelaunayGraphMotionSolver::~velocityDelaunayGraphMotionSolver()
 
 void Foam::velocityDelaunayGraphMotionSolver::solve()
 {
-    // Once a time step, as the velocity solvers move the points: the
-    // velocity's conditions at the new time, times the step
-    if (timeIndex_ != time().timeIndex())
+    // A velocity at each call, as the velocity solvers move the points
+    // (once a step, or at each outer corrector that moves the mesh: the
+    // interface-tracking meshes set each corrector's velocity): its
+    // conditions at the new time, times the step. A displacement once a
+    // step
+    if (integrate_ || timeIndex_ != time().timeIndex())
     {
         timeIndex_ = time().timeIndex();
 
-        if (pointMotionU_)
+        if (velocity_)
         {
-            pointMotionU_->correctBoundaryConditions();
+            velocity_->correctBoundaryConditions();
         }
         else
         {

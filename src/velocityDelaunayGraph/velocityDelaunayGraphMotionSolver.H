@@ -27,7 +27,9 @@ Description
     name changes.
 
     The boundary displacement is the velocity integrated as those solvers
-    move points (each step D += deltaT*U at the new time) on the patches
+    move points (at each motion, D += deltaT*U at the new time: once a
+    step, or at each outer corrector with moveMeshOuterCorrectors) on the
+    patches
     whose velocity condition prescribes a value; those patches are the
     control patches. Slip, fixedNormalSlip, zeroGradient walls and the
     constraint types keep their meaning for the displacement. A component
@@ -38,6 +40,11 @@ Description
 
     The coefficients are displacementDelaunayGraph's, read from
     displacementDelaunayGraphCoeffs.
+
+    On a pointMotionU case the solver selected is
+    velocityVectorDelaunayGraphMotionSolver, this one and an OpenFOAM
+    velocityMotionSolver (for meshes that set the velocity themselves,
+    interfaceTrackingFvMesh); with a component it is this one.
 
 Usage
     Example of the motion solver specification in dynamicMeshDict:
@@ -99,9 +106,13 @@ class velocityDelaunayGraphMotionSolver
 {
     // Private data
 
-        //- The velocity of a velocityLaplacian case (pointMotionU), else
-        //  null
+        //- The velocity of a velocityLaplacian case (pointMotionU), if
+        //  this solver reads it, else null
         autoPtr<pointVectorField> pointMotionU_;
+
+        //- The velocity of a velocityLaplacian case, read here or by a
+        //  derived solver's velocityMotionSolver, else null
+        pointVectorField* velocity_;
 
         //- The component velocity of a velocityComponentLaplacian case
         //  (pointMotionUx, y or z), or the component displacement of a
@@ -148,12 +159,14 @@ protected:
     // Protected Constructors
 
         //- Construct on the field named base (pointMotionU: a velocity,
-        //  integrated; pointDisplacement: a component displacement)
+        //  integrated; pointDisplacement: a component displacement), or on
+        //  the velocity given (pointMotionU, read by the caller)
         velocityDelaunayGraphMotionSolver
         (
             const polyMesh& mesh,
             const IOdictionary& dict,
-            const word& base
+            const word& base,
+            pointVectorField* velocity = nullptr
         );
 
 
@@ -179,7 +192,9 @@ public:
 
     // Member Functions
 
-        //- Integrate the boundary velocity over the step, then move
+        //- Integrate the boundary velocity over the step (at each call, as
+        //  velocityLaplacian: each outer corrector that moves the mesh
+        //  moves it by its own velocity), then move
         virtual void solve();
 };
 
