@@ -316,3 +316,61 @@ def SnakeRiverCanyon_dropInMeetsTheGoal(runDir):
                              sbr['skewness'], sbr['determinant'],
                              plain['nonOrth'], plain['skewness'],
                              plain['determinant']))
+
+
+@test
+def contactAngleCavity_interfaceTrackingDropIn(runDir):
+    """OpenFOAM's pimpleFoam contactAngleCavity (interfaceTrackingFvMesh:
+    a free surface tracked by the mesh, velocityLaplacian) with only the
+    solver's name changed, beside the shipped solver, 50 steps. The mesh
+    takes the motion solver as a velocityMotionSolver and sets the free
+    surface's pointMotionU in each of its outer correctors: ours runs,
+    moves the mesh in each (as many motions as the mesh's free-surface
+    updates, more than the steps), every written mesh valid, and the free
+    surface where the shipped solver's is, within 2 % of its motion (the
+    interior meshes differ, and the flow with them)"""
+    path = os.path.join('incompressible', 'pimpleFoam', 'laminar',
+                        'contactAngleCavity')
+    cases = {}
+    for label in ['shipped', 'ours']:
+        case = openfoamTutorial(runDir, path, label)
+        for entry, value in [('endTime', '0.005'), ('writeInterval', '25'),
+                             ('writeFormat', 'binary')]:
+            case.set('system/controlDict', entry, value)
+        if label == 'ours':
+            check(dropIn(case) == [('velocityLaplacian',
+                                    'velocityDelaunayGraph')],
+                  'not replaced')
+        case.run('blockMesh')
+        case.run('makeFaMesh')
+        cases[label] = (case, case.run('pimpleFoam'))
+    case, log = cases['ours']
+    motions = len(re.findall(r'displacementDelaunayGraph: graph ', log))
+    updates = len(re.findall(r'Free surface continuity error', log))
+    steps = len(re.findall(r'^Time = ', log, re.M))
+    check(motions == updates and motions > steps,
+          '%d motions, %d free-surface updates, %d steps'
+          % (motions, updates, steps))
+    times = [t for t in case.times() if t != '0']
+    check(times == ['0.0025', '0.005'], 'written times %s' % times)
+    shipped = cases['shipped'][0]
+    p0 = shipped.points()
+    # The free surface: the top point of each column of the block
+    columns = {}
+    for i, (x, y, z) in enumerate(p0):
+        key = (round(x, 9), round(z, 9))
+        if key not in columns or y > p0[columns[key], 1]:
+            columns[key] = i
+    top = np.array(sorted(columns.values()))
+    worst = 0
+    for t in times:
+        checkMesh(case, t)
+        theirs, ours = shipped.points(t), case.points(t)
+        motion = np.abs(theirs[top] - p0[top]).max()
+        check(motion > 0, 'the free surface did not move by %s' % t)
+        worst = max(worst, np.abs(ours[top] - theirs[top]).max()/motion)
+    check(worst < 0.02, 'free surface %.3g of its motion from the shipped '
+          "solver's" % worst)
+    return ('%d steps, %d motions (one a corrector), valid; free surface '
+            "within %.2g of its motion of velocityLaplacian's"
+            % (steps, motions, worst))
