@@ -479,6 +479,15 @@ void Foam::delaunayGraphMotion::checkUserMistakes() const
                 << exit(FatalIOError);
         }
 
+        // An overset patch's points follow the mesh they bound: what its
+        // zeroGradient means for displacementLaplacian too
+        if (pbm[patchi].type() == "overset")
+        {
+            Info<< typeName << ": overset patch '"
+                << pbm[patchi].name() << "' follows the map" << endl;
+            continue;
+        }
+
         WarningInFunction
             << "Patch '" << pbm[patchi].name() << "' has pointDisplacement "
             << "condition '" << ppf.type() << "': its points are no control "
