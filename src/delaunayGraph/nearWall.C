@@ -827,6 +827,54 @@ nearWall::nearWall
             nbrStart_.push_back(int(nbr_.size()));
         }
     }
+
+    // The fits' static moments: the neighbours' moments moved to each
+    // anchor's origin (the same sums as their displacements' each step)
+    const std::size_t na = anchorWall_.size();
+    fitW_.assign(na, 0.0);
+    fitSa_.assign(dim*na, 0.0);
+    fitSaa_.assign(dim*dim*na, 0.0);
+    for (std::size_t an = 0; an < na; ++an)
+    {
+        const double* o = &X_[dim*anchorWall_[an]];
+        double W = 0, Sa[3] = {0, 0, 0}, Saa[3][3] = {{0}};
+        for (int s = nbrStart_[an]; s < nbrStart_[an + 1]; ++s)
+        {
+            const int bn = nbr_[s];
+            const double om = nbrWeight_[s];
+            const double Wb = anchorW_[bn];
+            const double* Sab = &anchorSa_[dim*bn];
+            const double* Saab = &anchorSaa_[dim*dim*bn];
+            double dl[3];
+            for (int b = 0; b < dim; ++b)
+            {
+                dl[b] = X_[dim*anchorWall_[bn] + b] - o[b];
+            }
+            W += om*Wb;
+            for (int b = 0; b < dim; ++b)
+            {
+                Sa[b] += om*(Sab[b] + Wb*dl[b]);
+                for (int e = 0; e < dim; ++e)
+                {
+                    Saa[b][e] +=
+                        om
+                       *(
+                            Saab[dim*b + e] + Sab[b]*dl[e] + dl[b]*Sab[e]
+                          + Wb*dl[b]*dl[e]
+                        );
+                }
+            }
+        }
+        fitW_[an] = W;
+        for (int b = 0; b < dim; ++b)
+        {
+            fitSa_[dim*an + b] = Sa[b];
+            for (int e = 0; e < dim; ++e)
+            {
+                fitSaa_[dim*dim*an + dim*b + e] = Saa[b][e];
+            }
+        }
+    }
 }
 
 
@@ -924,16 +972,23 @@ bool nearWall::apply
 
         if (nbrStart_[an] == nbrStart_[an + 1]) continue;
 
-        // The neighbours' moments moved to this anchor's origin
-        double W = 0, Sa[3] = {0, 0, 0}, Sr0[3] = {0, 0, 0};
-        double Saa[3][3] = {{0}}, Sar0[3][3] = {{0}};
+        // The neighbours' moments moved to this anchor's origin: the
+        // static ones made once, the displacements' now
+        const double W = fitW_[an];
+        double Sa[3] = {0, 0, 0}, Saa[3][3] = {{0}};
+        for (int b = 0; b < dim; ++b)
+        {
+            Sa[b] = fitSa_[dim*an + b];
+            for (int e = 0; e < dim; ++e)
+            {
+                Saa[b][e] = fitSaa_[dim*dim*an + dim*b + e];
+            }
+        }
+        double Sr0[3] = {0, 0, 0}, Sar0[3][3] = {{0}};
         for (int s = nbrStart_[an]; s < nbrStart_[an + 1]; ++s)
         {
             const int bn = nbr_[s];
             const double om = nbrWeight_[s];
-            const double Wb = anchorW_[bn];
-            const double* Sab = &anchorSa_[dim*bn];
-            const double* Saab = &anchorSaa_[dim*dim*bn];
             const double* Srb = &Sr[dim*bn];
             const double* Sarb = &Sar[dim*dim*bn];
             double dl[3];
@@ -941,19 +996,11 @@ bool nearWall::apply
             {
                 dl[b] = X_[dim*anchorWall_[bn] + b] - o[b];
             }
-            W += om*Wb;
             for (int b = 0; b < dim; ++b)
             {
-                Sa[b] += om*(Sab[b] + Wb*dl[b]);
                 Sr0[b] += om*Srb[b];
                 for (int e = 0; e < dim; ++e)
                 {
-                    Saa[b][e] +=
-                        om
-                       *(
-                            Saab[dim*b + e] + Sab[b]*dl[e] + dl[b]*Sab[e]
-                          + Wb*dl[b]*dl[e]
-                        );
                     Sar0[b][e] += om*(Sarb[dim*b + e] + dl[b]*Srb[e]);
                 }
             }

@@ -201,6 +201,13 @@ class nearWall
         std::vector<int> nbr_;
         std::vector<double> nbrWeight_;
 
+        //- Each anchor's fit's static moments (its neighbours' about its
+        //  origin, by their weights: sum w, sum w a, sum w a a^T), made
+        //  once; zero for the anchors no point uses
+        std::vector<double> fitW_;
+        std::vector<double> fitSa_;
+        std::vector<double> fitSaa_;
+
         //- Each blended point's anchors and their weights: a partition of
         //  unity over the anchors of the two levels around its sigma,
         //  interpolated between them. The ranges of blendAnchor_ of each
