@@ -232,7 +232,8 @@ def parseBench(text):
     steps = sorted(float(t) for t in re.findall(
         r'^benchMotionSolver: step \d+ solver (\S+) s', text, re.M))
     out['median'] = median(steps)
-    split = {'build': 0.0, 'locate': 0.0, 'map': 0.0, 'mesh check': 0.0}
+    split = {'build': 0.0, 'locate': 0.0, 'map': 0.0, 'near-wall blend': 0.0,
+             'mesh check': 0.0}
     for line in re.findall(r'^displacementDelaunayGraph: graph .*$', text,
                            re.M):
         for key in split:
@@ -374,18 +375,20 @@ def table1(out, mesh, np, small):
                r['peakRSS'], r['peakRSS'] - r['meshRSS'], q['nonOrth'],
                fmt(q['skew']), fmt(q['minVol']), q['negative']))
 
-    split = ['| delaunayGraph | build (s) | locate (s) | map (s) | mesh '
-             'check (s) | rest (s) | solver total (s) | sub-steps |',
-             '|---|---|---|---|---|---|---|---|']
+    split = ['| delaunayGraph | build (s) | locate (s) | map (s) | near-wall '
+             'blend (s) | mesh check (s) | rest (s) | solver total (s) | '
+             'sub-steps |',
+             '|---|---|---|---|---|---|---|---|---|']
     for label, r in results.items():
         if not label.startswith('delaunayGraph') or 'failed' in r:
             continue
         s = r['split']
         rest = r['solverTotal'] - sum(s.values())
-        split.append('| %s | %s | %s | %s | %s | %s | %s | %d |'
+        split.append('| %s | %s | %s | %s | %s | %s | %s | %s | %d |'
                      % (label[len('delaunayGraph '):], fmt(s['build']),
-                        fmt(s['locate']),
-                        fmt(s['map']), fmt(s['mesh check']), fmt(rest),
+                        fmt(s['locate']), fmt(s['map']),
+                        fmt(s['near-wall blend']), fmt(s['mesh check']),
+                        fmt(rest),
                         fmt(r['solverTotal']), r['subSteps']))
 
     spring = results[SOLVERS[-1][0]].get('iterations', [])

@@ -327,11 +327,13 @@ struct motionStats
     std::size_t nOutside = 0;
 
     //- Seconds spent building graphs, locating points, mapping (with the
-    //  graph's orientation checks) and in the accept hook (the mesh check)
+    //  graph's orientation checks), in the accept hook (the mesh check)
+    //  and on the near-wall blend (its set-up and fits)
     double buildTime = 0;
     double locateTime = 0;
     double mapTime = 0;
     double checkTime = 0;
+    double blendTime = 0;
 };
 
 

@@ -205,6 +205,116 @@ bool groupResiduals
 }
 
 
+//- The unit eigenvector v of the traceless symmetric 4 x 4 N's largest
+//  eigenvalue: the eigenvalue by Newton's method on the characteristic
+//  polynomial from above (as Theobald's QCP; monotone, as the polynomial
+//  is convex beyond it), v from the adjugate of N - l I, about 5 times
+//  cheaper than Jacobi's sweeps. False where the eigenvalue is not well
+//  separated from the others or v not accurate: Jacobi's then
+bool largestEigenvector(const double N[4][4], double v[4])
+{
+    double N2[4][4];
+    double p2 = 0, p3 = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+        for (int j = 0; j < 4; ++j)
+        {
+            double s = 0;
+            for (int k = 0; k < 4; ++k) s += N[i][k]*N[k][j];
+            N2[i][j] = s;
+        }
+        p2 += N2[i][i];
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+        for (int j = 0; j < 4; ++j) p3 += N2[i][j]*N[j][i];
+    }
+    if (!(p2 > 0)) return false;
+
+    // det(N - l I) = l^4 + c2 l^2 + c1 l + c0 (trace 0), by its minors
+    const double m01 = N[2][0]*N[3][1] - N[2][1]*N[3][0];
+    const double m02 = N[2][0]*N[3][2] - N[2][2]*N[3][0];
+    const double m03 = N[2][0]*N[3][3] - N[2][3]*N[3][0];
+    const double m12 = N[2][1]*N[3][2] - N[2][2]*N[3][1];
+    const double m13 = N[2][1]*N[3][3] - N[2][3]*N[3][1];
+    const double m23 = N[2][2]*N[3][3] - N[2][3]*N[3][2];
+    const double c0 =
+        (N[0][0]*N[1][1] - N[0][1]*N[1][0])*m23
+      - (N[0][0]*N[1][2] - N[0][2]*N[1][0])*m13
+      + (N[0][0]*N[1][3] - N[0][3]*N[1][0])*m12
+      + (N[0][1]*N[1][2] - N[0][2]*N[1][1])*m03
+      - (N[0][1]*N[1][3] - N[0][3]*N[1][1])*m02
+      + (N[0][2]*N[1][3] - N[0][3]*N[1][2])*m01;
+    const double c2 = -p2/2, c1 = -p3/3;
+
+    // From the bound of a traceless spectrum of squared norm p2
+    const double scale = std::sqrt(0.75*p2);
+    double l = scale;
+    for (int it = 0; it < 60; ++it)
+    {
+        const double l2 = l*l;
+        const double P = (l2 + c2)*l2 + c1*l + c0;
+        const double dP = (4*l2 + 2*c2)*l + c1;
+        if (!(dP > 0)) break;
+        const double step = P/dP;
+        l -= step;
+        if (std::abs(step) <= 1e-15*scale) break;
+    }
+
+    // adj(N - l I) = -(the product of the other eigenvalues' gaps) v v^T:
+    // the column of its largest diagonal entry (in size) is v, scaled
+    double B[4][4];
+    for (int i = 0; i < 4; ++i)
+    {
+        for (int j = 0; j < 4; ++j) B[i][j] = N[i][j] - (i == j)*l;
+    }
+    auto cofactor = [&B](const int r, const int c)
+    {
+        int rr[3], cc[3];
+        for (int i = 0, n = 0; i < 4; ++i) if (i != r) rr[n++] = i;
+        for (int j = 0, n = 0; j < 4; ++j) if (j != c) cc[n++] = j;
+        const double d =
+            B[rr[0]][cc[0]]
+           *(B[rr[1]][cc[1]]*B[rr[2]][cc[2]] - B[rr[1]][cc[2]]*B[rr[2]][cc[1]])
+          - B[rr[0]][cc[1]]
+           *(B[rr[1]][cc[0]]*B[rr[2]][cc[2]] - B[rr[1]][cc[2]]*B[rr[2]][cc[0]])
+          + B[rr[0]][cc[2]]
+           *(B[rr[1]][cc[0]]*B[rr[2]][cc[1]] - B[rr[1]][cc[1]]*B[rr[2]][cc[0]]);
+        return (r + c) % 2 ? -d : d;
+    };
+    double diag[4], gaps = 0;
+    int jMax = 0;
+    for (int j = 0; j < 4; ++j)
+    {
+        diag[j] = cofactor(j, j);
+        gaps -= diag[j];
+        if (diag[j] < diag[jMax]) jMax = j;
+    }
+    // The gaps' product against the spectrum's scale: a (near) double
+    // eigenvalue (a wall's points about on a line) is Jacobi's
+    if (!(gaps > 1e-6*scale*scale*scale)) return false;
+
+    double norm2 = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+        v[i] = i == jMax ? diag[jMax] : cofactor(jMax, i);
+        norm2 += v[i]*v[i];
+    }
+    const double inv = 1/std::sqrt(norm2);
+    for (int i = 0; i < 4; ++i) v[i] *= inv;
+
+    // The residual |N v - l v|, against the scale
+    double r2 = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+        double r = -l*v[i];
+        for (int j = 0; j < 4; ++j) r += N[i][j]*v[j];
+        r2 += r*r;
+    }
+    return r2 <= 1e-24*scale*scale;
+}
+
+
 //- The rotation R (dim x dim) best taking the centred a' onto b' from
 //  their cross-covariance M[a][b] = sum w a'_a b'_b (Horn's quaternion)
 void rigidRotation(int dim, const double M[3][3], double R[3][3])
@@ -228,11 +338,16 @@ void rigidRotation(int dim, const double M[3][3], double R[3][3])
         {Szx - Sxz, Sxy + Syx, -Sxx + Syy - Szz, Syz + Szy},
         {Sxy - Syx, Szx + Sxz, Syz + Szy, -Sxx - Syy + Szz}
     };
-    double V[4][4], l[4];
-    symmetricEigen<4>(N, V, l);
-    int k = 0;
-    for (int j = 1; j < 4; ++j) if (l[j] > l[k]) k = j;
-    const double w = V[0][k], x = V[1][k], y = V[2][k], z = V[3][k];
+    double q[4];
+    if (!largestEigenvector(N, q))
+    {
+        double V[4][4], l[4];
+        symmetricEigen<4>(N, V, l);
+        int k = 0;
+        for (int j = 1; j < 4; ++j) if (l[j] > l[k]) k = j;
+        for (int i = 0; i < 4; ++i) q[i] = V[i][k];
+    }
+    const double w = q[0], x = q[1], y = q[2], z = q[3];
     R[0][0] = w*w + x*x - y*y - z*z;
     R[0][1] = 2*(x*y - w*z);
     R[0][2] = 2*(x*z + w*y);
@@ -464,7 +579,8 @@ nearWall::nearWall
     const pointWeights& w,
     const double* P,
     std::size_t n,
-    double scale
+    double scale,
+    const double* disp0
 )
 :
     dim_(dim),
@@ -604,6 +720,7 @@ nearWall::nearWall
             for (int a = 0; a < dim; ++a)
             {
                 xRel_.push_back(x[a] - X_[dim*bestJ + a]);
+                disp0_.push_back(disp0 ? disp0[dim*p + a] : 0);
             }
         }
     }
@@ -654,9 +771,14 @@ nearWall::nearWall
 
     // Per level: anchors by voxel (one a voxel and wall group, found by a
     // hash of the voxels), and trees of them to find a point's
-    blendSlot_.assign(4*points_.size(), 0);
+    blendFootLevel_.assign(2*points_.size(), -1);
+    blendLevelWeight_.assign(2*points_.size(), 0.0);
+    footLevelStart_.assign(1, 0);
     memberStart_.assign(1, 0);
     nbrStart_.assign(1, 0);
+    // Each anchor's static moments about its origin: sum 1, sum a, sum a
+    // a^T (a = X - origin)
+    std::vector<double> anchorW, anchorSa, anchorSaa;
     for (int k = 0; k <= nLevels; ++k)
     {
         if (!used[k]) continue;
@@ -708,11 +830,11 @@ nearWall::nearWall
                 }
             }
             memberStart_.push_back(int(members_.size()));
-            anchorW_.push_back(W);
+            anchorW.push_back(W);
             for (int b = 0; b < dim; ++b)
             {
-                anchorSa_.push_back(Sa[b]);
-                for (int e = 0; e < dim; ++e) anchorSaa_.push_back(Saa[b][e]);
+                anchorSa.push_back(Sa[b]);
+                for (int e = 0; e < dim; ++e) anchorSaa.push_back(Saa[b][e]);
             }
         }
 
@@ -729,7 +851,7 @@ nearWall::nearWall
             {
                 origins[dim*i + b] = X_[dim*j + b];
                 centroids[dim*i + b] =
-                    X_[dim*j + b] + anchorSa_[dim*an + b]/anchorW_[an];
+                    X_[dim*j + b] + anchorSa[dim*an + b]/anchorW[an];
             }
             groupAnchors[groups[walls_[j]]].push_back(int(i));
         }
@@ -750,9 +872,7 @@ nearWall::nearWall
         // A point's anchors at this level: those within 2 voxels of its
         // foot, weighted by a compact bump (a partition of unity). Points
         // of one foot share them
-        std::unordered_map<int, std::pair<int, int>> footAnchors;
-        std::vector<int> cachedAnchors;
-        std::vector<double> cachedWeights;
+        std::unordered_map<int, int> footLevel;
         for (std::size_t q = 0; q < points_.size(); ++q)
         {
             const int k0 = int(levelPos[q]);
@@ -762,12 +882,12 @@ nearWall::nearWall
             if (levelWeight <= 0) continue;
 
             const int f = foot_[q];
-            auto cached = footAnchors.find(f);
-            if (cached == footAnchors.end())
+            auto cached = footLevel.find(f);
+            if (cached == footLevel.end())
             {
                 const int g = groups[walls_[f]];
                 const double* xf = &X_[dim*f];
-                const int start = int(cachedAnchors.size());
+                const std::size_t start = footLevelWeight_.size();
                 double sum = 0;
                 originTrees[g].within
                 (
@@ -776,31 +896,23 @@ nearWall::nearWall
                     {
                         const double t = 1 - d2/(4*v*v);
                         if (t <= 0) return;
-                        cachedAnchors.push_back(int(first) + i);
+                        footLevelAnchor_.push_back(int(first) + i);
                         referenced[i] = 1;
-                        cachedWeights.push_back(t*t);
+                        footLevelWeight_.push_back(t*t);
                         sum += t*t;
                     }
                 );
-                for (std::size_t i = start; i < cachedWeights.size(); ++i)
+                for (std::size_t i = start; i < footLevelWeight_.size(); ++i)
                 {
-                    cachedWeights[i] /= sum;
+                    footLevelWeight_[i] /= sum;
                 }
+                footLevelFoot_.push_back(f);
+                footLevelStart_.push_back(int(footLevelWeight_.size()));
                 cached =
-                    footAnchors.emplace
-                    (
-                        f,
-                        std::make_pair(start, int(cachedAnchors.size()))
-                    ).first;
+                    footLevel.emplace(f, int(footLevelFoot_.size()) - 1).first;
             }
-            int* slot = &blendSlot_[4*q + 2*(k - k0)];
-            slot[0] = int(blendAnchor_.size());
-            for (int i = cached->second.first; i < cached->second.second; ++i)
-            {
-                blendAnchor_.push_back(cachedAnchors[i]);
-                blendWeight_.push_back(levelWeight*cachedWeights[i]);
-            }
-            slot[1] = int(blendAnchor_.size());
+            blendFootLevel_[2*q + (k - k0)] = cached->second;
+            blendLevelWeight_[2*q + (k - k0)] = levelWeight;
         }
 
         // The neighbours within R (their centroids), weighted, of each
@@ -828,23 +940,35 @@ nearWall::nearWall
         }
     }
 
-    // The fits' static moments: the neighbours' moments moved to each
-    // anchor's origin (the same sums as their displacements' each step)
+    // The anchors fitted and those they sum, in slots; and the fits'
+    // static moments: the neighbours' moments moved to each anchor's
+    // origin (the same sums as their displacements' each step)
     const std::size_t na = anchorWall_.size();
-    fitW_.assign(na, 0.0);
-    fitSa_.assign(dim*na, 0.0);
-    fitSaa_.assign(dim*dim*na, 0.0);
+    std::vector<int> fitSlot(na, -1), sumSlot(na, -1);
+    std::vector<int> nbrStart(1, 0), nbr;
+    nbr.reserve(nbr_.size());
     for (std::size_t an = 0; an < na; ++an)
     {
+        if (nbrStart_[an] == nbrStart_[an + 1]) continue;
+        fitSlot[an] = int(fitted_.size());
+        fitted_.push_back(int(an));
+
         const double* o = &X_[dim*anchorWall_[an]];
         double W = 0, Sa[3] = {0, 0, 0}, Saa[3][3] = {{0}};
         for (int s = nbrStart_[an]; s < nbrStart_[an + 1]; ++s)
         {
             const int bn = nbr_[s];
+            if (sumSlot[bn] < 0)
+            {
+                sumSlot[bn] = int(summed_.size());
+                summed_.push_back(bn);
+            }
+            nbr.push_back(sumSlot[bn]);
+
             const double om = nbrWeight_[s];
-            const double Wb = anchorW_[bn];
-            const double* Sab = &anchorSa_[dim*bn];
-            const double* Saab = &anchorSaa_[dim*dim*bn];
+            const double Wb = anchorW[bn];
+            const double* Sab = &anchorSa[dim*bn];
+            const double* Saab = &anchorSaa[dim*dim*bn];
             double dl[3];
             for (int b = 0; b < dim; ++b)
             {
@@ -865,16 +989,32 @@ nearWall::nearWall
                 }
             }
         }
-        fitW_[an] = W;
+        nbrStart.push_back(int(nbr.size()));
+        fitW_.push_back(W);
         for (int b = 0; b < dim; ++b)
         {
-            fitSa_[dim*an + b] = Sa[b];
-            for (int e = 0; e < dim; ++e)
-            {
-                fitSaa_[dim*dim*an + dim*b + e] = Saa[b][e];
-            }
+            fitSa_.push_back(Sa[b]);
+            for (int e = 0; e < dim; ++e) fitSaa_.push_back(Saa[b][e]);
         }
     }
+    nbr_.swap(nbr);
+    nbrStart_.swap(nbrStart);
+    for (int& an : footLevelAnchor_) an = fitSlot[an];
+
+    // The summed anchors' members
+    std::vector<int> memberStart(1, 0), members;
+    for (const int an : summed_)
+    {
+        members.insert
+        (
+            members.end(),
+            members_.begin() + memberStart_[an],
+            members_.begin() + memberStart_[an + 1]
+        );
+        memberStart.push_back(int(members.size()));
+    }
+    members_.swap(members);
+    memberStart_.swap(memberStart);
 }
 
 
@@ -904,12 +1044,29 @@ std::vector<char> nearWall::moving
 bool nearWall::apply
 (
     const double* Y,
-    const double* disp0,
     double* target,
     double* share
 ) const
 {
-    const int dim = dim_;
+    return
+        dim_ == 2
+      ? applyDim<2>(Y, target, share)
+      : applyDim<3>(Y, target, share);
+}
+
+
+template<int Dim>
+bool nearWall::applyDim
+(
+    const double* Y,
+    double* target,
+    double* share
+) const
+{
+    // The dimension known to the compiler: the sums' loops unrolled and
+    // kept in registers (the fits' sums over 1.4M neighbours a step on the
+    // Table 1 case)
+    constexpr int dim = Dim;
     const std::size_t nw = walls_.size();
     if (points_.empty()) return false;
 
@@ -942,59 +1099,65 @@ bool nearWall::apply
     // The rigid fit of the walls' motion at each anchor: rotation (dim x
     // dim), the weighted centroid relative to the anchor, the mean
     // displacement
-    const std::size_t na = anchorWall_.size();
+    const std::size_t nf = fitted_.size(), ns = summed_.size();
     const int np = dim*dim + 2*dim;
-    std::vector<double> fits(np*na, 0.0);
-    // The anchors' displacement moments about their origins
-    std::vector<double> Sr(dim*na, 0.0), Sar(dim*dim*na, 0.0);
-    for (std::size_t an = 0; an < na; ++an)
+    std::vector<double> fits(np*nf, 0.0);
+    auto deformingAnchor = [&](const int an)
     {
-        const double* o = &X_[dim*anchorWall_[an]];
-        for (int s = memberStart_[an]; s < memberStart_[an + 1]; ++s)
+        return bool(deforming[groups_[walls_[anchorWall_[an]]]]);
+    };
+
+    // The summed anchors' displacement moments about their origins
+    std::vector<double> Sr(dim*ns, 0.0), Sar(dim*dim*ns, 0.0);
+    for (std::size_t sl = 0; sl < ns; ++sl)
+    {
+        if (!deformingAnchor(summed_[sl])) continue;
+        const double* o = &X_[dim*anchorWall_[summed_[sl]]];
+        for (int s = memberStart_[sl]; s < memberStart_[sl + 1]; ++s)
         {
             const int j = members_[s];
             const double* Dj = &D[dim*j];
             for (int b = 0; b < dim; ++b)
             {
                 const double a = X_[dim*j + b] - o[b];
-                Sr[dim*an + b] += Dj[b];
+                Sr[dim*sl + b] += Dj[b];
                 for (int e = 0; e < dim; ++e)
                 {
-                    Sar[dim*dim*an + dim*b + e] += a*Dj[e];
+                    Sar[dim*dim*sl + dim*b + e] += a*Dj[e];
                 }
             }
         }
     }
 
-    for (std::size_t an = 0; an < na; ++an)
+    for (std::size_t fs = 0; fs < nf; ++fs)
     {
-        const double* o = &X_[dim*anchorWall_[an]];
-
-        if (nbrStart_[an] == nbrStart_[an + 1]) continue;
+        if (!deformingAnchor(fitted_[fs])) continue;
+        const double* o = &X_[dim*anchorWall_[fitted_[fs]]];
 
         // The neighbours' moments moved to this anchor's origin: the
         // static ones made once, the displacements' now
-        const double W = fitW_[an];
+        const double W = fitW_[fs];
         double Sa[3] = {0, 0, 0}, Saa[3][3] = {{0}};
         for (int b = 0; b < dim; ++b)
         {
-            Sa[b] = fitSa_[dim*an + b];
+            Sa[b] = fitSa_[dim*fs + b];
             for (int e = 0; e < dim; ++e)
             {
-                Saa[b][e] = fitSaa_[dim*dim*an + dim*b + e];
+                Saa[b][e] = fitSaa_[dim*dim*fs + dim*b + e];
             }
         }
         double Sr0[3] = {0, 0, 0}, Sar0[3][3] = {{0}};
-        for (int s = nbrStart_[an]; s < nbrStart_[an + 1]; ++s)
+        for (int s = nbrStart_[fs]; s < nbrStart_[fs + 1]; ++s)
         {
-            const int bn = nbr_[s];
+            const int sl = nbr_[s];
             const double om = nbrWeight_[s];
-            const double* Srb = &Sr[dim*bn];
-            const double* Sarb = &Sar[dim*dim*bn];
+            const double* Srb = &Sr[dim*sl];
+            const double* Sarb = &Sar[dim*dim*sl];
+            const double* xb = &X_[dim*anchorWall_[summed_[sl]]];
             double dl[3];
             for (int b = 0; b < dim; ++b)
             {
-                dl[b] = X_[dim*anchorWall_[bn] + b] - o[b];
+                dl[b] = xb[b] - o[b];
             }
             for (int b = 0; b < dim; ++b)
             {
@@ -1021,12 +1184,48 @@ bool nearWall::apply
             }
         }
         rigidRotation(dim, M, Rot);
-        double* fit = &fits[np*an];
+        double* fit = &fits[np*fs];
         for (int b = 0; b < dim; ++b)
         {
             for (int e = 0; e < dim; ++e) fit[dim*b + e] = Rot[b][e];
             fit[dim*dim + b] = ca[b];
             fit[dim*dim + dim + b] = cr[b];
+        }
+    }
+
+    // Each (foot, level)'s rigid motion of a point at xRel from the foot:
+    // the anchors' fits combined, A xRel + b (A: dim x dim, b: dim), for
+    // the anchor ja's fit  cr + (Rot - I)(xRel + X_f - X_ja - ca)
+    const std::size_t nfl = footLevelFoot_.size();
+    const int nm = dim*dim + dim;
+    std::vector<double> footMaps(nm*nfl, 0.0);
+    for (std::size_t fl = 0; fl < nfl; ++fl)
+    {
+        const int f = footLevelFoot_[fl];
+        if (!deforming[groups_[walls_[f]]]) continue;
+        double* A = &footMaps[nm*fl];
+        double* bf = A + dim*dim;
+        for (int s = footLevelStart_[fl]; s < footLevelStart_[fl + 1]; ++s)
+        {
+            const int fs = footLevelAnchor_[s];
+            const double w = footLevelWeight_[s];
+            const double* fit = &fits[np*fs];
+            const int ja = anchorWall_[fitted_[fs]];
+            double y[3];
+            for (int b = 0; b < dim; ++b)
+            {
+                y[b] = X_[dim*f + b] - X_[dim*ja + b] - fit[dim*dim + b];
+            }
+            for (int b = 0; b < dim; ++b)
+            {
+                double m = fit[dim*dim + dim + b] - y[b];
+                for (int e = 0; e < dim; ++e)
+                {
+                    m += fit[dim*b + e]*y[e];
+                    A[dim*b + e] += w*(fit[dim*b + e] - (b == e));
+                }
+                bf[b] += w*m;
+            }
         }
     }
 
@@ -1036,32 +1235,25 @@ bool nearWall::apply
         if (!deforming[groups_[walls_[f]]]) continue;
         const int p = points_[q];
 
-        // The anchors' rigid motions of x, interpolated
+        // The feet's maps of x at its two levels, interpolated
+        const double* xRel = &xRel_[dim*q];
         double rigid[3] = {0, 0, 0};
         for (int l = 0; l < 2; ++l)
-        for (int s = blendSlot_[4*q + 2*l]; s < blendSlot_[4*q + 2*l + 1]; ++s)
         {
-            const int an = blendAnchor_[s];
-            const double* fit = &fits[np*an];
-            const int ja = anchorWall_[an];
-            double y[3];
+            const int fl = blendFootLevel_[2*q + l];
+            if (fl < 0) continue;
+            const double lw = blendLevelWeight_[2*q + l];
+            const double* A = &footMaps[nm*fl];
             for (int b = 0; b < dim; ++b)
             {
-                y[b] =
-                    xRel_[dim*q + b] + (X_[dim*f + b] - X_[dim*ja + b])
-                  - fit[dim*dim + b];
-            }
-            for (int b = 0; b < dim; ++b)
-            {
-                double m = fit[dim*dim + dim + b] - y[b];
-                for (int e = 0; e < dim; ++e) m += fit[dim*b + e]*y[e];
-                rigid[b] += blendWeight_[s]*m;
+                double m = A[dim*dim + b];
+                for (int e = 0; e < dim; ++e) m += A[dim*b + e]*xRel[e];
+                rigid[b] += lw*m;
             }
         }
         for (int b = 0; b < dim; ++b)
         {
-            target[dim*p + b] +=
-                share_[q]*(rigid[b] + (disp0 ? disp0[dim*p + b] : 0));
+            target[dim*p + b] += share_[q]*(rigid[b] + disp0_[dim*q + b]);
         }
         share[p] += share_[q];
     }

@@ -181,40 +181,53 @@ class nearWall
         //- Their positions relative to their feet, dim each
         std::vector<double> xRel_;
 
+        //- Their points' displacements at build, dim each (the blend's
+        //  motions add to them): a blend outlives the graph it was made
+        //  with
+        std::vector<double> disp0_;
+
         //- Anchors: the voxels (a quarter of 3 sigma of their level) of
         //  each wall's points, each carrying a rigid fit of the wall's motion
-        //  over 3 sigma. Its first wall point (the origin of its moments)
-        //  and its members, CSR
+        //  over 3 sigma: its first wall point (the origin of its moments)
         std::vector<int> anchorWall_;
+
+        //- The anchors fitted (those a point uses) and the anchors their
+        //  fits sum (each a slot of the moments made at each step), the
+        //  others are of no use after the set-up
+        std::vector<int> fitted_;
+        std::vector<int> summed_;
+
+        //- Each summed anchor's members (wall indices), CSR
         std::vector<int> memberStart_;
         std::vector<int> members_;
 
-        //- Each anchor's static moments about its origin: sum 1, sum a,
-        //  sum a a^T (a = X - origin)
-        std::vector<double> anchorW_;
-        std::vector<double> anchorSa_;
-        std::vector<double> anchorSaa_;
-
-        //- Each anchor's neighbour anchors within 3 sigma (CSR), with the
-        //  weights of their centroids
+        //- Each fitted anchor's neighbours within 3 sigma (summed slots,
+        //  CSR), with the weights of their centroids
         std::vector<int> nbrStart_;
         std::vector<int> nbr_;
         std::vector<double> nbrWeight_;
 
-        //- Each anchor's fit's static moments (its neighbours' about its
+        //- Each fitted anchor's static moments (its neighbours' about its
         //  origin, by their weights: sum w, sum w a, sum w a a^T), made
-        //  once; zero for the anchors no point uses
+        //  once
         std::vector<double> fitW_;
         std::vector<double> fitSa_;
         std::vector<double> fitSaa_;
 
-        //- Each blended point's anchors and their weights: a partition of
-        //  unity over the anchors of the two levels around its sigma,
-        //  interpolated between them. The ranges of blendAnchor_ of each
-        //  point's two levels: begin and end of the first, of the second
-        std::vector<int> blendSlot_;
-        std::vector<int> blendAnchor_;
-        std::vector<double> blendWeight_;
+        //- The feet's anchors at a level (fitted slots: a partition of
+        //  unity over the anchors near the foot, CSR): the points of a foot share them,
+        //  and their rigid motions combine into one affine map of the
+        //  foot's points at each step
+        std::vector<int> footLevelFoot_;
+        std::vector<int> footLevelStart_;
+        std::vector<int> footLevelAnchor_;
+        std::vector<double> footLevelWeight_;
+
+        //- Each blended point's two (foot, level) records, interpolated
+        //  between the levels around its sigma (-1: none), and their
+        //  weights
+        std::vector<int> blendFootLevel_;
+        std::vector<double> blendLevelWeight_;
 
         //- A tree of each wall group's points (wall indices), and the
         //  walls' lowest corner
@@ -222,6 +235,18 @@ class nearWall
         double lo_[3] = {0, 0, 0};
 
         double scale_;
+
+
+    // Private Member Functions
+
+        //- apply() in Dim dimensions
+        template<int Dim>
+        bool applyDim
+        (
+            const double* Y,
+            double* target,
+            double* share
+        ) const;
 
 
 public:
@@ -232,6 +257,7 @@ public:
         //  from nOwn on mirror images), their wall groups (-1: not
         //  blended), the control points of the walls of other motions (a
         //  flag each, or nullptr: none), the n mesh points P located in w
+        //  and their displacements disp0 (dim each, or nullptr: zero)
         nearWall
         (
             int dim,
@@ -243,7 +269,8 @@ public:
             const pointWeights& w,
             const double* P,
             std::size_t n,
-            double scale = 2
+            double scale = 2,
+            const double* disp0 = nullptr
         );
 
 
@@ -270,14 +297,14 @@ public:
         //- The blend for control points at Y (nc, dim each): for each
         //  point, its share (added to share, n) and the walls' rigid
         //  motions of it by their shares (added to target, n points, dim
-        //  each), as displacements from the build configuration plus
-        //  disp0 (the points' there, or nullptr: zero). The blended
+        //  each), as displacements: from the build configuration, plus
+        //  the points' disp0 there. Y may be any later configuration of
+        //  the same control points, whatever graph maps them. The blended
         //  displacement is (1 - share) times the graph's plus target.
         //  False (nothing added) where no wall's motion has a residual.
         bool apply
         (
             const double* Y,
-            const double* disp0,
             double* target,
             double* share
         ) const;

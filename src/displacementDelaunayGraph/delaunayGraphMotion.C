@@ -316,6 +316,8 @@ void Foam::delaunayGraphMotion::makeControls()
 void Foam::delaunayGraphMotion::clearGraphs()
 {
     graphUpdate_.clear();
+    nearWall_.reset();
+    nearWallGroups_.clear();
 }
 
 
@@ -450,7 +452,11 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
     {
         return std::vector<double>();
     }
-    bool covered = nearWallGraph_ == &from.graph();
+    // The blend outlives the graph it is made with: its fits and shares
+    // are of its own configuration, the same control points at Y (a
+    // rebuild of the graph, at each step with everyStep, cost a set-up of
+    // the blend each: 0.3 s of the Table 1 case's 0.69 s step)
+    bool covered = bool(nearWall_);
     for (std::size_t g = 0; covered && g < moving.size(); ++g)
     {
         covered =
@@ -458,10 +464,6 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
     }
     if (!covered)
     {
-        if (nearWallGraph_ != &from.graph())
-        {
-            nearWallGroups_.clear();
-        }
         nearWallGroups_.resize(max(nearWallGroups_.size(), moving.size()), 0);
         for (std::size_t g = 0; g < moving.size(); ++g)
         {
@@ -498,27 +500,18 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
                 from.graph().dim(), from.graph().points().data(), nc,
                 nOwn, groups.data(), obstacles.data(), from.weights(),
                 from.points().data(),
-                from.weights().size(), nearWallScale_
+                from.weights().size(), nearWallScale_, from.disp().data()
             )
         );
-        nearWallGraph_ = &from.graph();
         Info<< typeName << ": near-wall blend of "
             << returnReduce(label(nearWall_->size()), sumOp<label>())
             << " (point, wall) pairs (nearWall " << nearWallScale_ << ")"
             << endl;
     }
-    // The rigid motions are from the graph's configuration, the graph's
-    // map from points0
+    // Displacements from points0, as the graph's map
     std::vector<double> target(from.disp().size(), 0.0);
     nearWallShare_.assign(from.weights().size(), 0.0);
-    if
-    (
-        !nearWall_->apply
-        (
-            Y.data(), from.disp().data(), target.data(),
-            nearWallShare_.data()
-        )
-    )
+    if (!nearWall_->apply(Y.data(), target.data(), nearWallShare_.data()))
     {
         target.clear();
         nearWallShare_.clear();
@@ -799,16 +792,13 @@ void Foam::delaunayGraphMotion::solve()
     const locatedDelaunayGraph* from =
         graphUpdate_->start(Y, oldDisp, stats, combine);
 
-    // A graph built for this step: the blend is made anew for it (an
-    // address alone may be the old graph's)
-    if (stats.nGraphBuilds)
-    {
-        nearWallGraph_ = nullptr;
-    }
-
     // The near-wall blend of this step, once for every candidate
-    nearWallStep_ =
-        from ? nearWallDisplacement(*from, Y) : std::vector<double>();
+    {
+        delaunayGraph::stopwatch watch;
+        nearWallStep_ =
+            from ? nearWallDisplacement(*from, Y) : std::vector<double>();
+        stats.blendTime += watch.seconds();
+    }
 
     // 2. The motion to Y, sub-stepped where the graph would invert,
     //    accepted by the check of the constrained displacement

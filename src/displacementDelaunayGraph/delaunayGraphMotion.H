@@ -175,9 +175,9 @@ private:
             //- Its scale (0: off)
             scalar nearWallScale_ = 0;
 
-            //- The blend of the graph it was made for
+            //- The blend, made with the first graph that needs it (kept
+            //  until a wall not blended starts to deform)
             std::unique_ptr<delaunayGraph::nearWall> nearWall_;
-            const delaunayGraph::graph* nearWallGraph_ = nullptr;
 
             //- The wall groups it blends (those found deforming)
             std::vector<char> nearWallGroups_;
@@ -189,8 +189,8 @@ private:
             std::vector<double> nearWallStep_;
             std::vector<double> nearWallShare_;
 
-            //- The blend's rigid motions by share for the graph of from
-            //  and the control points at Y (nearWallShare_ set), or empty
+            //- The blend's rigid motions by share for the points located
+            //  in from and the control points at Y (nearWallShare_ set), or empty
             //  where it adds nothing
             std::vector<double> nearWallDisplacement
             (

@@ -517,6 +517,7 @@ void Foam::delaunayGraphMotion::writeLog
     const scalar tLocate = returnReduce(stats.locateTime, maxOp<scalar>());
     const scalar tMap = returnReduce(stats.mapTime, maxOp<scalar>());
     const scalar tCheck = returnReduce(stats.checkTime, maxOp<scalar>());
+    const scalar tBlend = returnReduce(stats.blendTime, maxOp<scalar>());
 
     Info<< typeName << ": graph ";
     if (graphUpdate_.valid() && graphUpdate_->rebuilt(g))
@@ -546,6 +547,10 @@ void Foam::delaunayGraphMotion::writeLog
         << "; build " << formatSeconds(tBuild).c_str()
         << ", locate " << formatSeconds(tLocate).c_str()
         << ", map " << formatSeconds(tMap).c_str();
+    if (nearWall_)
+    {
+        Info<< ", near-wall blend " << formatSeconds(tBlend).c_str();
+    }
     if (checkMeshMotion_)
     {
         Info<< ", mesh check " << formatSeconds(tCheck).c_str();

@@ -1493,12 +1493,12 @@ TEST_P(coreTest, nearWallAddsNothingForAffineOrZeroMotions)
         const field before(target), shareBefore(share);
         EXPECT_FALSE
         (
-            blend.apply(Y.data(), nullptr, target.data(), share.data())
+            blend.apply(Y.data(), target.data(), share.data())
         ) << mo.name;
         EXPECT_TRUE(target == before && share == shareBefore) << mo.name;
     }
     field target(P.size(), 0.0), share(n, 0.0);
-    EXPECT_FALSE(blend.apply(X.data(), nullptr, target.data(), share.data()));
+    EXPECT_FALSE(blend.apply(X.data(), target.data(), share.data()));
     EXPECT_TRUE(target == field(P.size(), 0.0) && share == field(n, 0.0));
 }
 
@@ -1541,7 +1541,7 @@ TEST_P(coreTest, nearWallTurnsTheCellsAboveARaisedFloorWithIt)
         dim, X.data(), nc, nc, groups.data(), nullptr, w, P.data(), n
     );
     field target(P.size(), 0.0), share(n, 0.0);
-    ASSERT_TRUE(blend.apply(Y.data(), nullptr, target.data(), share.data()));
+    ASSERT_TRUE(blend.apply(Y.data(), target.data(), share.data()));
     for (std::size_t p = 0; p < n; ++p)
     {
         EXPECT_GE(share[p], 0);
@@ -1570,6 +1570,110 @@ TEST_P(coreTest, nearWallTurnsTheCellsAboveARaisedFloorWithIt)
     const double nearTop = std::abs(disp[dim*6] - plain[dim*6]);
     EXPECT_GT(nearFloor, 0);
     EXPECT_LT(nearTop, 0.2*nearFloor);
+}
+
+
+TEST_P(coreTest, nearWallTurnsWithARigidMotionOfTheWholeConfiguration)
+{
+    // The blend is of the walls' local rigid motions, so a rigid motion
+    // (Q, c) of the whole deformed configuration moves its points with it:
+    // share x + target_Q = Q (share x + target) + share c. A large turn, so
+    // that the fits' rotations are far from the identity. A blend made
+    // with the points' displacements disp0 adds share disp0: it outlives
+    // the graph it was made with
+    const int dim = GetParam();
+    std::vector<int> groups;
+    const field X = floorAndTop(dim, 21, groups);
+    const std::size_t nc = X.size()/dim;
+    field Y(X);
+    for (std::size_t i = 0; i < nc; ++i)
+    {
+        if (groups[i] != 0) continue;
+        double r2 = (X[dim*i] - 0.5)*(X[dim*i] - 0.5);
+        if (dim == 3) r2 += (X[dim*i + 1] - 0.4)*(X[dim*i + 1] - 0.4);
+        Y[dim*i + dim - 1] += 0.05*std::exp(-r2/0.02);
+    }
+    const double th = 70*M_PI/180;
+    const double Q[3][3] =
+    {
+        {std::cos(th), -std::sin(th)*0.6, -std::sin(th)*0.8},
+        {std::sin(th), std::cos(th)*0.6, std::cos(th)*0.8},
+        {0, dim == 3 ? -0.8 : 0, dim == 3 ? 0.6 : 0}
+    };
+    const double Q2[2][2] =
+        {{std::cos(th), -std::sin(th)}, {std::sin(th), std::cos(th)}};
+    const double c[3] = {0.3, -0.2, 0.1};
+    auto turn = [&](const double* x, double* y, const double s)
+    {
+        for (int a = 0; a < dim; ++a)
+        {
+            y[a] = s*c[a];
+            for (int b = 0; b < dim; ++b)
+            {
+                y[a] += (dim == 3 ? Q[a][b] : Q2[a][b])*x[b];
+            }
+        }
+    };
+    field YQ(Y.size());
+    for (std::size_t i = 0; i < nc; ++i) turn(&Y[dim*i], &YQ[dim*i], 1);
+
+    const graph g(dim, X.data(), nc);
+    pointWeights w;
+    const field P = meshPoints(dim, 400, rng);
+    const std::size_t n = P.size()/dim;
+    g.locate(P.data(), n, w);
+    field disp0(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) disp0[i] = 0.01*std::sin(7.0*i);
+
+    const nearWall blend
+    (
+        dim, X.data(), nc, nc, groups.data(), nullptr, w, P.data(), n
+    );
+    const nearWall blend0
+    (
+        dim, X.data(), nc, nc, groups.data(), nullptr, w, P.data(), n, 2,
+        disp0.data()
+    );
+    field target(P.size(), 0.0), share(n, 0.0);
+    field targetQ(P.size(), 0.0), shareQ(n, 0.0);
+    field target0(P.size(), 0.0), share0(n, 0.0);
+    ASSERT_TRUE(blend.apply(Y.data(), target.data(), share.data()));
+    ASSERT_TRUE(blend.apply(YQ.data(), targetQ.data(), shareQ.data()));
+    ASSERT_TRUE(blend0.apply(Y.data(), target0.data(), share0.data()));
+
+    std::size_t nBlended = 0;
+    double worst = 0, worst0 = 0;
+    for (std::size_t p = 0; p < n; ++p)
+    {
+        EXPECT_EQ(share[p], shareQ[p]);
+        EXPECT_EQ(share[p], share0[p]);
+        if (share[p] <= 0) continue;
+        ++nBlended;
+        double moved[3], expected[3];
+        for (int a = 0; a < dim; ++a)
+        {
+            moved[a] = share[p]*P[dim*p + a] + target[dim*p + a];
+        }
+        turn(moved, expected, share[p]);
+        for (int a = 0; a < dim; ++a)
+        {
+            const double got = share[p]*P[dim*p + a] + targetQ[dim*p + a];
+            worst = std::max(worst, std::abs(got - expected[a]));
+            worst0 =
+                std::max
+                (
+                    worst0,
+                    std::abs
+                    (
+                        target0[dim*p + a] - target[dim*p + a]
+                      - share[p]*disp0[dim*p + a]
+                    )
+                );
+        }
+    }
+    EXPECT_GT(nBlended, 20u);
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_LT(worst0, 1e-15);
 }
 
 
@@ -1613,7 +1717,7 @@ TEST_P(coreTest, nearWallTellsADeformingWallByItsOwnPoints)
         field target(P.size(), 0.0), share(n, 0.0);
         EXPECT_EQ
         (
-            blend.apply(Y.data(), nullptr, target.data(), share.data()),
+            blend.apply(Y.data(), target.data(), share.data()),
             own == nc
         ) << own << " own points of " << nc;
     }
@@ -1697,7 +1801,7 @@ TEST_P(coreTest, nearWallFadesOutBesideAWallOfAnotherMotion)
         (
             blend.apply
             (
-                Y.data(), nullptr, targets[withTop].data(),
+                Y.data(), targets[withTop].data(),
                 shares[withTop].data()
             )
         );
