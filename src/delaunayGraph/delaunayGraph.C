@@ -250,6 +250,8 @@ std::unique_ptr<graph> buildAndLocate
 
     watch.restart();
     g->locate(P, n, w);
+    // Nothing locates in it again: the flat arrays serve the rest
+    g->releaseTriangulation();
     if (combine)
     {
         combine(w.occupied);

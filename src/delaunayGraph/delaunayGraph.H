@@ -266,6 +266,11 @@ public:
             pointWeights& result
         ) const;
 
+        //- Free CGAL's triangulation, which only locate needs (the flat
+        //  elements serve everything else): about 80 bytes an element.
+        //  locate throws error after it
+        void releaseTriangulation();
+
         //- Number of elements that are not positively oriented with the
         //  control points at the given positions (exact predicate); those
         //  flat to round-off at build only when significantly inverted.

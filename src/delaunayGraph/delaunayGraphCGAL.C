@@ -126,6 +126,8 @@ public:
     virtual std::size_t nVertices() const = 0;
 
     virtual void locate(const double*, std::size_t, pointWeights&) const = 0;
+
+    virtual void release() = 0;
 };
 
 
@@ -407,6 +409,10 @@ class graphDim
 
     Triangulation dt_;
 
+    //- Graph vertices from control points, and whether dt_ was freed
+    std::size_t nVertices_ = 0;
+    bool released_ = false;
+
     //- The vertex of each control point, and a hash table of their
     //  coordinates (open addressing, -1 empty): a query at a control point
     //  (every boundary point of the mesh) takes an element of its vertex
@@ -541,6 +547,7 @@ public:
             flat_.push_back(f < flatTolerance);
         }
 
+        nVertices_ = dt_.number_of_vertices() - (1 << Dim);
         vertices_.resize(n);
         std::size_t tableSize = 1;
         while (tableSize < 2*n)
@@ -572,7 +579,15 @@ public:
 
     std::size_t nVertices() const
     {
-        return dt_.number_of_vertices() - (1 << Dim);
+        return nVertices_;
+    }
+
+    void release()
+    {
+        dt_.clear();
+        std::vector<Vertex>().swap(vertices_);
+        std::vector<int>().swap(table_);
+        released_ = true;
     }
 
     //- Move a point strictly inside sliver c (vertices v, weights e) to
@@ -626,6 +641,14 @@ public:
 
     void locate(const double* q, std::size_t n, pointWeights& w) const
     {
+        if (released_)
+        {
+            throw error
+            (
+                "graph::locate: the triangulation was released "
+                "(releaseTriangulation)"
+            );
+        }
         w.nVerts = nv;
         w.vertices.assign(nv*n, 0);
         w.weights.assign(nv*n, 0.0);
@@ -899,6 +922,12 @@ void graph::locate
 ) const
 {
     impl_->locate(points, n, result);
+}
+
+
+void graph::releaseTriangulation()
+{
+    impl_->release();
 }
 
 

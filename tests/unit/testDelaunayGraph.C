@@ -1469,6 +1469,45 @@ field column
 }
 
 
+TEST_P(coreTest, releasedTriangulationLeavesTheGraphAsItWas)
+{
+    // buildAndLocate frees CGAL's triangulation after the locate: what the
+    // motion uses of the graph (its elements, neighbours, the virtual
+    // corners' motion, the inversion counts) is the same to the bit, and
+    // locating again is a clear error
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 300, rng);
+    const field P = meshPoints(dim, 2000, rng);
+    const std::size_t nc = X.size()/dim, n = P.size()/dim;
+    pointWeights w;
+    motionStats stats;
+    const std::unique_ptr<graph> g
+    (
+        buildAndLocate(dim, X.data(), nc, P.data(), n, w, stats)
+    );
+    const graph kept(dim, X.data(), nc);
+    pointWeights wKept;
+    kept.locate(P.data(), n, wKept);
+
+    EXPECT_EQ(w.vertices, wKept.vertices);
+    EXPECT_EQ(w.weights, wKept.weights);
+    EXPECT_EQ(g->nVertices(), kept.nVertices());
+    EXPECT_EQ(g->elements(), kept.elements());
+    EXPECT_EQ(g->neighbours(), kept.neighbours());
+
+    // A motion that inverts some elements: the same counts and corners
+    field Y(X);
+    for (std::size_t i = 0; i < Y.size(); ++i) Y[i] += 0.3*std::sin(3.0*i);
+    EXPECT_EQ(g->nInverted(Y.data(), &w), kept.nInverted(Y.data(), &wKept));
+    EXPECT_GT(kept.nInverted(Y.data()), 0u);
+    EXPECT_EQ(g->nInverted(Y.data()), kept.nInverted(Y.data()));
+    EXPECT_EQ(g->allPoints(Y.data()), kept.allPoints(Y.data()));
+
+    pointWeights again;
+    EXPECT_THROW(g->locate(P.data(), n, again), error);
+}
+
+
 TEST_P(coreTest, nearWallAddsNothingForAffineOrZeroMotions)
 {
     const int dim = GetParam();
