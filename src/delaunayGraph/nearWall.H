@@ -215,9 +215,9 @@ class nearWall
         std::vector<double> fitSaa_;
 
         //- The feet's anchors at a level (fitted slots: a partition of
-        //  unity over the anchors near the foot, CSR): the points of a foot share them,
-        //  and their rigid motions combine into one affine map of the
-        //  foot's points at each step
+        //  unity over the anchors near the foot, CSR): the points of a
+        //  foot share them, and their rigid motions combine into one
+        //  affine map of the foot's points at each step
         std::vector<int> footLevelFoot_;
         std::vector<int> footLevelStart_;
         std::vector<int> footLevelAnchor_;

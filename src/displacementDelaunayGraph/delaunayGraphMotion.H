@@ -190,8 +190,8 @@ private:
             std::vector<double> nearWallShare_;
 
             //- The blend's rigid motions by share for the points located
-            //  in from and the control points at Y (nearWallShare_ set), or empty
-            //  where it adds nothing
+            //  in from and the control points at Y (nearWallShare_ set),
+            //  or empty where it adds nothing
             std::vector<double> nearWallDisplacement
             (
                 const locatedDelaunayGraph& from,
