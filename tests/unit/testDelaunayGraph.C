@@ -1469,6 +1469,28 @@ field column
 }
 
 
+//- The floor of floorAndTop raised by a bump of height 0.05 centred at
+//  (0.5, yc) (yc unused in 2D): the control points at the target
+field raisedFloor
+(
+    int dim,
+    const field& X,
+    const std::vector<int>& groups,
+    double yc = 0.5
+)
+{
+    field Y(X);
+    for (std::size_t i = 0; i < groups.size(); ++i)
+    {
+        if (groups[i] != 0) continue;
+        double r2 = (X[dim*i] - 0.5)*(X[dim*i] - 0.5);
+        if (dim == 3) r2 += (X[dim*i + 1] - yc)*(X[dim*i + 1] - yc);
+        Y[dim*i + dim - 1] += 0.05*std::exp(-r2/0.02);
+    }
+    return Y;
+}
+
+
 TEST_P(coreTest, releasedTriangulationLeavesTheGraphAsItWas)
 {
     // buildAndLocate frees CGAL's triangulation after the locate: what the
@@ -1624,14 +1646,7 @@ TEST_P(coreTest, nearWallTurnsWithARigidMotionOfTheWholeConfiguration)
     std::vector<int> groups;
     const field X = floorAndTop(dim, 21, groups);
     const std::size_t nc = X.size()/dim;
-    field Y(X);
-    for (std::size_t i = 0; i < nc; ++i)
-    {
-        if (groups[i] != 0) continue;
-        double r2 = (X[dim*i] - 0.5)*(X[dim*i] - 0.5);
-        if (dim == 3) r2 += (X[dim*i + 1] - 0.4)*(X[dim*i + 1] - 0.4);
-        Y[dim*i + dim - 1] += 0.05*std::exp(-r2/0.02);
-    }
+    const field Y = raisedFloor(dim, X, groups, 0.4);
     const double th = 70*M_PI/180;
     const double Q[3][3] =
     {
@@ -1802,13 +1817,7 @@ TEST_P(coreTest, nearWallFadesOutBesideAWallOfAnotherMotion)
     std::vector<int> groups;
     const field X = floorAndTop(dim, 21, groups);
     const std::size_t nc = X.size()/dim;
-    field Y(X);
-    for (std::size_t i = 0; i < nc; ++i)
-    {
-        double r2 = (X[dim*i] - 0.5)*(X[dim*i] - 0.5);
-        if (dim == 3) r2 += (X[dim*i + 1] - 0.5)*(X[dim*i + 1] - 0.5);
-        if (groups[i] == 0) Y[dim*i + dim - 1] += 0.05*std::exp(-r2/0.02);
-    }
+    const field Y = raisedFloor(dim, X, groups);
     std::vector<int> floorOnly(groups);
     std::vector<char> top(nc, 0);
     for (std::size_t i = 0; i < nc; ++i)
