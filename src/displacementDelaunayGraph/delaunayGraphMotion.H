@@ -222,6 +222,11 @@ private:
             //- Patch set from a coefficient entry, with checks
             labelHashSet readPatchSet(const word& key) const;
 
+            //- Whether patch patchi is an overset patch whose displacement
+            //  is prescribed (a fixed-value condition): the moving
+            //  boundary of an overset mesh, a control patch
+            bool prescribedOverset(const label patchi) const;
+
             //- Stop on a misspelt coefficients dictionary, and on patches
             //  that neither prescribe nor constrain the displacement
             void checkUserMistakes() const;

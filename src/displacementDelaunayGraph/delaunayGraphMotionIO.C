@@ -90,6 +90,17 @@ Foam::delaunayGraphMotion::mappingTypeNames
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+bool Foam::delaunayGraphMotion::prescribedOverset(const label patchi) const
+{
+    return
+        foamCompat::boundary(mesh())[patchi].type() == "overset"
+     && isA<fixedValuePointPatchField<vector>>
+        (
+            pointDisplacement().boundaryField()[patchi]
+        );
+}
+
+
 Foam::labelHashSet
 Foam::delaunayGraphMotion::readPatchSet
 (
@@ -138,7 +149,7 @@ Foam::delaunayGraphMotion::readPatchSet
                 << exit(FatalIOError);
         }
 
-        if (foamCompat::constraint(pbm[patchi]))
+        if (foamCompat::constraint(pbm[patchi]) && !prescribedOverset(patchi))
         {
             FatalIOErrorInFunction(dict)
                 << "Patch '" << name << "' in '" << key << "' is of "
@@ -311,13 +322,18 @@ void Foam::delaunayGraphMotion::readCoeffs()
     }
     else
     {
-        // Default: every non-constraint patch whose displacement is given
+        // Default: every non-constraint patch whose displacement is given,
+        // and every overset patch whose displacement is given (an overset
+        // mesh's moving boundary: uniformFixedValue with patchType overset)
         controlPatches_.clear();
         forAll(pbm, patchi)
         {
             if
             (
-                !foamCompat::constraint(pbm[patchi])
+                (
+                    !foamCompat::constraint(pbm[patchi])
+                 || prescribedOverset(patchi)
+                )
              && isA<fixedValuePointPatchField<vector>>
                 (
                     pointDisplacement().boundaryField()[patchi]
@@ -439,6 +455,26 @@ void Foam::delaunayGraphMotion::checkUserMistakes() const
     // moved by something else (a sixDoF solver's patch)
     const polyBoundaryMesh& pbm = foamCompat::boundary(mesh());
     DynamicList<word> slidingWalls;
+
+    // An overset mesh's prescribed boundary is a control patch, but one
+    // graph maps every mesh region, where displacementLaplacian solves each
+    // apart: the mesh it overlaps deforms there
+    DynamicList<word> oversetControls;
+    for (const label patchi : controlPatches_.sortedToc())
+    {
+        if (prescribedOverset(patchi))
+        {
+            oversetControls.append(pbm[patchi].name());
+        }
+    }
+    if (oversetControls.size())
+    {
+        Info<< typeName << ": the overset patch(es) "
+            << flatOutput(oversetControls) << " prescribe the displacement: "
+            << "control points. One graph maps every mesh region, so the "
+            << "mesh they overlap deforms near them (displacementLaplacian "
+            << "moves each region apart)" << endl;
+    }
     forAll(pbm, patchi)
     {
         const pointPatchField<vector>& ppf =

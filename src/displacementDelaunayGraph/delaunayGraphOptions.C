@@ -33,8 +33,8 @@ const option options[] =
         "patches", "patch names or regular expressions", "",
         "the fixed-value patches",
         "the control patches (every non-constraint patch whose condition "
-        "prescribes the displacement by default): their points are the "
-        "graph's vertices",
+        "prescribes the displacement by default, and every overset patch "
+        "that prescribes it): their points are the graph's vertices",
         false
     },
     {

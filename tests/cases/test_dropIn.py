@@ -2,7 +2,8 @@
 Case tests: OpenFOAM's own tutorials with only the motion solver's name
 changed (bin/dropInMotionSolver): waveMakerPiston's zeroGradient walls,
 movingCone's velocityComponentLaplacian, a directional diffusivity read as
-the graph's scaling; and bin/meshQualityTable, which
+the graph's scaling, an overset mesh's prescribed boundary; and
+bin/meshQualityTable, which
 makes the tutorials' quality tables, refusing rounded points.
 """
 
@@ -374,3 +375,57 @@ def contactAngleCavity_interfaceTrackingDropIn(runDir):
     return ('%d steps, %d motions (one a corrector), valid; free surface '
             "within %.2g of its motion of velocityLaplacian's"
             % (steps, motions, worst))
+
+
+OVERSET = os.path.join('basic', 'overLaplacianDyMFoam', 'heatTransfer')
+
+
+@test
+def overLaplacianHeatTransfer_oversetBoundaryIsAControlPatch(runDir):
+    """OpenFOAM's overset heatTransfer (dynamicOversetFvMesh,
+    displacementLaplacian; the overset mesh's boundaries free and hole
+    moved 0.2 along x by a uniformFixedValue, free's patchType overset)
+    with only the solver's name changed, moved to t = 1: ours takes the
+    overset patch's prescribed motion (it stopped at t = 0.5 with the
+    graph built without it), every written mesh valid, the overset mesh
+    moved as the shipped solver moves it (a translation: exactly, where
+    the Laplacian's is to its solver's tolerance). The background mesh it
+    overlaps deforms (one graph maps both regions: docs/dropIn.md)"""
+    cases = {}
+    for label in ('shipped', 'ours'):
+        case = openfoamTutorial(runDir, OVERSET, label)
+        shutil.rmtree(case.file('0'), ignore_errors=True)
+        for entry, value in [('writeInterval', '2'), ('writeFormat', 'ascii'),
+                             ('writePrecision', '17')]:
+            case.set('system/controlDict', entry, value)
+        case.run('blockMesh')
+        case.run('topoSet')
+        case.run('subsetMesh', 'box', '-patch', 'hole', '-overwrite')
+        case.run('topoSet')
+        shutil.copytree(case.file('0.orig'), case.file('0'))
+        case.run('setFields')
+        if label == 'ours':
+            check(dropIn(case) == [('displacementLaplacian',
+                                    'displacementDelaunayGraph')],
+                  'not replaced')
+        cases[label] = (case, case.run('moveDynamicMesh'))
+    case, log = cases['ours']
+    check('overset patch(es) 1(free) prescribe the displacement' in log,
+          'free is no control patch:\n' + log[-3000:])
+    shipped = cases['shipped'][0]
+    p0 = shipped.points()
+    times = [t for t in case.times() if float(t) > 0]
+    check(len(times) == 5, 'written times %s' % times)
+    worst = 0
+    for t in times:
+        checkMesh(case, t)
+        theirs, ours = shipped.points(t), case.points(t)
+        moved = np.linalg.norm(theirs - p0, axis=1) > 1e-9
+        if float(t) > 0.1:
+            check(moved.sum() > 100, 'the overset mesh did not move by %s' % t)
+        motion = np.abs(theirs[moved] - p0[moved]).max()
+        worst = max(worst, np.abs(ours[moved] - theirs[moved]).max()/motion)
+    check(worst < 1e-5, "the overset mesh %.3g of its motion from the "
+          "shipped solver's" % worst)
+    return ('valid at %d written times; the overset mesh within %.2g of its '
+            "motion of displacementLaplacian's" % (len(times), worst))
