@@ -332,12 +332,12 @@ void Foam::delaunayGraphMotion::readCoeffs()
             (
                 (
                     !foamCompat::constraint(pbm[patchi])
-                 || prescribedOverset(patchi)
+                 && isA<fixedValuePointPatchField<vector>>
+                    (
+                        pointDisplacement().boundaryField()[patchi]
+                    )
                 )
-             && isA<fixedValuePointPatchField<vector>>
-                (
-                    pointDisplacement().boundaryField()[patchi]
-                )
+             || prescribedOverset(patchi)
             )
             {
                 controlPatches_.insert(patchi);

@@ -59,7 +59,7 @@ Foam::word inputName
     };
 
     const bool velocity = (base == "pointMotionU");
-    if (velocity && io(base).typeHeaderOk<pointVectorField>(true))
+    if (velocity && velocityDelaunayGraphMotionSolver::vectorVelocity(mesh))
     {
         cmpt = vector::nComponents;
         return base;
@@ -324,6 +324,22 @@ Foam::velocityDelaunayGraphMotionSolver::~velocityDelaunayGraphMotionSolver()
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::velocityDelaunayGraphMotionSolver::vectorVelocity
+(
+    const polyMesh& mesh
+)
+{
+    return
+        IOobject
+        (
+            "pointMotionU",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::MUST_READ
+        ).typeHeaderOk<pointVectorField>(true);
+}
+
 
 void Foam::velocityDelaunayGraphMotionSolver::solve()
 {

@@ -192,6 +192,10 @@ public:
 
     // Member Functions
 
+        //- Whether the case gives pointMotionU (velocityLaplacian's
+        //  field) in the mesh's time, rather than one of its components
+        static bool vectorVelocity(const polyMesh& mesh);
+
         //- Integrate the boundary velocity over the step (at each call, as
         //  velocityLaplacian: each outer corrector that moves the mesh
         //  moves it by its own velocity), then move

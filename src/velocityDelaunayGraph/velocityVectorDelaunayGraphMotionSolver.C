@@ -90,14 +90,7 @@ Foam::velocityVectorDelaunayGraphMotionSolver::New
     const IOdictionary& dict
 )
 {
-    IOobject io
-    (
-        "pointMotionU",
-        mesh.time().timeName(),
-        mesh,
-        IOobject::MUST_READ
-    );
-    if (io.typeHeaderOk<pointVectorField>(true))
+    if (vectorVelocity(mesh))
     {
         // Handed out as its velocityMotionSolver
         velocityMotionSolver* solver =
