@@ -30,7 +30,8 @@ Description
 
     For a mesh point x and each wall W (control group) that it has a
     weight on and whose motion is not affine, with foot f (W's nearest
-    point at the graph's build configuration) at distance d: W's points
+    point at the blend's build configuration: that of the graph it is made
+    with, kept for the graphs built after it) at distance d: W's points
     around f, weighted over a radius of 3 sigma (sigma = scale d, at least
     0.6 of W's spacing there), give a rigid motion (R, c, t) of their
     displacements (Horn's quaternion fit; c the weighted centroid, t the
