@@ -26,6 +26,7 @@ Description
 #include "cyclicAMIPolyPatch.H"
 #include "valuePointPatchFields.H"
 #include "syncTools.H"
+#include "regionSplit.H"
 
 #include <algorithm>
 #include <utility>
@@ -58,6 +59,79 @@ void combineOverProcessors(std::vector<char>& occupied)
 } // End anonymous namespace
 
 
+/*---------------------------------------------------------------------------*\
+               Class delaunayGraphMotion::regionMotion Declaration
+\*---------------------------------------------------------------------------*/
+
+//- The motion of one region of a mesh of disconnected regions: the whole
+//  mesh's settings, displacement field, points0 and dictionaries, its own
+//  control points, graphs, constraints and check
+class Foam::delaunayGraphMotion::regionMotion
+:
+    public delaunayGraphMotion
+{
+    //- The whole mesh's motion
+    const delaunayGraphMotion& whole_;
+
+    //- Its displacement field (solveRegions gives each region the step's
+    //  start in it)
+    pointVectorField& pointDisplacement_;
+
+
+protected:
+
+    const dictionary& solverDict() const override
+    {
+        return whole_.solverDict();
+    }
+
+    const dictionary& coeffDict() const override
+    {
+        return whole_.coeffDict();
+    }
+
+    word solverName() const override
+    {
+        return whole_.solverName();
+    }
+
+    pointVectorField& pointDisplacement() override
+    {
+        return pointDisplacement_;
+    }
+
+    const pointVectorField& pointDisplacement() const override
+    {
+        return pointDisplacement_;
+    }
+
+    const pointField& points0() const override
+    {
+        return whole_.points0();
+    }
+
+    tmp<pointField> movedPoints(const vectorField& D) const override
+    {
+        return whole_.movedPoints(D);
+    }
+
+
+public:
+
+    regionMotion
+    (
+        delaunayGraphMotion& whole,
+        const bitSet& cells,
+        const label regioni
+    )
+    :
+        delaunayGraphMotion(whole, cells, regioni),
+        whole_(whole),
+        pointDisplacement_(whole.pointDisplacement())
+    {}
+};
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::delaunayGraphMotion::makeZone
@@ -68,27 +142,35 @@ void Foam::delaunayGraphMotion::makeZone
     zoneCells_.clear();
     zonePoints_.clear();
     heldAtRest_.clear();
-    if (cellZoneName_.empty())
+    if (cellZoneName_.empty() && regionCells_.empty())
     {
         return;
     }
 
     const polyMesh& m = mesh();
-    const label zonei = foamCompat::findZone(m.cellZones(), cellZoneName_);
-    if (zonei < 0)
+    if (regionCells_.size())
     {
-        FatalIOErrorInFunction(solverDict())
-            << "Unknown cellZone '" << cellZoneName_ << "' in "
-            << solverName()
-            << ". The cell zones of this mesh are "
-            << flatOutput(foamCompat::zoneNames(m.cellZones()))
-            << exit(FatalIOError);
+        zoneCells_ = regionCells_;
+    }
+    else
+    {
+        const label zonei =
+            foamCompat::findZone(m.cellZones(), cellZoneName_);
+        if (zonei < 0)
+        {
+            FatalIOErrorInFunction(solverDict())
+                << "Unknown cellZone '" << cellZoneName_ << "' in "
+                << solverName()
+                << ". The cell zones of this mesh are "
+                << flatOutput(foamCompat::zoneNames(m.cellZones()))
+                << exit(FatalIOError);
+        }
+        zoneCells_.resize(m.nCells());
+        zoneCells_.set(m.cellZones()[zonei]);
     }
 
     // The zone's points as dynamicMultiMotionSolverFvMesh takes them (of
     // its cells' faces), and those of the other cells
-    zoneCells_.resize(m.nCells());
-    zoneCells_.set(m.cellZones()[zonei]);
     zonePoints_.resize(m.nPoints());
     bitSet others(m.nPoints());
     const cellList& cells = m.cells();
@@ -104,8 +186,9 @@ void Foam::delaunayGraphMotion::makeZone
     syncTools::syncPointList(m, zonePoints_, orEqOp<unsigned int>(), 0u);
     syncTools::syncPointList(m, others, orEqOp<unsigned int>(), 0u);
 
-    // Held: where the zone meets other cells, and its points on cyclicAMI
-    // patches (not point-coupled: the other side moves with another zone)
+    // Held: where the zone meets other cells, and a zone's points on
+    // cyclicAMI patches (not point-coupled: the other side moves with
+    // another zone; a region holds both sides)
     bitSet held(m.nPoints());
     forAll(others, pointi)
     {
@@ -116,7 +199,7 @@ void Foam::delaunayGraphMotion::makeZone
     }
     for (const polyPatch& pp : foamCompat::boundary(m))
     {
-        if (isA<cyclicAMIPolyPatch>(pp))
+        if (regionCells_.empty() && isA<cyclicAMIPolyPatch>(pp))
         {
             for (const label pointi : pp.meshPoints())
             {
@@ -153,10 +236,151 @@ void Foam::delaunayGraphMotion::makeZone
     }
     heldAtRest_.transfer(atRest);
 
+    if (regionCells_.size())
+    {
+        Info<< typeName << regionTag() << ": "
+            << returnReduce(label(zoneCells_.count()), sumOp<label>())
+            << " cells, "
+            << returnReduce(label(zonePoints_.count()), sumOp<label>())
+            << " points" << endl;
+        return;
+    }
     Info<< typeName << ": cellZone " << cellZoneName_ << ", "
         << returnReduce(label(zonePoints_.count()), sumOp<label>())
         << " points, " << returnReduce(heldPoints.size(), sumOp<label>())
         << " of them held where it ends" << endl;
+}
+
+
+Foam::word Foam::delaunayGraphMotion::regionTag() const
+{
+    return regioni_ < 0 ? word::null : word(" region " + Foam::name(regioni_));
+}
+
+
+bool Foam::delaunayGraphMotion::makeRegions()
+{
+    if (regionCells_.size() || cellZoneName_.size() || !graphPerRegion_)
+    {
+        return false;
+    }
+
+    const polyMesh& m = mesh();
+    const regionSplit cellRegion(m);
+    const label nRegions = cellRegion.nRegions();
+    if (nRegions < 2)
+    {
+        return false;
+    }
+
+    // Regions joined by a cyclicAMI (its two sides not point-coupled) are
+    // one: mapped by one graph, the two sides of the interface alike
+    const polyBoundaryMesh& pbm = foamCompat::boundary(m);
+    const labelList& own = m.faceOwner();
+    labelList group(foamCompat::identity(nRegions));
+    auto root = [&group](label r)
+    {
+        while (group[r] != r)
+        {
+            r = group[r] = group[group[r]];
+        }
+        return r;
+    };
+    forAll(pbm, patchi)
+    {
+        if (!isA<cyclicAMIPolyPatch>(pbm[patchi]))
+        {
+            continue;
+        }
+        const label nbri =
+            refCast<const cyclicAMIPolyPatch>(pbm[patchi]).neighbPatchID();
+        boolList touched(nRegions, false);
+        for (const label p : {patchi, nbri})
+        {
+            const polyPatch& pp = pbm[p];
+            forAll(pp, i)
+            {
+                touched[cellRegion[own[pp.start() + i]]] = true;
+            }
+        }
+        foamCompat::listCombineAllGather(touched, orEqOp<bool>());
+        label first = -1;
+        forAll(touched, r)
+        {
+            if (!touched[r])
+            {
+                continue;
+            }
+            const label rr = root(r);
+            if (first < 0)
+            {
+                first = rr;
+            }
+            else if (rr != first)
+            {
+                group[rr] = first;
+            }
+        }
+    }
+    labelList groupIndex(nRegions, -1);
+    label nGroups = 0;
+    forAll(group, r)
+    {
+        label& gi = groupIndex[root(r)];
+        if (gi < 0)
+        {
+            gi = nGroups++;
+        }
+    }
+    if (nGroups < 2)
+    {
+        return false;
+    }
+    labelList cellGroup(m.nCells());
+    forAll(cellGroup, celli)
+    {
+        cellGroup[celli] = groupIndex[root(cellRegion[celli])];
+    }
+
+    // Each region needs control points of its own; else one graph for all,
+    // as before regions were told apart
+    boolList controlled(nGroups, false);
+    for (const labelHashSet* set : {&controlPatches_, &cornerPatches_})
+    {
+        for (const label patchi : set->toc())
+        {
+            const polyPatch& pp = pbm[patchi];
+            forAll(pp, i)
+            {
+                controlled[cellGroup[own[pp.start() + i]]] = true;
+            }
+        }
+    }
+    foamCompat::listCombineAllGather(controlled, orEqOp<bool>());
+    if (foamCompat::found(controlled, false))
+    {
+        Info<< typeName << ": " << nGroups << " disconnected mesh regions, "
+            << "not all with a control patch of their own: one graph for "
+            << "all of them" << endl;
+        return false;
+    }
+
+    Info<< typeName << ": " << nGroups << " disconnected mesh regions "
+        << "(graphPerRegion): a graph for each, of its own control patches"
+        << endl;
+    for (label gi = 0; gi < nGroups; ++gi)
+    {
+        bitSet cells(m.nCells());
+        forAll(cellGroup, celli)
+        {
+            if (cellGroup[celli] == gi)
+            {
+                cells.set(celli);
+            }
+        }
+        regions_.emplace_back(new regionMotion(*this, cells, gi));
+    }
+    return true;
 }
 
 
@@ -175,6 +399,10 @@ void Foam::delaunayGraphMotion::holdAtRest
 void Foam::delaunayGraphMotion::makeControls()
 {
     clearGraphs();
+    if (makeRegions())
+    {
+        return;
+    }
 
     DynamicList<label> heldPoints;
     makeZone(heldPoints);
@@ -187,7 +415,8 @@ void Foam::delaunayGraphMotion::makeControls()
         new delaunayGraphSpace
         (
             mesh(), points0(), graphScale_, coeffDict(),
-            graphScaleFromDiffusivity_
+            graphScaleFromDiffusivity_,
+            zonePoints_.size() ? &zonePoints_ : nullptr
         )
     );
     if (space_->scaleDropped().size())
@@ -276,7 +505,7 @@ void Foam::delaunayGraphMotion::makeControls()
         }
     }
 
-    Info<< typeName << ": " << space_->nDim() << "D graph of "
+    Info<< typeName << regionTag() << ": " << space_->nDim() << "D graph of "
         << controls_->size() << " control points from patches "
         << flatOutput(patchNames);
     if (cornerPatches_.size())
@@ -315,6 +544,7 @@ void Foam::delaunayGraphMotion::makeControls()
 
 void Foam::delaunayGraphMotion::clearGraphs()
 {
+    regions_.clear();
     graphUpdate_.clear();
     nearWall_.reset();
     nearWallGroups_.clear();
@@ -476,7 +706,8 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
             labelHashSet sliding;
             for (const word& name : constraints_->patchNames())
             {
-                const label patchi = mesh().boundaryMesh().findPatchID(name);
+                const label patchi =
+                    foamCompat::findPatch(foamCompat::boundary(mesh()), name);
                 if (patchi >= 0) sliding.insert(patchi);
             }
             for (label i = 0; i < nOwn; ++i)
@@ -717,6 +948,33 @@ Foam::delaunayGraphMotion::delaunayGraphMotion
 {}
 
 
+Foam::delaunayGraphMotion::delaunayGraphMotion
+(
+    const delaunayGraphMotion& whole,
+    const bitSet& cells,
+    const label regioni
+)
+:
+    mesh_(whole.mesh_),
+    coeffsName_(whole.coeffsName_),
+    extraEntries_(whole.extraEntries_),
+    controlPatches_(whole.controlPatches_),
+    cornerPatches_(whole.cornerPatches_),
+    graphUpdateType_(whole.graphUpdateType_),
+    maxSubSteps_(whole.maxSubSteps_),
+    writeGraph_(whole.writeGraph_),
+    checkMeshMotion_(whole.checkMeshMotion_),
+    mapping_(whole.mapping_),
+    mirrorSlipPatches_(whole.mirrorSlipPatches_),
+    graphScale_(whole.graphScale_),
+    graphScaleFromDiffusivity_(whole.graphScaleFromDiffusivity_),
+    graphPerRegion_(false),
+    regionCells_(cells),
+    regioni_(regioni),
+    nearWallScale_(whole.nearWallScale_)
+{}
+
+
 // * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
 
 Foam::delaunayGraphMotion::~delaunayGraphMotion()
@@ -760,9 +1018,14 @@ Foam::delaunayGraphMotion::curPoints() const
 
 void Foam::delaunayGraphMotion::solve()
 {
-    if (!controls_)
+    if (!controls_ && regions_.empty())
     {
         makeControls();
+    }
+    if (regions_.size())
+    {
+        solveRegions();
+        return;
     }
 
     // Displacement at the current configuration, before the update
@@ -770,8 +1033,12 @@ void Foam::delaunayGraphMotion::solve()
 
     // The prescribed displacement, once a step: the constraints' evaluation
     // inserts it (evaluating it here too computed a
-    // sixDoFRigidBodyDisplacement body's forces and motion twice a step)
-    pointDisplacement().boundaryFieldRef().updateCoeffs();
+    // sixDoFRigidBodyDisplacement body's forces and motion twice a step).
+    // A region's motion: the whole mesh's did (solveRegions)
+    if (regionCells_.empty())
+    {
+        pointDisplacement().boundaryFieldRef().updateCoeffs();
+    }
 
     // The control points' targets: the prescribed values themselves, not
     // what OpenFOAM's constraint patches make of them where they meet
@@ -836,6 +1103,29 @@ void Foam::delaunayGraphMotion::solve()
     nearWallShare_.clear();
 
     writeLog(stats, from);
+}
+
+
+void Foam::delaunayGraphMotion::solveRegions()
+{
+    const vectorField oldDisp(pointDisplacement().primitiveField());
+    pointDisplacement().boundaryFieldRef().updateCoeffs();
+
+    // Each region's from the step's start (a region's motion uses the whole
+    // field as its scratch space); its cells hold only its points, so that
+    // the regions' accepted motions make a valid mesh together
+    vectorField disp(oldDisp);
+    for (const std::unique_ptr<delaunayGraphMotion>& region : regions_)
+    {
+        pointDisplacement().primitiveFieldRef() = oldDisp;
+        region->solve();
+        const vectorField& D = pointDisplacement().primitiveField();
+        for (const label pointi : region->zonePoints_)
+        {
+            disp[pointi] = D[pointi];
+        }
+    }
+    pointDisplacement().primitiveFieldRef().transfer(disp);
 }
 
 

@@ -132,6 +132,24 @@ private:
             //  whole mesh
             word cellZoneName_;
 
+            //- graphPerRegion: a mesh of disconnected regions (an overset
+            //  mesh and its background) moves each by a graph of its own
+            bool graphPerRegion_ = true;
+
+
+        // A mesh of disconnected regions (graphPerRegion)
+
+            //- A region's motion, made by the whole mesh's (regions_)
+            class regionMotion;
+
+            //- The regions' motions, else empty (one region, or the mesh's
+            //  motion is a region's)
+            std::vector<std::unique_ptr<delaunayGraphMotion>> regions_;
+
+            //- A region's motion: its cells and its index, else empty, -1
+            bitSet regionCells_;
+            label regioni_ = -1;
+
 
         // Made at the first step, again after a topology change
 
@@ -274,8 +292,22 @@ private:
                 const delaunayGraph::combineFunction& combine
             );
 
-            //- With a cell zone: its cells, points and held points
+            //- With a cell zone or as a region's motion: its cells, points
+            //  and held points
             void makeZone(DynamicList<label>& heldPoints);
+
+            //- With graphPerRegion, a mesh of several disconnected regions
+            //  (those a cyclicAMI joins are one), each with control points
+            //  of its own: a motion per region (regions_). Whether made
+            bool makeRegions();
+
+            //- The step of a mesh of regions: each region's motion from
+            //  the displacement of the step's start, its points' result
+            //  kept
+            void solveRegions();
+
+            //- The region's name in the log (" region <i>"), else empty
+            word regionTag() const;
 
             //- The held points that no condition prescribes at rest in U
             void holdAtRest(vectorField& U) const;
@@ -311,6 +343,15 @@ private:
                 const locatedDelaunayGraph& from
             ) const;
 
+
+        //- Construct a region's motion (regionMotion): the settings of
+        //  the whole mesh's motion, the region's cells
+        delaunayGraphMotion
+        (
+            const delaunayGraphMotion& whole,
+            const bitSet& cells,
+            const label regioni
+        );
 
         //- No copy construct
         delaunayGraphMotion(const delaunayGraphMotion&) = delete;

@@ -280,6 +280,8 @@ void Foam::delaunayGraphMotion::readCoeffs()
     nearWallScale_ = delaunayGraphOptions::get<scalar>(dict, "nearWall");
     mirrorSlipPatches_ =
         delaunayGraphOptions::get<bool>(dict, "mirrorSlipPatches");
+    graphPerRegion_ =
+        delaunayGraphOptions::get<bool>(dict, "graphPerRegion");
 
     if (nearWallScale_ < 0 || nearWallScale_ > 10)
     {
@@ -456,9 +458,10 @@ void Foam::delaunayGraphMotion::checkUserMistakes() const
     const polyBoundaryMesh& pbm = foamCompat::boundary(mesh());
     DynamicList<word> slidingWalls;
 
-    // An overset mesh's prescribed boundary is a control patch, but one
-    // graph maps every mesh region, where displacementLaplacian solves each
-    // apart: the mesh it overlaps deforms there
+    // An overset mesh's prescribed boundary is a control patch: of its own
+    // region's graph (graphPerRegion), else of the one graph of every
+    // region, where displacementLaplacian solves each apart: the mesh it
+    // overlaps would deform there
     DynamicList<word> oversetControls;
     for (const label patchi : controlPatches_.sortedToc())
     {
@@ -471,9 +474,17 @@ void Foam::delaunayGraphMotion::checkUserMistakes() const
     {
         Info<< typeName << ": the overset patch(es) "
             << flatOutput(oversetControls) << " prescribe the displacement: "
-            << "control points. One graph maps every mesh region, so the "
-            << "mesh they overlap deforms near them (displacementLaplacian "
-            << "moves each region apart)" << endl;
+            << "control points";
+        if (graphPerRegion_)
+        {
+            Info<< " of their region's graph" << endl;
+        }
+        else
+        {
+            Info<< ". graphPerRegion false: one graph maps every mesh "
+                << "region, so the mesh they overlap deforms near them "
+                << "(displacementLaplacian moves each region apart)" << endl;
+        }
     }
     forAll(pbm, patchi)
     {
@@ -555,7 +566,7 @@ void Foam::delaunayGraphMotion::writeLog
     const scalar tCheck = returnReduce(stats.checkTime, maxOp<scalar>());
     const scalar tBlend = returnReduce(stats.blendTime, maxOp<scalar>());
 
-    Info<< typeName << ": graph ";
+    Info<< typeName << regionTag() << ": graph ";
     if (graphUpdate_.valid() && graphUpdate_->rebuilt(g))
     {
         Info<< "of time " << g->timeName() << ", ";
@@ -627,7 +638,15 @@ void Foam::delaunayGraphMotion::writeGraphVTK
         time().globalPath()/"postProcessing"/"delaunayGraph"/timeName
     );
     mkDir(dir);
-    OFstream os(dir/"graph.vtk");
+    OFstream os
+    (
+        dir
+       /(
+            regioni_ < 0
+          ? word("graph.vtk")
+          : word("graph_region" + Foam::name(regioni_) + ".vtk")
+        )
+    );
     os.precision(12);
 
     const std::vector<double> x(g.allPoints(y.data()));

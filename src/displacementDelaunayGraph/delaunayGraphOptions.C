@@ -97,6 +97,14 @@ const option options[] =
         "bound the mesh, so that these slide with the motion beside them",
         true
     },
+    {
+        "graphPerRegion", "bool", "true", "true",
+        "a mesh of disconnected regions (an overset mesh and its "
+        "background; regions a cyclicAMI joins count as one), each with "
+        "control patches of its own, moves each region by a graph of its "
+        "own control points",
+        true
+    },
 };
 
 } // End anonymous namespace

@@ -173,7 +173,8 @@ Foam::delaunayGraphSpace::delaunayGraphSpace
     const pointField& points0,
     const vector& scale,
     const dictionary& dict,
-    const bool optionalScale
+    const bool optionalScale,
+    const bitSet* subset
 )
 :
     mesh_(mesh),
@@ -221,6 +222,26 @@ Foam::delaunayGraphSpace::delaunayGraphSpace
         mappedPoints_ = foamCompat::identity(mesh_.nPoints());
         pointToMapped_ = foamCompat::identity(mesh_.nPoints());
     }
+
+    // A zone's or a region's: the others are neither located nor mapped
+    if (subset)
+    {
+        labelList index(mappedPoints_.size(), -1);
+        DynamicList<label> kept(mappedPoints_.size());
+        forAll(mappedPoints_, i)
+        {
+            if (subset->test(mappedPoints_[i]))
+            {
+                index[i] = kept.size();
+                kept.append(mappedPoints_[i]);
+            }
+        }
+        for (label& i : pointToMapped_)
+        {
+            i = index[i];
+        }
+        mappedPoints_.transfer(kept);
+    }
 }
 
 
@@ -250,8 +271,11 @@ void Foam::delaunayGraphSpace::unproject
     D.setSize(mesh_.nPoints());
     forAll(D, pointi)
     {
-        const double* d = &disp[nd*pointToMapped_[pointi]];
-        D[pointi] = cmptDivide(unprojectVector(d), scale_);
+        const label i = pointToMapped_[pointi];
+        D[pointi] =
+            i < 0
+          ? Zero
+          : cmptDivide(unprojectVector(&disp[nd*i]), scale_);
     }
 }
 

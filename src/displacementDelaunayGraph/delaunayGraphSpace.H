@@ -67,6 +67,7 @@ SourceFiles
 #define delaunayGraphSpace_H
 
 #include "polyMesh.H"
+#include "bitSet.H"
 
 #include <vector>
 
@@ -106,11 +107,12 @@ class delaunayGraphSpace
         boolList inLayer_;
 
         //- Mesh points that are located and mapped: all in 3D, the front
-        //  layer in 2D
+        //  layer in 2D (of a subset: those in it)
         labelList mappedPoints_;
 
         //- For every mesh point its index in mappedPoints_: in 2D a
-        //  back-layer point takes its front partner's displacement
+        //  back-layer point takes its front partner's displacement; -1
+        //  for a point outside the subset
         labelList pointToMapped_;
 
 
@@ -161,15 +163,17 @@ public:
         //  the factors of the graph's coordinates (the entry graphScale of
         //  dict, named in its errors). Factors that cannot serve are a
         //  FatalIOError, or with optionalScale (factors the user did not
-        //  give) none are used and scaleDropped() says why. A reduction:
-        //  every processor constructs it.
+        //  give) none are used and scaleDropped() says why. With a subset
+        //  (a zone's or a region's points, whole cells' in 2D) only its
+        //  points are mapped. A reduction: every processor constructs it.
         delaunayGraphSpace
         (
             const polyMesh& mesh,
             const pointField& points0,
             const vector& scale,
             const dictionary& dict,
-            const bool optionalScale = false
+            const bool optionalScale = false,
+            const bitSet* subset = nullptr
         );
 
 
@@ -205,7 +209,8 @@ public:
             return mappedPoints_;
         }
 
-        //- For every mesh point its index in mappedPoints()
+        //- For every mesh point its index in mappedPoints(), -1 if it is
+        //  not mapped (outside the subset)
         const labelList& pointToMapped() const
         {
             return pointToMapped_;
@@ -229,7 +234,8 @@ public:
         std::vector<double> projectMapped(const UList<vector>& pf) const;
 
         //- The displacement of every mesh point from that of the mapped
-        //  points (nDim() per point); a 2D graph has no normal displacement
+        //  points (nDim() per point), zero where not mapped; a 2D graph has
+        //  no normal displacement
         void unproject(const double* disp, vectorField& D) const;
 
         //- A position of the graph's space in 3D: in 2D on the front

@@ -64,7 +64,10 @@ Description
     rotation-aware one for the steps it refuses. By default the control
     points' mirror images across the flat sliding patches that bound the
     mesh join the graph (mirrorSlipPatches), so that those patches slide
-    with the motion beside them. graphScale triangulates the graph in
+    with the motion beside them. A mesh of disconnected regions (an
+    overset mesh and its background) is moved by a graph per region, of
+    the region's own control patches (graphPerRegion; regions a cyclicAMI
+    joins are one). graphScale triangulates the graph in
     scaled coordinates, which joins points across a direction as a
     directional diffusivity does; without it, a 'diffusivity directional
     (k)' left in the case gives the factors 1/sqrt(k). An affine motion of
@@ -121,6 +124,10 @@ Usage
         // (exact for affine motions symmetric about them only)
         mirrorSlipPatches   true;
 
+        // A mesh of disconnected regions (an overset mesh and its
+        // background): a graph for each, of its own control patches
+        graphPerRegion      true;
+
         // Factors of the coordinates the graph is triangulated in, along
         // x, y and z: below 1 joins points across that direction
         graphScale          (1 1 1);
@@ -149,11 +156,12 @@ Usage
         cornerPointPatches | Patches by their corners  | no | ()
         nearWall           | Near-wall blend's scale (0: off) | no | 2
         mirrorSlipPatches  | Images across sliding planes | no | true
+        graphPerRegion     | A graph per disconnected region | no | true
     \endtable
 
     The entries and their defaults are those of delaunayGraphOptions, the
     one list that the solver reads and checks them by (an unknown entry's
-    FatalIOError prints it); the last three serve special set-ups.
+    FatalIOError prints it); the last four serve special set-ups.
 
     With graphUpdate fixed the graph is built once on points0 and each step
     maps the total displacement while that graph stays valid: the mesh is

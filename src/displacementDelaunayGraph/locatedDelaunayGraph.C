@@ -93,15 +93,21 @@ const Foam::bitSet& Foam::locatedDelaunayGraph::straddlingCells
         };
         forAll(faces, facei)
         {
+            // A point not mapped (outside a zone or region): no element
+            auto element = [&](const label pointi)
+            {
+                const label i = pointToMapped[pointi];
+                return i < 0 ? label(-1) : label(weights_.elements[i]);
+            };
             const face& f = faces[facei];
-            label e = weights_.elements[pointToMapped[f[0]]];
+            label e = element(f[0]);
             if (e < 0 || !weights_.occupied[e])
             {
                 e = -1;
             }
             for (label k = 1; e >= 0 && k < f.size(); ++k)
             {
-                if (weights_.elements[pointToMapped[f[k]]] != e)
+                if (element(f[k]) != e)
                 {
                     e = -1;
                 }

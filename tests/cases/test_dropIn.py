@@ -387,10 +387,14 @@ def overLaplacianHeatTransfer_oversetBoundaryIsAControlPatch(runDir):
     moved 0.2 along x by a uniformFixedValue, free's patchType overset)
     with only the solver's name changed, moved to t = 1: ours takes the
     overset patch's prescribed motion (it stopped at t = 0.5 with the
-    graph built without it), every written mesh valid, the overset mesh
-    moved as the shipped solver moves it (a translation: exactly, where
-    the Laplacian's is to its solver's tolerance). The background mesh it
-    overlaps deforms (one graph maps both regions: docs/dropIn.md)"""
+    graph built without it) and gives each of the two disconnected mesh
+    regions a graph of its own (graphPerRegion): every written mesh
+    valid, the overset mesh moved as the shipped solver moves it (a
+    translation: exactly, where the Laplacian's is to its solver's
+    tolerance), the background it overlaps not moved at all (to the bit;
+    with one graph for both it deformed to 38.7 degrees of
+    non-orthogonality), the worst non-orthogonality within 1e-3 degrees of
+    the shipped solver's"""
     cases = {}
     for label in ('shipped', 'ours'):
         case = openfoamTutorial(runDir, OVERSET, label)
@@ -416,16 +420,29 @@ def overLaplacianHeatTransfer_oversetBoundaryIsAControlPatch(runDir):
     p0 = shipped.points()
     times = [t for t in case.times() if float(t) > 0]
     check(len(times) == 5, 'written times %s' % times)
+    check('2 disconnected mesh regions (graphPerRegion)' in log,
+          'no graph per region:\n' + log[-3000:])
     worst = 0
+    nonOrth = {'ours': 0, 'shipped': 0}
     for t in times:
-        checkMesh(case, t)
+        nonOrth['ours'] = max(nonOrth['ours'], checkMesh(case, t)['maxNonOrth'])
+        nonOrth['shipped'] = max(nonOrth['shipped'],
+                                 checkMesh(shipped, t)['maxNonOrth'])
         theirs, ours = shipped.points(t), case.points(t)
         moved = np.linalg.norm(theirs - p0, axis=1) > 1e-9
         if float(t) > 0.1:
             check(moved.sum() > 100, 'the overset mesh did not move by %s' % t)
         motion = np.abs(theirs[moved] - p0[moved]).max()
         worst = max(worst, np.abs(ours[moved] - theirs[moved]).max()/motion)
+        check(np.array_equal(ours[~moved], p0[~moved]),
+              'the background moved by %.3g at %s'
+              % (np.abs(ours[~moved] - p0[~moved]).max(), t))
     check(worst < 1e-5, "the overset mesh %.3g of its motion from the "
           "shipped solver's" % worst)
+    check(nonOrth['ours'] <= nonOrth['shipped'] + 1e-3,
+          'worst non-orthogonality %(ours)g against the shipped %(shipped)g'
+          % nonOrth)
     return ('valid at %d written times; the overset mesh within %.2g of its '
-            "motion of displacementLaplacian's" % (len(times), worst))
+            "motion of displacementLaplacian's, the background unmoved to "
+            'the bit; worst non-orthogonality %.3g deg (shipped %.3g)'
+            % (len(times), worst, nonOrth['ours'], nonOrth['shipped']))

@@ -27,7 +27,14 @@ Description
 #ifndef foamCompat_cyclicAMIPolyPatch_H
 #define foamCompat_cyclicAMIPolyPatch_H
 #include "coupledPolyPatch.H"
-namespace Foam { class cyclicAMIPolyPatch : public coupledPolyPatch {}; }
+namespace Foam
+{
+class cyclicAMIPolyPatch : public coupledPolyPatch
+{
+public:
+    label neighbPatchID() const { return -1; }
+};
+}
 #endif
 
 // ************************************************************************* //
