@@ -17,7 +17,7 @@ import sys
 import numpy as np
 
 from caseTestLib import (Case, HERE, check, checkMesh, checkMeshAllTimes,
-                         movingCone, movingConeTutorial, newCase,
+                         decompose, movingCone, movingConeTutorial, newCase,
                          readPatchPointLabels, test)
 
 
@@ -394,9 +394,10 @@ def overLaplacianHeatTransfer_oversetBoundaryIsAControlPatch(runDir):
     tolerance), the background it overlaps not moved at all (to the bit;
     with one graph for both it deformed to 38.7 degrees of
     non-orthogonality), the worst non-orthogonality within 1e-3 degrees of
-    the shipped solver's"""
+    the shipped solver's; on 2 processors (both regions cut) as in serial
+    to 1e-15"""
     cases = {}
-    for label in ('shipped', 'ours'):
+    for label in ('shipped', 'ours', 'parallel'):
         case = openfoamTutorial(runDir, OVERSET, label)
         shutil.rmtree(case.file('0'), ignore_errors=True)
         for entry, value in [('writeInterval', '2'), ('writeFormat', 'ascii'),
@@ -408,11 +409,16 @@ def overLaplacianHeatTransfer_oversetBoundaryIsAControlPatch(runDir):
         case.run('topoSet')
         shutil.copytree(case.file('0.orig'), case.file('0'))
         case.run('setFields')
-        if label == 'ours':
+        if label != 'shipped':
             check(dropIn(case) == [('displacementLaplacian',
                                     'displacementDelaunayGraph')],
                   'not replaced')
-        cases[label] = (case, case.run('moveDynamicMesh'))
+        if label == 'parallel':
+            decompose(case, 2, 'n (2 1 1);')
+            cases[label] = (case, case.run('moveDynamicMesh', np_=2))
+            case.run('reconstructPar')
+        else:
+            cases[label] = (case, case.run('moveDynamicMesh'))
     case, log = cases['ours']
     check('overset patch(es) 1(free) prescribe the displacement' in log,
           'free is no control patch:\n' + log[-3000:])
@@ -442,7 +448,12 @@ def overLaplacianHeatTransfer_oversetBoundaryIsAControlPatch(runDir):
     check(nonOrth['ours'] <= nonOrth['shipped'] + 1e-3,
           'worst non-orthogonality %(ours)g against the shipped %(shipped)g'
           % nonOrth)
+    par = cases['parallel'][0]
+    check(par.times() == case.times(), 'parallel times %s' % par.times())
+    apart = max(np.abs(par.points(t) - case.points(t)).max() for t in times)
+    check(apart < 1e-15, 'parallel differs from serial by %.3g' % apart)
     return ('valid at %d written times; the overset mesh within %.2g of its '
             "motion of displacementLaplacian's, the background unmoved to "
-            'the bit; worst non-orthogonality %.3g deg (shipped %.3g)'
-            % (len(times), worst, nonOrth['ours'], nonOrth['shipped']))
+            'the bit; worst non-orthogonality %.3g deg (shipped %.3g); '
+            '2 processors to %.2g'
+            % (len(times), worst, nonOrth['ours'], nonOrth['shipped'], apart))
