@@ -236,18 +236,26 @@ void Foam::delaunayGraphMotion::makeZone
     }
     heldAtRest_.transfer(atRest);
 
+    // Counted once (a point on processor faces is on each side's list)
+    const auto master = syncTools::getMasterPoints(m);
+    auto nUnique = [&master](const auto& points)
+    {
+        label n = 0;
+        for (const label pointi : points)
+        {
+            n += bool(master[pointi]);
+        }
+        return returnReduce(n, sumOp<label>());
+    };
     if (regionCells_.size())
     {
         Info<< typeName << regionTag() << ": "
             << returnReduce(label(zoneCells_.count()), sumOp<label>())
-            << " cells, "
-            << returnReduce(label(zonePoints_.count()), sumOp<label>())
-            << " points" << endl;
+            << " cells, " << nUnique(zonePoints_) << " points" << endl;
         return;
     }
     Info<< typeName << ": cellZone " << cellZoneName_ << ", "
-        << returnReduce(label(zonePoints_.count()), sumOp<label>())
-        << " points, " << returnReduce(heldPoints.size(), sumOp<label>())
+        << nUnique(zonePoints_) << " points, " << nUnique(heldPoints)
         << " of them held where it ends" << endl;
 }
 
