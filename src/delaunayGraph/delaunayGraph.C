@@ -225,6 +225,59 @@ bool moveLevel
     return false;
 }
 
+inline double sqr(const double x)
+{
+    return x*x;
+}
+
+
+//- The circumsphere of a simplex (dim + 1 points, dim coordinates each):
+//  centre c and squared radius; false if it is flat to round-off
+bool circumsphere(const int dim, const double* const* v, double* c, double& r2)
+{
+    // 2 (v_k - v_0) . c' = |v_k - v_0|^2, c' = c - v_0: Cramer's rule
+    double A[3][3] = {}, b[3] = {};
+    for (int k = 0; k < dim; ++k)
+    {
+        for (int a = 0; a < dim; ++a)
+        {
+            A[k][a] = 2*(v[k + 1][a] - v[0][a]);
+            b[k] += sqr(v[k + 1][a] - v[0][a]);
+        }
+    }
+    auto det = [dim](const double M[3][3])
+    {
+        return
+            dim == 2
+          ? M[0][0]*M[1][1] - M[0][1]*M[1][0]
+          : M[0][0]*(M[1][1]*M[2][2] - M[1][2]*M[2][1])
+          - M[0][1]*(M[1][0]*M[2][2] - M[1][2]*M[2][0])
+          + M[0][2]*(M[1][0]*M[2][1] - M[1][1]*M[2][0]);
+    };
+    const double d = det(A);
+    // Flat to round-off: the rows' size to the power dim
+    double L2 = 0;
+    for (int k = 0; k < dim; ++k) L2 = std::max(L2, b[k]);
+    if (!(std::abs(d) > 1e-12*std::pow(4*L2, 0.5*dim)))
+    {
+        return false;
+    }
+    r2 = 0;
+    for (int a = 0; a < dim; ++a)
+    {
+        double M[3][3];
+        for (int k = 0; k < 3; ++k)
+        {
+            for (int l = 0; l < 3; ++l) M[k][l] = A[k][l];
+        }
+        for (int k = 0; k < dim; ++k) M[k][a] = b[k];
+        const double ca = det(M)/d;
+        c[a] = v[0][a] + ca;
+        r2 += ca*ca;
+    }
+    return true;
+}
+
 } // End anonymous namespace
 
 
@@ -260,6 +313,207 @@ std::unique_ptr<graph> buildAndLocate
     stats.locateTime += watch.seconds();
 
     return g;
+}
+
+
+std::unique_ptr<graph> patchGraph
+(
+    const graph& g,
+    const pointWeights& w,
+    const std::vector<std::size_t>& elements,
+    const double* P,
+    const double* X,
+    pointWeights& wPatched,
+    std::vector<std::size_t>& which,
+    motionStats& stats,
+    const combineFunction& combine
+)
+{
+    const int dim = g.dim();
+    const int nv = dim + 1;
+    const std::size_t nc = g.nControlPoints();
+    if (w.nVerts != nv || w.occupied.size() != g.nElements())
+    {
+        throw error("patchGraph: the points were not located in this graph");
+    }
+
+    // The points of the repaired elements, at the other configuration
+    std::vector<char> repaired(g.nElements(), 0);
+    for (const std::size_t e : elements)
+    {
+        repaired[e] = 1;
+    }
+    which.clear();
+    std::vector<double> Pw;
+    for (std::size_t p = 0; p < w.size(); ++p)
+    {
+        if (repaired[w.elements[p]])
+        {
+            which.push_back(p);
+            Pw.insert(Pw.end(), P + dim*p, P + dim*(p + 1));
+        }
+    }
+    const std::size_t nw = which.size();
+
+    // The other graph: of the control points near the repaired elements
+    // (their vertices and those vertices' graph neighbours), grown until
+    // every element that holds a re-located point is an element of the
+    // Delaunay graph of all control points at X (no control point inside
+    // its circumsphere) with no virtual corner: those points are then
+    // located as in a graph rebuilt whole at X. The additions are combined
+    // over the processors, so that every one grows the same subset
+    const std::vector<int>& nbrStart = g.neighbourStart();
+    const std::vector<int>& nbrs = g.neighbours();
+    std::vector<char> inSubset(nc, 0);
+    auto addRing = [&](const std::vector<int>& of)
+    {
+        for (const int v : of)
+        {
+            for (int k = nbrStart[v]; k < nbrStart[v + 1]; ++k)
+            {
+                if (std::size_t(nbrs[k]) < nc) inSubset[nbrs[k]] = 1;
+            }
+        }
+    };
+    {
+        std::vector<int> seeds;
+        for (const std::size_t e : elements)
+        {
+            for (int j = 0; j < nv; ++j)
+            {
+                const int v = g.elements()[nv*e + j];
+                seeds.push_back(v);
+                if (std::size_t(v) < nc) inSubset[v] = 1;
+            }
+        }
+        addRing(seeds);
+    }
+
+    constexpr int maxGrowths = 8;
+    std::unique_ptr<graph> other;
+    std::vector<int> subset;
+    pointWeights wOther;
+    for (int growth = 0; ; ++growth)
+    {
+        subset.clear();
+        std::vector<double> XS;
+        for (std::size_t i = 0; i < nc; ++i)
+        {
+            if (inSubset[i])
+            {
+                subset.push_back(int(i));
+                XS.insert(XS.end(), X + dim*i, X + dim*(i + 1));
+            }
+        }
+        wOther = pointWeights();
+        other = buildAndLocate
+        (
+            dim, XS.data(), subset.size(), Pw.data(), nw, wOther, stats,
+            nullptr, combine
+        );
+
+        // What the subset lacks: control points inside the circumsphere of
+        // an element that holds a point (the elements tested once each),
+        // and a ring more where a point is in one with a virtual corner
+        std::vector<char> add(nc + 1, 0);
+        std::vector<char> tested(other->nElements(), 0);
+        const std::vector<double>& xo = other->points();
+        for (std::size_t k = 0; k < nw; ++k)
+        {
+            const int e = wOther.elements[k];
+            if (tested[e]) continue;
+            tested[e] = 1;
+            const double* v[4];
+            bool corner = false;
+            for (int j = 0; j < nv; ++j)
+            {
+                const int vi = other->elements()[nv*e + j];
+                corner = corner || std::size_t(vi) >= subset.size();
+                v[j] = &xo[dim*vi];
+            }
+            double c[3], r2;
+            if (corner || !circumsphere(dim, v, c, r2))
+            {
+                add[nc] = 1;
+                continue;
+            }
+            for (std::size_t i = 0; i < nc; ++i)
+            {
+                if (inSubset[i]) continue;
+                double d2 = 0;
+                for (int a = 0; a < dim; ++a) d2 += sqr(X[dim*i + a] - c[a]);
+                if (d2 < r2*(1 - 1e-10)) add[i] = 1;
+            }
+        }
+        if (combine)
+        {
+            combine(add);
+        }
+        if (std::find(add.begin(), add.end(), 1) == add.end())
+        {
+            break;
+        }
+        if (growth == maxGrowths)
+        {
+            // No local graph of so few: the whole rebuild's locations
+            subset.clear();
+            wOther = pointWeights();
+            other = buildAndLocate
+            (
+                dim, X, nc, Pw.data(), nw, wOther, stats, nullptr, combine
+            );
+            break;
+        }
+        if (add[nc])
+        {
+            addRing(subset);
+        }
+        for (std::size_t i = 0; i < nc; ++i)
+        {
+            inSubset[i] = inSubset[i] || add[i];
+        }
+    }
+
+    std::unique_ptr<graph> patch(new graph(g, std::move(other), subset));
+
+    const int pointStart = int(patch->patchPointStart());
+    const int elementStart = int(patch->patchElementStart());
+    wPatched = w;
+    for (const std::size_t e : elements)
+    {
+        wPatched.occupied[e] = 0;
+    }
+    wPatched.occupied.insert
+    (
+        wPatched.occupied.end(), wOther.occupied.begin(), wOther.occupied.end()
+    );
+    for (std::size_t k = 0; k < nw; ++k)
+    {
+        const std::size_t p = which[k];
+        for (int j = 0; j < nv; ++j)
+        {
+            wPatched.vertices[nv*p + j] = wOther.vertices[nv*k + j] + pointStart;
+            wPatched.weights[nv*p + j] = wOther.weights[nv*k + j];
+        }
+        wPatched.elements[p] = wOther.elements[k] + elementStart;
+    }
+
+    // Mapped with virtual corners: counted again (a repaired point may
+    // have been, and may be)
+    wPatched.nOutside = 0;
+    for (std::size_t p = 0; p < wPatched.size(); ++p)
+    {
+        double virtualWeight = 0;
+        for (int j = 0; j < nv; ++j)
+        {
+            if (patch->controlOf(wPatched.vertices[nv*p + j]) < 0)
+            {
+                virtualWeight += std::abs(wPatched.weights[nv*p + j]);
+            }
+        }
+        wPatched.nOutside += (virtualWeight > 1e-6);
+    }
+    return patch;
 }
 
 

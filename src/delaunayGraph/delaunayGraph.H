@@ -29,7 +29,12 @@ Description
       control-point positions;
     - move: maps points with the graph from one control configuration to
       another, halving the step and rebuilding the graph at the intermediate
-      configuration wherever an element would invert.
+      configuration wherever an element would invert;
+    - patchGraph: the local repair of a graph whose elements that hold
+      points would invert: those points located anew, at another
+      configuration, in the Delaunay graph of a subset of the control
+      points grown until their elements are those of the Delaunay graph of
+      all (no control point in their circumspheres).
 
     Coordinates are flat arrays of doubles, dim per point.
 
@@ -191,6 +196,21 @@ public:
             const double* target = nullptr
         );
 
+        //- A patch of base (patchGraph): its elements and those of other,
+        //  a graph of the same control points at another configuration,
+        //  whose points are numbered after base's (elements, points); each
+        //  part moves its points to the control points y as it would alone
+        //  (allPoints). Reports itself nudged (a patch is not re-built
+        //  nudged: its points are at two configurations). base must
+        //  outlive it; locate throws. otherControls: the control points
+        //  (indices) other is of, if a subset
+        graph
+        (
+            const graph& base,
+            std::unique_ptr<graph> other,
+            const std::vector<int>& otherControls = std::vector<int>()
+        );
+
         //- No copy construct
         graph(const graph&) = delete;
 
@@ -240,6 +260,15 @@ public:
             double* gradient = nullptr
         ) const;
 
+        //- The control point graph point i moves with: i itself, the one
+        //  a patch's copy is of, or -1 for a virtual corner
+        int controlOf(std::size_t i) const;
+
+        //- The number of base's points and elements of a patch (the first
+        //  of its other graph's), else 0
+        std::size_t patchPointStart() const;
+        std::size_t patchElementStart() const;
+
         //- Graph neighbours of every graph point (control points, then
         //  virtual corners), CSR: those of point i are
         //  neighbours()[neighbourStart()[i] .. neighbourStart()[i + 1]).
@@ -279,6 +308,13 @@ public:
         (
             const double* controlPoints,
             const pointWeights* located = nullptr
+        ) const;
+
+        //- The elements nInverted counts, in order
+        std::vector<std::size_t> invertedElements
+        (
+            const double* controlPoints,
+            const pointWeights* located
         ) const;
 
         //- An element nInverted would count, nElements() if none: element
@@ -459,6 +495,29 @@ std::unique_ptr<graph> buildAndLocate
     pointWeights& w,
     motionStats& stats,
     const double* target = nullptr,
+    const combineFunction& combine = combineFunction()
+);
+
+//- The local repair of graph g where its elements `elements` (those that
+//  hold points of w and invert at a target: invertedElements) invert: the
+//  points of w in them located anew, at their positions P (dim each, every
+//  point of w: the configuration of X), in a graph of the nc control
+//  points at X. Returns the patch (graph(g, other)) and sets wPatched: w
+//  with those points in the other graph's elements, the repaired elements
+//  no longer occupied, and which: the points re-located. In a decomposed
+//  run every processor repairs its points of the same elements (told by
+//  the combined occupancy). The times go to stats; the other graph's
+//  occupancy is combined with combine, if given
+std::unique_ptr<graph> patchGraph
+(
+    const graph& g,
+    const pointWeights& w,
+    const std::vector<std::size_t>& elements,
+    const double* P,
+    const double* X,
+    pointWeights& wPatched,
+    std::vector<std::size_t>& which,
+    motionStats& stats,
     const combineFunction& combine = combineFunction()
 );
 

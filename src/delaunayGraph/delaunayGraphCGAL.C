@@ -89,6 +89,15 @@ public:
     mutable std::vector<int> neighbourStart_;
     mutable std::vector<int> neighbours_;
 
+    //- A patch: the graph patched, the other graph, the control points
+    //  the other's are (empty: the same), and the number of the former's
+    //  points and elements (the first of the other's)
+    const graph* base_ = nullptr;
+    std::unique_ptr<graph> other_;
+    std::vector<int> otherControls_;
+    std::size_t nBasePoints_ = 0;
+    std::size_t nBaseElements_ = 0;
+
     //- Make the graph neighbours from the elements
     void makeNeighbours(int dim) const
     {
@@ -572,6 +581,35 @@ public:
         }
     }
 
+    //- A patch (graph(base, other)): both graphs' arrays, other's point
+    //  indices after base's; no triangulation
+    graphDim(const graph::impl& base, const graph::impl& other)
+    {
+        nControl_ = base.nControl_;
+        nudged_ = true;
+        released_ = true;
+        nVertices_ = base.nVertices();
+        hull_ = base.hull_;
+        nBasePoints_ = base.points_.size()/Dim;
+        nBaseElements_ = base.flat_.size();
+
+        points_ = base.points_;
+        points_.insert
+        (
+            points_.end(), other.points_.begin(), other.points_.end()
+        );
+        elements_ = base.elements_;
+        elements_.reserve(base.elements_.size() + other.elements_.size());
+        for (const int v : other.elements_)
+        {
+            elements_.push_back(v + int(nBasePoints_));
+        }
+        flat_ = base.flat_;
+        flat_.insert(flat_.end(), other.flat_.begin(), other.flat_.end());
+        thin_ = base.thin_;
+        thin_.insert(thin_.end(), other.thin_.begin(), other.thin_.end());
+    }
+
     int dim() const
     {
         return Dim;
@@ -778,6 +816,24 @@ public:
         return nBad;
     }
 
+    //- The elements nInverted counts
+    void invertedList
+    (
+        const std::vector<double>& y,
+        const std::vector<char>* occupied,
+        std::vector<std::size_t>& found
+    ) const
+    {
+        const std::size_t nElem = flat_.size();
+        for (std::size_t ei = 0; ei < nElem; ++ei)
+        {
+            if (inverted(y, occupied, ei))
+            {
+                found.push_back(ei);
+            }
+        }
+    }
+
     //- The first element nInverted counts, element first tried first;
     //  nElements() if none
     std::size_t firstInverted
@@ -858,6 +914,47 @@ graph::graph
     {
         impl_.reset(new graphDim<3, cgal3>(points, nPoints, target));
     }
+}
+
+
+graph::graph
+(
+    const graph& base,
+    std::unique_ptr<graph> other,
+    const std::vector<int>& otherControls
+)
+{
+    if (!other || other->dim() != base.dim())
+    {
+        throw error("a patch needs another graph of the same dimension");
+    }
+    if
+    (
+        otherControls.empty()
+      ? other->nControlPoints() != base.nControlPoints()
+      : other->nControlPoints() != otherControls.size()
+    )
+    {
+        throw error("a patch's other graph is not of the control points given");
+    }
+    for (const int i : otherControls)
+    {
+        if (i < 0 || std::size_t(i) >= base.nControlPoints())
+        {
+            throw error("a patch's other graph's control point out of range");
+        }
+    }
+    if (base.dim() == 2)
+    {
+        impl_.reset(new graphDim<2, cgal2>(*base.impl_, *other->impl_));
+    }
+    else
+    {
+        impl_.reset(new graphDim<3, cgal3>(*base.impl_, *other->impl_));
+    }
+    impl_->base_ = &base;
+    impl_->other_ = std::move(other);
+    impl_->otherControls_ = otherControls;
 }
 
 
@@ -948,8 +1045,88 @@ const std::vector<int>& graph::neighbours() const
 }
 
 
+int graph::controlOf(std::size_t i) const
+{
+    const std::size_t nc = impl_->nControl_;
+    if (!impl_->other_)
+    {
+        return i < nc ? int(i) : -1;
+    }
+    if (i < impl_->nBasePoints_)
+    {
+        return impl_->base_->controlOf(i);
+    }
+    i -= impl_->nBasePoints_;
+    const std::vector<int>& sub = impl_->otherControls_;
+    if (sub.empty())
+    {
+        return i < nc ? int(i) : -1;
+    }
+    return i < sub.size() ? sub[i] : -1;
+}
+
+
+std::size_t graph::patchPointStart() const
+{
+    return impl_->nBasePoints_;
+}
+
+
+std::size_t graph::patchElementStart() const
+{
+    return impl_->nBaseElements_;
+}
+
+
+std::vector<std::size_t> graph::invertedElements
+(
+    const double* controlPoints,
+    const pointWeights* located
+) const
+{
+    const std::vector<double> y(allPoints(controlPoints));
+    const std::vector<char>* occupied =
+        occupiedOf(located, "invertedElements");
+    std::vector<std::size_t> found;
+    if (impl_->dim() == 2)
+    {
+        static_cast<const graphDim<2, cgal2>&>(*impl_)
+            .invertedList(y, occupied, found);
+    }
+    else
+    {
+        static_cast<const graphDim<3, cgal3>&>(*impl_)
+            .invertedList(y, occupied, found);
+    }
+    return found;
+}
+
+
 std::vector<double> graph::allPoints(const double* y, double* gradient) const
 {
+    if (impl_->other_)
+    {
+        // Each part as it alone would move
+        std::vector<double> all(impl_->base_->allPoints(y, gradient));
+        const std::vector<int>& sub = impl_->otherControls_;
+        std::vector<double> ySub;
+        if (sub.size())
+        {
+            const int dim = impl_->dim();
+            ySub.reserve(dim*sub.size());
+            for (const int i : sub)
+            {
+                ySub.insert(ySub.end(), y + dim*i, y + dim*(i + 1));
+            }
+        }
+        const std::vector<double> other
+        (
+            impl_->other_->allPoints(sub.empty() ? y : ySub.data())
+        );
+        all.insert(all.end(), other.begin(), other.end());
+        return all;
+    }
+
     const int dim = impl_->dim();
     const std::size_t n = impl_->nControl_;
     const std::vector<double>& x = impl_->points_;

@@ -581,7 +581,8 @@ std::vector<double> Foam::delaunayGraphMotion::moveFrom
     const std::vector<double>& Y,
     delaunayGraph::motionStats& stats,
     const delaunayGraph::mapping& map,
-    const delaunayGraph::combineFunction& combine
+    const delaunayGraph::combineFunction& combine,
+    const bool oneMap
 )
 {
     delaunayGraph::motion mv
@@ -589,7 +590,7 @@ std::vector<double> Foam::delaunayGraphMotion::moveFrom
         from.graph(), from.weights(), Y.data(), from.points().data(),
         space_->mappedPoints().size()
     );
-    mv.maxLevels = maxSubSteps_;
+    mv.maxLevels = oneMap ? 0 : maxSubSteps_;
     mv.map = map;
     mv.hooks.combineOccupied = combine;
     if (checkMeshMotion_)
@@ -616,6 +617,10 @@ std::vector<double> Foam::delaunayGraphMotion::moveFrom
     }
     catch (const delaunayGraph::error& err)
     {
+        if (oneMap)
+        {
+            throw;
+        }
         FatalErrorInFunction
             << "Delaunay graph motion of mesh " << mesh().name()
             << " at time " << foamCompat::timeName(time()) << ":" << nl
@@ -1077,12 +1082,48 @@ void Foam::delaunayGraphMotion::solve()
 
     // 2. The motion to Y, sub-stepped where the graph would invert,
     //    accepted by the check of the constrained displacement
-    const std::vector<double> disp
+    //    A graph repaired where it inverts (graphUpdate fixed) maps the
+    //    step in one map, or the step starts from a graph rebuilt whole
+    //    (its points at two configurations, a repair is not sub-stepped).
+    //    With the rotation-aware map alone, always rebuilt whole: a graph
+    //    on the turned configuration turns the mesh beside a body better
+    //    than the graph on points0 kept for all but the repaired points
+    //    (the case tests' wing3D at 30 degrees: 65.4 degrees of
+    //    non-orthogonality against 70.8 repaired)
+    std::vector<double> disp;
+    if (!from)
+    {
+        disp = space_->projectMapped(oldDisp);
+    }
+    else if
     (
-        from
-      ? moveFrom(*from, Y, stats, map, combine)
-      : space_->projectMapped(oldDisp)
-    );
+        from->patchTime().size()
+     && mapping_ == delaunayGraph::mapping::type::rotationAware
+    )
+    {
+        from = graphUpdate_->rebuildWhole(oldDisp, stats, combine);
+        disp = moveFrom(*from, Y, stats, map, combine);
+    }
+    else if (from->patchTime().size())
+    {
+        try
+        {
+            disp = moveFrom(*from, Y, stats, map, combine, true);
+        }
+        catch (const delaunayGraph::error&)
+        {
+            Info<< typeName << regionTag() << ": the graph repaired where "
+                << "it inverts does not map the step in one: rebuilt whole"
+                << endl;
+            acceptedDisp_.clear();
+            from = graphUpdate_->rebuildWhole(oldDisp, stats, combine);
+            disp = moveFrom(*from, Y, stats, map, combine);
+        }
+    }
+    else
+    {
+        disp = moveFrom(*from, Y, stats, map, combine);
+    }
     if (from && writeGraph_ && time().writeTime())
     {
         writeGraphVTK(from->graph(), Y, foamCompat::timeName(time()));

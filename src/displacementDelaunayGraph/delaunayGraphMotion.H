@@ -282,14 +282,17 @@ private:
 
             //- The motion from graph from to the control positions Y: the
             //  mapped displacement it reaches, accepted by the check
-            //  (checkMeshMotion). A FatalError if it cannot be made valid
+            //  (checkMeshMotion). A FatalError if it cannot be made valid;
+            //  with oneMap, one map of from (no halving) or
+            //  delaunayGraph::error
             std::vector<double> moveFrom
             (
                 const locatedDelaunayGraph& from,
                 const std::vector<double>& Y,
                 delaunayGraph::motionStats& stats,
                 const delaunayGraph::mapping& map,
-                const delaunayGraph::combineFunction& combine
+                const delaunayGraph::combineFunction& combine,
+                const bool oneMap = false
             );
 
             //- With a cell zone or as a region's motion: its cells, points

@@ -569,7 +569,14 @@ void Foam::delaunayGraphMotion::writeLog
     Info<< typeName << regionTag() << ": graph ";
     if (graphUpdate_.valid() && graphUpdate_->rebuilt(g))
     {
-        Info<< "of time " << g->timeName() << ", ";
+        Info<< "of time " << g->timeName();
+        if (g->patchTime().size())
+        {
+            Info<< " repaired at time " << g->patchTime() << " ("
+                << returnReduce(g->nPatched(), sumOp<label>())
+                << " points located anew)";
+        }
+        Info<< ", ";
     }
     if (g)
     {

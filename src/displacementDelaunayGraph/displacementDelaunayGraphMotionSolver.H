@@ -167,9 +167,14 @@ Usage
     maps the total displacement while that graph stays valid: the mesh is
     then a function of the boundary displacement alone, so an oscillation
     returns exactly to the original mesh. Where the graph on points0 would
-    invert, the step starts from a graph rebuilt on the current
-    configuration instead, kept for the next steps while it stays valid
-    (the log names its time; a restart starts from points0 again). With
+    invert, the step starts from that graph repaired: the mesh points in
+    the elements that would invert located anew at the current
+    configuration, in a local Delaunay graph of the control points there
+    (the elements that hold them those of a graph rebuilt whole), the other
+    points mapped as before; where the repair does not map the step in one,
+    from a graph rebuilt whole on the current configuration. Either is kept
+    for the next steps while it stays valid (the log names its time; a
+    restart starts from points0 again). With
     everyStep the graph is rebuilt on the current configuration at each
     time step and maps the increment, as the paper does for flap
     deployment. writeGraph writes the graph the step started from: with

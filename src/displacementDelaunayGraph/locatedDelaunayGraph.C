@@ -50,6 +50,55 @@ Foam::locatedDelaunayGraph::locatedDelaunayGraph
 }
 
 
+Foam::locatedDelaunayGraph::locatedDelaunayGraph
+(
+    const locatedDelaunayGraph& base,
+    const std::vector<double>& X,
+    const pointField& points0,
+    const vectorField& D,
+    const std::vector<double>& Y,
+    const word& timeName,
+    delaunayGraph::motionStats& stats,
+    const delaunayGraph::combineFunction& combine
+)
+:
+    space_(base.space_),
+    points_(base.points_),
+    disp_(base.disp_),
+    timeName_(base.timeName_),
+    patchTime_(timeName)
+{
+    const label nd = space_.nDim();
+
+    // The elements that invert, told alike on every processor (the
+    // occupancy is combined)
+    const std::vector<std::size_t> inverted
+    (
+        base.graph().invertedElements(Y.data(), &base.weights())
+    );
+
+    const std::vector<double> P(space_.projectMapped(points0 + D));
+    const std::vector<double> dC(space_.projectMapped(D));
+    std::vector<std::size_t> which;
+    graph_ = delaunayGraph::patchGraph
+    (
+        base.graph(), base.weights(), inverted, P.data(), X.data(),
+        weights_, which, stats, combine
+    );
+
+    // The re-located points move from there
+    for (const std::size_t p : which)
+    {
+        for (label k = 0; k < nd; ++k)
+        {
+            points_[nd*p + k] = P[nd*p + k];
+            disp_[nd*p + k] = dC[nd*p + k];
+        }
+    }
+    nPatched_ = label(which.size());
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 bool Foam::locatedDelaunayGraph::valid(const std::vector<double>& Y) const

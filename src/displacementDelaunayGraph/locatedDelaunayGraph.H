@@ -94,6 +94,12 @@ class locatedDelaunayGraph
         //- Time the graph was built for
         word timeName_;
 
+        //- A patch (the repair of another graph): the time of the
+        //  configuration it re-located points at, and how many (this
+        //  processor's), else empty and 0
+        word patchTime_;
+        label nPatched_ = 0;
+
         //- Cells that straddle the elements holding points, once found
         mutable std::unique_ptr<bitSet> straddling_;
 
@@ -133,7 +139,37 @@ public:
         );
 
 
+        //- The local repair of base, which must outlive it, where its
+        //  elements that hold points invert with the control points at Y:
+        //  the points they hold located anew, at the configuration points0
+        //  + D, in a graph of the control points there, X
+        //  (delaunayGraph::patchGraph); every other point as in base
+        locatedDelaunayGraph
+        (
+            const locatedDelaunayGraph& base,
+            const std::vector<double>& X,
+            const pointField& points0,
+            const vectorField& D,
+            const std::vector<double>& Y,
+            const word& timeName,
+            delaunayGraph::motionStats& stats,
+            const delaunayGraph::combineFunction& combine
+        );
+
+
     // Member Functions
+
+        //- A patch's time (that of its re-located points' configuration)
+        //  and number of points re-located here; else empty and 0
+        const word& patchTime() const
+        {
+            return patchTime_;
+        }
+
+        label nPatched() const
+        {
+            return nPatched_;
+        }
 
         //- The graph
         const delaunayGraph::graph& graph() const

@@ -1530,6 +1530,265 @@ TEST_P(coreTest, releasedTriangulationLeavesTheGraphAsItWas)
 }
 
 
+TEST_P(coreTest, patchLocatesTheInvertedElementsPointsInTheDelaunayGraphOfAll)
+{
+    // The graph on X, valid with the body turned 10 degrees (X1, the
+    // points there P1), inverts in some occupied elements at 60. The
+    // local repair re-locates their points at X1 in a graph of a subset of
+    // the control points grown until each holding element is one of the
+    // Delaunay graph of all: the same control points and weights as a
+    // graph rebuilt whole at X1; the other points keep theirs, the
+    // repaired elements hold none
+    const int dim = GetParam();
+
+    // The body, and the box's faces as a lattice (a far field as dense as
+    // the body: the repair stays local)
+    field X = controlPoints(dim, 300, rng);
+    const int m = dim == 2 ? 40 : 12;
+    for (int i = 0; i <= m; ++i)
+    {
+        for (int j = 0; j <= m; ++j)
+        {
+            for (int k = 0; k <= (dim == 3 ? m : 0); ++k)
+            {
+                const int idx[3] = {i, j, k};
+                bool onFace = false, corner = true;
+                double x[3];
+                for (int a = 0; a < dim; ++a)
+                {
+                    onFace = onFace || idx[a] == 0 || idx[a] == m;
+                    corner = corner && (idx[a] == 0 || idx[a] == m);
+                    x[a] = -1 + 2.0*idx[a]/m;
+                }
+                if (onFace && !corner) X.insert(X.end(), x, x + dim);
+            }
+        }
+    }
+    const field P = meshPoints(dim, 4000, rng);
+    const std::size_t nc = X.size()/dim, n = P.size()/dim;
+    pointWeights w;
+    motionStats stats;
+    const std::unique_ptr<graph> g
+    (
+        buildAndLocate(dim, X.data(), nc, P.data(), n, w, stats)
+    );
+
+    // The body turned, the box (its corners first, then the lattice) fixed
+    auto turned = [&](const double angle)
+    {
+        field Y = bodyTurned(dim, X, angle);
+        const std::size_t nBody = (1 << dim) + 300;
+        std::copy(X.begin() + dim*nBody, X.end(), Y.begin() + dim*nBody);
+        return Y;
+    };
+    const field X1 = turned(10*M_PI/180);
+    ASSERT_EQ(g->nInverted(X1.data(), &w), 0u);
+    field P1(P);
+    mapIncrement(*g, w, X1.data(), P1.data());
+
+    const field Y = turned(60*M_PI/180);
+    const std::vector<std::size_t> inverted(g->invertedElements(Y.data(), &w));
+    ASSERT_FALSE(inverted.empty());
+    EXPECT_EQ(inverted.size(), g->nInverted(Y.data(), &w));
+
+    pointWeights wp;
+    std::vector<std::size_t> which;
+    motionStats patchStats;
+    const std::unique_ptr<graph> patch
+    (
+        patchGraph
+        (
+            *g, w, inverted, P1.data(), X1.data(), wp, which, patchStats
+        )
+    );
+    ASSERT_FALSE(which.empty());
+    EXPECT_LT(patch->nElements() - g->nElements(), g->nElements())
+        << "not local: the whole rebuild's";
+
+    // Each re-located point in an element that holds it (its weights
+    // reproduce it) and whose circumsphere holds no control point: an
+    // element of the Delaunay graph of all at X1 (where that graph is
+    // ambiguous, the lattice's cospherical points, perhaps another than a
+    // whole rebuild's); most as the whole rebuild's
+    const graph whole(dim, X1.data(), nc);
+    pointWeights ww;
+    whole.locate(P1.data(), n, ww);
+    const int nv = dim + 1;
+    const std::vector<double> xp(patch->points());
+    std::vector<char> repaired(n, 0);
+    std::size_t nAsWhole = 0;
+    for (const std::size_t p : which)
+    {
+        repaired[p] = 1;
+        const double* v[4];
+        double at[3] = {0, 0, 0};
+        for (int j = 0; j < nv; ++j)
+        {
+            v[j] = &xp[dim*wp.vertices[nv*p + j]];
+            EXPECT_GE(wp.weights[nv*p + j], -1e-12) << "point " << p;
+            EXPECT_GE(patch->controlOf(wp.vertices[nv*p + j]), 0)
+                << "point " << p << " beside a virtual corner";
+            for (int a = 0; a < dim; ++a)
+            {
+                at[a] += wp.weights[nv*p + j]*v[j][a];
+            }
+        }
+        for (int a = 0; a < dim; ++a)
+        {
+            EXPECT_NEAR(at[a], P1[dim*p + a], 1e-12) << "point " << p;
+        }
+
+        // The circumsphere: |c - v_k|^2 alike for every vertex, by least
+        // squares on 2 (v_k - v_0) c = |v_k|^2 - |v_0|^2 (dim equations)
+        double A[3][3] = {}, b[3] = {};
+        for (int k = 0; k < dim; ++k)
+        {
+            for (int a = 0; a < dim; ++a)
+            {
+                A[k][a] = 2*(v[k + 1][a] - v[0][a]);
+                b[k] += v[k + 1][a]*v[k + 1][a] - v[0][a]*v[0][a];
+            }
+        }
+        double c[3] = {0, 0, 0};
+        // Gaussian elimination with partial pivoting
+        int perm[3] = {0, 1, 2};
+        for (int col = 0; col < dim; ++col)
+        {
+            int best = col;
+            for (int r = col + 1; r < dim; ++r)
+            {
+                if (std::abs(A[perm[r]][col]) > std::abs(A[perm[best]][col]))
+                {
+                    best = r;
+                }
+            }
+            std::swap(perm[col], perm[best]);
+            for (int r = col + 1; r < dim; ++r)
+            {
+                const double f = A[perm[r]][col]/A[perm[col]][col];
+                for (int a = col; a < dim; ++a) A[perm[r]][a] -= f*A[perm[col]][a];
+                b[perm[r]] -= f*b[perm[col]];
+            }
+        }
+        for (int col = dim - 1; col >= 0; --col)
+        {
+            double sum = b[perm[col]];
+            for (int a = col + 1; a < dim; ++a) sum -= A[perm[col]][a]*c[a];
+            c[col] = sum/A[perm[col]][col];
+        }
+        double r2 = 0;
+        for (int a = 0; a < dim; ++a) r2 += (c[a] - v[0][a])*(c[a] - v[0][a]);
+        std::size_t inside = 0;
+        for (std::size_t i = 0; i < nc; ++i)
+        {
+            double d2 = 0;
+            for (int a = 0; a < dim; ++a)
+            {
+                d2 += (X1[dim*i + a] - c[a])*(X1[dim*i + a] - c[a]);
+            }
+            inside += d2 < r2*(1 - 1e-8);
+        }
+        EXPECT_EQ(inside, 0u) << "point " << p;
+
+        std::vector<int> a(nv), bw(nv);
+        for (int j = 0; j < nv; ++j)
+        {
+            a[j] = patch->controlOf(wp.vertices[nv*p + j]);
+            bw[j] = ww.vertices[nv*p + j];
+        }
+        std::sort(a.begin(), a.end());
+        std::sort(bw.begin(), bw.end());
+        nAsWhole += (a == bw);
+    }
+    EXPECT_GE(10*nAsWhole, 8*which.size())
+        << nAsWhole << " of " << which.size() << " as the whole rebuild";
+    for (std::size_t p = 0; p < n; ++p)
+    {
+        if (!repaired[p])
+        {
+            EXPECT_EQ(wp.elements[p], w.elements[p]);
+        }
+    }
+    for (const std::size_t e : inverted)
+    {
+        EXPECT_EQ(wp.occupied[e], 0) << "element " << e;
+    }
+    EXPECT_LT(patch->nInverted(Y.data(), &wp), inverted.size());
+}
+
+
+TEST_P(coreTest, patchMapsAnAffineMotionExactly)
+{
+    // Points re-located at an affine configuration X1 of X (any elements
+    // repaired) and mapped on to another affine motion Y of X: every point
+    // at its affine image, those re-located from X1 as the others from X
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 200, rng);
+    const field P = meshPoints(dim, 2000, rng);
+    const std::size_t nc = X.size()/dim, n = P.size()/dim;
+    pointWeights w;
+    motionStats stats;
+    const std::unique_ptr<graph> g
+    (
+        buildAndLocate(dim, X.data(), nc, P.data(), n, w, stats)
+    );
+    const std::vector<affineMotion> motions(affineMotions());
+    const affineMotion& first = motions[1];
+    const field X1 = affine(dim, X, first.A, first.b);
+    const field P1 = affine(dim, P, first.A, first.b);
+
+    std::vector<std::size_t> elements;
+    for (std::size_t e = 0; e < g->nElements() && elements.size() < 12; ++e)
+    {
+        if (w.occupied[e]) elements.push_back(e);
+    }
+    pointWeights wp;
+    std::vector<std::size_t> which;
+    const std::unique_ptr<graph> patch
+    (
+        patchGraph(*g, w, elements, P1.data(), X1.data(), wp, which, stats)
+    );
+    ASSERT_FALSE(which.empty());
+
+    for (const affineMotion& m : motions)
+    {
+        const field Y = affine(dim, X, m.A, m.b);
+        const field expected = affine(dim, P, m.A, m.b);
+        field disp(P.size(), 0.0);
+        for (const std::size_t p : which)
+        {
+            for (int k = 0; k < dim; ++k)
+            {
+                disp[dim*p + k] = P1[dim*p + k] - P[dim*p + k];
+            }
+        }
+        // The barycentric map and the rotation-aware one (each part's
+        // gradients relative to its own configuration)
+        field dispR(disp);
+        mapIncrement(*patch, wp, Y.data(), disp.data());
+        field at(P);
+        for (const std::size_t p : which)
+        {
+            for (int k = 0; k < dim; ++k)
+            {
+                at[dim*p + k] = P1[dim*p + k];
+            }
+        }
+        mapping rotationAware;
+        rotationAware.kind = mapping::type::rotationAware;
+        mapIncrement(*patch, wp, Y.data(), at.data(), dispR.data(), rotationAware);
+        double worst = 0, worstR = 0;
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            worst = std::max(worst, std::abs(P[i] + disp[i] - expected[i]));
+            worstR = std::max(worstR, std::abs(P[i] + dispR[i] - expected[i]));
+        }
+        EXPECT_LT(worst, 1e-12) << m.name;
+        EXPECT_LT(worstR, 1e-12) << m.name << " rotation-aware";
+    }
+}
+
+
 TEST_P(coreTest, nearWallAddsNothingForAffineOrZeroMotions)
 {
     const int dim = GetParam();

@@ -91,4 +91,20 @@ Foam::autoPtr<Foam::delaunayGraphUpdate> Foam::delaunayGraphUpdate::New
 }
 
 
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::locatedDelaunayGraph* Foam::delaunayGraphUpdate::rebuildWhole
+(
+    const vectorField&,
+    delaunayGraph::motionStats&,
+    const delaunayGraph::combineFunction&
+)
+{
+    FatalErrorInFunction
+        << "graphUpdate " << type() << " gave no repaired graph to rebuild"
+        << abort(FatalError);
+    return nullptr;
+}
+
+
 // ************************************************************************* //

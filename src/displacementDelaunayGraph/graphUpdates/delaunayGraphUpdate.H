@@ -189,6 +189,16 @@ public:
             const delaunayGraph::combineFunction& combine
         ) = 0;
 
+        //- A graph rebuilt whole on the current configuration, for a step
+        //  that a repaired graph start gave could not map in one (only a
+        //  policy that repairs graphs gives those)
+        virtual const locatedDelaunayGraph* rebuildWhole
+        (
+            const vectorField& oldDisp,
+            delaunayGraph::motionStats& stats,
+            const delaunayGraph::combineFunction& combine
+        );
+
         //- Whether g was rebuilt for a later time than the policy's own
         //  (the log names its time)
         virtual bool rebuilt(const locatedDelaunayGraph*) const

@@ -84,20 +84,52 @@ const Foam::locatedDelaunayGraph* Foam::delaunayGraphUpdates::fixed::start
         return graph0_.get();
     }
 
-    // Else the graph rebuilt last while valid, or one on the current
+    // Else the graph made last while valid; or the graph on points0
+    // repaired where it inverts (its points there located anew at the
+    // current configuration), if valid; or one rebuilt on the current
     // configuration
     if (!rebuilt_ || !rebuilt_->valid(Y))
     {
+        const word current
+        (
+            time_.timeName(time_.value() - time_.deltaTValue())
+        );
+        const std::vector<double> X(controls_.positions(oldDisp));
+        rebuilt_.reset();
         rebuilt_.reset
         (
             new locatedDelaunayGraph
             (
-                space_, controls_.positions(oldDisp), points0_, &oldDisp,
-                time_.timeName(time_.value() - time_.deltaTValue()),
-                stats, combine
+                *graph0_, X, points0_, oldDisp, Y, current, stats, combine
             )
         );
+        if (!rebuilt_->valid(Y))
+        {
+            return rebuildWhole(oldDisp, stats, combine);
+        }
     }
+    return rebuilt_.get();
+}
+
+
+const Foam::locatedDelaunayGraph*
+Foam::delaunayGraphUpdates::fixed::rebuildWhole
+(
+    const vectorField& oldDisp,
+    delaunayGraph::motionStats& stats,
+    const delaunayGraph::combineFunction& combine
+)
+{
+    rebuilt_.reset();
+    rebuilt_.reset
+    (
+        new locatedDelaunayGraph
+        (
+            space_, controls_.positions(oldDisp), points0_, &oldDisp,
+            time_.timeName(time_.value() - time_.deltaTValue()),
+            stats, combine
+        )
+    );
     return rebuilt_.get();
 }
 

@@ -22,9 +22,16 @@ Description
     so that the mesh is a function of the boundary displacement alone (an
     oscillation returns exactly to the original mesh). Where the graph on
     points0 would invert at a step's control positions, the step starts
-    from a graph rebuilt on the current configuration instead, kept for the
-    next steps while it stays valid. At points0 itself (no displacement
-    yet) the graph on points0 serves, and the motion sub-steps.
+    from that graph repaired where it inverts: the mesh points in the
+    elements that would invert located anew, at the current configuration,
+    in a local Delaunay graph of the control points there
+    (delaunayGraph::patchGraph), the others mapped by the graph on points0
+    as before. A repair is taken if it stays valid at the step's target and
+    maps the step in one (no halving: its points are at two
+    configurations); else the step starts from a graph rebuilt whole on the
+    current configuration. Either is kept for the next steps while it stays
+    valid. At points0 itself (no displacement yet) the graph on points0
+    serves, and the motion sub-steps.
 
 Usage
     In displacementDelaunayGraphCoeffs:
@@ -64,8 +71,8 @@ class fixed
         //- The graph on points0, made at the first step
         std::unique_ptr<locatedDelaunayGraph> graph0_;
 
-        //- The graph rebuilt where graph0_ would invert, kept while it
-        //  stays valid
+        //- The graph repaired or rebuilt where graph0_ would invert, kept
+        //  while it stays valid
         std::unique_ptr<locatedDelaunayGraph> rebuilt_;
 
 
@@ -98,6 +105,15 @@ public:
         virtual const locatedDelaunayGraph* start
         (
             const std::vector<double>& Y,
+            const vectorField& oldDisp,
+            delaunayGraph::motionStats& stats,
+            const delaunayGraph::combineFunction& combine
+        );
+
+        //- The graph rebuilt whole on the current configuration (kept as
+        //  the one rebuilt since points0)
+        virtual const locatedDelaunayGraph* rebuildWhole
+        (
             const vectorField& oldDisp,
             delaunayGraph::motionStats& stats,
             const delaunayGraph::combineFunction& combine
