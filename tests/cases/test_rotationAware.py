@@ -16,8 +16,9 @@ import sys
 
 import numpy as np
 
-from caseTestLib import (AEROFOIL_GEO, BASE, Case, HERE, check,
-                         checkMeshAllTimes, newCase, readPatchPointLabels,
+from caseTestLib import (AEROFOIL_GEO, BASE, Case, HERE, check, checkMesh,
+                         checkMeshAllTimes, decompose, newCase,
+                         readPatchPointLabels,
                          rotationMatrix, stepLines, test)
 
 
@@ -408,6 +409,66 @@ def wing3D_rotationAwarePitch30In15Steps(runDir):
                    % (last['maxNonOrth'], q['0']['maxNonOrth'],
                       last['minDeterminant'], q['0']['minDeterminant']))
     return '; '.join(out)
+
+
+@test
+def wing3D_repairedGraphParallelMatchesSerial(runDir):
+    """The wing pitched 30 degrees in 15 steps with the default map: the
+    graph on points0 inverts at some elements, and is repaired there (the
+    points they hold located anew in a local graph) instead of rebuilt
+    whole; on 2 processors the repairs are the serial run's and so are the
+    points, to 1e-15 of the chord, every written mesh valid"""
+    base = wingBase(runDir)
+    cases = {}
+    for label in ('serial', 'parallel'):
+        dst = os.path.join(runDir, 'wing3D-repair-' + label)
+        shutil.rmtree(dst, ignore_errors=True)
+        shutil.copytree(base, dst)
+        case = Case(dst)
+        text = open(case.file('0', 'pointDisplacement')).read()
+        text = re.sub(r'wing\s*\{.*?\n    \}', """wing
+    {
+        type            affineMotionDisplacement;
+        origin          (0.25 0 0);
+        axis            (0 0 -1);
+        angle           table ((0 0) (1 30));
+        value           uniform (0 0 0);
+    }""", text, count=1, flags=re.S)
+        check('affineMotionDisplacement' in text, 'wing entry not replaced')
+        case.write('0/pointDisplacement', text)
+        for entry, value in [('deltaT', '%.17g' % (1.0/15)),
+                             ('endTime', '1'), ('writeInterval', '5'),
+                             ('writeControl', 'timeStep'),
+                             ('writeFormat', 'binary')]:
+            case.set('system/controlDict', entry, value)
+        case.set('constant/dynamicMeshDict',
+                 'displacementDelaunayGraphCoeffs/writeGraph', 'false')
+        if label == 'parallel':
+            decompose(case, 2, 'n (2 1 1);')
+            log = case.run('moveDynamicMesh', np_=2)
+            case.run('reconstructPar')
+        else:
+            log = case.run('moveDynamicMesh')
+        repairs = re.findall(r'repaired at time (\S+) \((\d+) points', log)
+        check(repairs, '%s: no repair:\n%s' % (label, log[-2000:]))
+        cases[label] = (case, repairs)
+    serial, parallel = cases['serial'][0], cases['parallel'][0]
+    check(cases['serial'][1] == cases['parallel'][1],
+          'repairs differ: serial %s, parallel %s'
+          % (cases['serial'][1], cases['parallel'][1]))
+    times = [t for t in serial.times() if float(t) > 0]
+    check(parallel.times() == serial.times(), 'times %s, %s'
+          % (serial.times(), parallel.times()))
+    for t in times:
+        checkMesh(serial, t)
+    apart = max(np.abs(parallel.points(t) - serial.points(t)).max()
+                for t in times)
+    check(apart < 1e-15, 'parallel differs from serial by %.3g' % apart)
+    made = sorted(set(cases['serial'][1]), key=lambda r: float(r[0]))
+    return ('%d repair(s) (%s), each kept while valid; valid at %d written '
+            'times; 2 processors to %.2g'
+            % (len(made), ', '.join('at t = %s, %s points' % r for r in made),
+               len(times), apart))
 
 
 @test
