@@ -39,7 +39,8 @@ const option options[] =
     },
     {
         "graphUpdate", "fixed or everyStep", "fixed", "fixed",
-        "fixed: one graph on points0, rebuilt only where it would invert; "
+        "fixed: one graph on points0, repaired or rebuilt only where it would "
+        "invert; "
         "everyStep: rebuilt on the current configuration each step",
         false
     },
