@@ -340,6 +340,35 @@ def wingBase(runDir):
     return BASE['wing3D']
 
 
+def pitchedWing(runDir, name, writeEvery, entries):
+    """A copy of the wing (wingBase) as runDir/name, the wing pitched
+    rigidly 30 degrees about its quarter-chord line in 15 steps (an
+    affineMotionDisplacement), written every writeEvery steps, the
+    controlDict's entries set, no graph written"""
+    dst = os.path.join(runDir, name)
+    shutil.rmtree(dst, ignore_errors=True)
+    shutil.copytree(wingBase(runDir), dst)
+    case = Case(dst)
+    text = open(case.file('0', 'pointDisplacement')).read()
+    text = re.sub(r'wing\s*\{.*?\n    \}', """wing
+    {
+        type            affineMotionDisplacement;
+        origin          (0.25 0 0);
+        axis            (0 0 -1);
+        angle           table ((0 0) (1 30));
+        value           uniform (0 0 0);
+    }""", text, count=1, flags=re.S)
+    check('affineMotionDisplacement' in text, 'wing entry not replaced')
+    case.write('0/pointDisplacement', text)
+    for entry, value in [('deltaT', '%.17g' % (1.0/15)), ('endTime', '1'),
+                         ('writeInterval', str(writeEvery)),
+                         ('writeControl', 'timeStep')] + entries:
+        case.set('system/controlDict', entry, value)
+    case.set('constant/dynamicMeshDict',
+             'displacementDelaunayGraphCoeffs/writeGraph', 'false')
+    return case
+
+
 @test
 def wing3D_rotationAwarePitch30In15Steps(runDir):
     """A 3D wing with a sharp trailing edge and prism layers (the
@@ -348,34 +377,14 @@ def wing3D_rotationAwarePitch30In15Steps(runDir):
     on its symmetry plane, graph fixed: valid at every step (checkMesh),
     the wing where the rotation puts it. The paper's map on the same
     motion is reported beside it."""
-    base = wingBase(runDir)
     out = []
     for mapping in ['rotationAware', 'barycentric']:
-        dst = os.path.join(runDir, 'wing3D-pitch30-' + mapping)
-        shutil.rmtree(dst, ignore_errors=True)
-        shutil.copytree(base, dst)
-        case = Case(dst)
-        text = open(case.file('0', 'pointDisplacement')).read()
-        text = re.sub(r'wing\s*\{.*?\n    \}', """wing
-    {
-        type            affineMotionDisplacement;
-        origin          (0.25 0 0);
-        axis            (0 0 -1);
-        angle           table ((0 0) (1 30));
-        value           uniform (0 0 0);
-    }""", text, count=1, flags=re.S)
-        check('affineMotionDisplacement' in text, 'wing entry not replaced')
-        case.write('0/pointDisplacement', text)
-        for entry, value in [('deltaT', '%.17g' % (1.0/15)),
-                             ('endTime', '1'), ('writeInterval', '1'),
-                             ('writeControl', 'timeStep'),
-                             ('writeFormat', 'ascii'),
-                             ('writePrecision', '17')]:
-            case.set('system/controlDict', entry, value)
+        case = pitchedWing(runDir, 'wing3D-pitch30-' + mapping, 1,
+                           [('writeFormat', 'ascii'),
+                            ('writePrecision', '17')])
+        dst = case.path
         case.set('constant/dynamicMeshDict',
                  'displacementDelaunayGraphCoeffs/mapping', mapping)
-        case.set('constant/dynamicMeshDict',
-                 'displacementDelaunayGraphCoeffs/writeGraph', 'false')
         rc = subprocess.call(['moveDynamicMesh'], cwd=dst,
                              stdout=open(case.file('log.moveDynamicMesh'),
                                          'w'),
@@ -418,31 +427,10 @@ def wing3D_repairedGraphParallelMatchesSerial(runDir):
     points they hold located anew in a local graph) instead of rebuilt
     whole; on 2 processors the repairs are the serial run's and so are the
     points, to 1e-15 of the chord, every written mesh valid"""
-    base = wingBase(runDir)
     cases = {}
     for label in ('serial', 'parallel'):
-        dst = os.path.join(runDir, 'wing3D-repair-' + label)
-        shutil.rmtree(dst, ignore_errors=True)
-        shutil.copytree(base, dst)
-        case = Case(dst)
-        text = open(case.file('0', 'pointDisplacement')).read()
-        text = re.sub(r'wing\s*\{.*?\n    \}', """wing
-    {
-        type            affineMotionDisplacement;
-        origin          (0.25 0 0);
-        axis            (0 0 -1);
-        angle           table ((0 0) (1 30));
-        value           uniform (0 0 0);
-    }""", text, count=1, flags=re.S)
-        check('affineMotionDisplacement' in text, 'wing entry not replaced')
-        case.write('0/pointDisplacement', text)
-        for entry, value in [('deltaT', '%.17g' % (1.0/15)),
-                             ('endTime', '1'), ('writeInterval', '5'),
-                             ('writeControl', 'timeStep'),
-                             ('writeFormat', 'binary')]:
-            case.set('system/controlDict', entry, value)
-        case.set('constant/dynamicMeshDict',
-                 'displacementDelaunayGraphCoeffs/writeGraph', 'false')
+        case = pitchedWing(runDir, 'wing3D-repair-' + label, 5,
+                           [('writeFormat', 'binary')])
         if label == 'parallel':
             decompose(case, 2, 'n (2 1 1);')
             log = case.run('moveDynamicMesh', np_=2)
