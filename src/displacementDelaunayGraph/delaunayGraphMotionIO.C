@@ -704,6 +704,17 @@ void Foam::delaunayGraphMotion::writeGraphVTK
         }
         os  << label(virt) << nl;
     }
+
+    // 1: an element of a repair's local graph (graphUpdate fixed), which
+    // overlaps the elements of the graph on points0 it repairs
+    const label repairStart =
+        g.patchElementStart() ? label(g.patchElementStart()) : nEl;
+    os  << "SCALARS repair int 1" << nl
+        << "LOOKUP_TABLE default" << nl;
+    for (label e = 0; e < nEl; ++e)
+    {
+        os  << label(e >= repairStart) << nl;
+    }
 }
 
 
