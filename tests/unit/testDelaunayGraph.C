@@ -175,6 +175,27 @@ struct locatedBody
 };
 
 
+//- Control points X and mesh points P located by buildAndLocate, the
+//  triangulation released as the solver has it
+struct builtAndLocated
+{
+    const field X, P;
+    const std::size_t nc, n;
+    pointWeights w;
+    motionStats stats;
+    const std::unique_ptr<graph> g;
+
+    builtAndLocated(int dim, const field& X, const field& P)
+    :
+        X(X),
+        P(P),
+        nc(X.size()/dim),
+        n(P.size()/dim),
+        g(buildAndLocate(dim, X.data(), nc, P.data(), n, w, stats))
+    {}
+};
+
+
 //- An affine motion x -> A x + b, named
 struct affineMotion
 {
@@ -1498,15 +1519,15 @@ TEST_P(coreTest, releasedTriangulationLeavesTheGraphAsItWas)
     // corners' motion, the inversion counts) is the same to the bit, and
     // locating again is a clear error
     const int dim = GetParam();
-    const field X = controlPoints(dim, 300, rng);
-    const field P = meshPoints(dim, 2000, rng);
-    const std::size_t nc = X.size()/dim, n = P.size()/dim;
-    pointWeights w;
-    motionStats stats;
-    const std::unique_ptr<graph> g
-    (
-        buildAndLocate(dim, X.data(), nc, P.data(), n, w, stats)
-    );
+    // In this order: the random draws of each
+    const field controls = controlPoints(dim, 300, rng);
+    const field points = meshPoints(dim, 2000, rng);
+    const builtAndLocated built(dim, controls, points);
+    const field& X = built.X;
+    const field& P = built.P;
+    const std::size_t nc = built.nc, n = built.n;
+    const pointWeights& w = built.w;
+    const std::unique_ptr<graph>& g = built.g;
     const graph kept(dim, X.data(), nc);
     pointWeights wKept;
     kept.locate(P.data(), n, wKept);
@@ -1723,15 +1744,15 @@ TEST_P(coreTest, patchMapsAnAffineMotionExactly)
     // repaired) and mapped on to another affine motion Y of X: every point
     // at its affine image, those re-located from X1 as the others from X
     const int dim = GetParam();
-    const field X = controlPoints(dim, 200, rng);
-    const field P = meshPoints(dim, 2000, rng);
-    const std::size_t nc = X.size()/dim, n = P.size()/dim;
-    pointWeights w;
-    motionStats stats;
-    const std::unique_ptr<graph> g
-    (
-        buildAndLocate(dim, X.data(), nc, P.data(), n, w, stats)
-    );
+    // In this order: the random draws of each
+    const field controls = controlPoints(dim, 200, rng);
+    const field points = meshPoints(dim, 2000, rng);
+    builtAndLocated built(dim, controls, points);
+    const field& X = built.X;
+    const field& P = built.P;
+    const pointWeights& w = built.w;
+    motionStats& stats = built.stats;
+    const std::unique_ptr<graph>& g = built.g;
     const std::vector<affineMotion> motions(affineMotions());
     const affineMotion& first = motions[1];
     const field X1 = affine(dim, X, first.A, first.b);
