@@ -472,6 +472,10 @@ void Foam::delaunayGraphMotion::makeControls()
     (
         graphUpdateType_, *space_, *controls_, points0(), time(), writer
     );
+    graphUpdate_->repairs
+    (
+        mapping_ != delaunayGraph::mapping::type::rotationAware
+    );
 
     // Sliding patches that cannot be mirrored: named where the user asked
     // for images, they keep the constraint after the map
@@ -1084,25 +1088,12 @@ void Foam::delaunayGraphMotion::solve()
     //    accepted by the check of the constrained displacement
     //    A graph repaired where it inverts (graphUpdate fixed) maps the
     //    step in one map, or the step starts from a graph rebuilt whole
-    //    (its points at two configurations, a repair is not sub-stepped).
-    //    With the rotation-aware map alone, always rebuilt whole: a graph
-    //    on the turned configuration turns the mesh beside a body better
-    //    than the graph on points0 kept for all but the repaired points
-    //    (the case tests' wing3D at 30 degrees: 65.4 degrees of
-    //    non-orthogonality against 70.8 repaired)
+    //    (its points at two configurations, a repair is not sub-stepped;
+    //    none with the rotation-aware map alone: makeControls)
     std::vector<double> disp;
     if (!from)
     {
         disp = space_->projectMapped(oldDisp);
-    }
-    else if
-    (
-        from->patchTime().size()
-     && mapping_ == delaunayGraph::mapping::type::rotationAware
-    )
-    {
-        from = graphUpdate_->rebuildWhole(oldDisp, stats, combine);
-        disp = moveFrom(*from, Y, stats, map, combine);
     }
     else if (from->patchTime().size())
     {

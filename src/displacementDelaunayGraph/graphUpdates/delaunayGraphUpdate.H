@@ -107,6 +107,10 @@ protected:
         //- Writes the graphs (writeGraph), if set
         const graphWriter writeGraph_;
 
+        //- Whether a policy that repairs graphs where they would invert
+        //  may (repairs)
+        bool repairs_ = true;
+
 
     // Protected Member Functions
 
@@ -188,6 +192,16 @@ public:
             delaunayGraph::motionStats& stats,
             const delaunayGraph::combineFunction& combine
         ) = 0;
+
+        //- Allow or forbid repairs (with the rotation-aware map alone a
+        //  graph rebuilt on the turned configuration turns the mesh beside
+        //  a body better than the graph on points0 kept for all but the
+        //  repaired points: the case tests' wing3D at 30 degrees, 65.4
+        //  degrees of non-orthogonality against 70.8 repaired)
+        void repairs(const bool allowed)
+        {
+            repairs_ = allowed;
+        }
 
         //- A graph rebuilt whole on the current configuration, for a step
         //  that a repaired graph start gave could not map in one (only a

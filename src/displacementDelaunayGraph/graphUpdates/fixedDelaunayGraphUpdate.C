@@ -88,6 +88,10 @@ const Foam::locatedDelaunayGraph* Foam::delaunayGraphUpdates::fixed::start
     // repaired where it inverts (its points there located anew at the
     // current configuration), if valid; or one rebuilt on the current
     // configuration
+    if (!repairs_ && (!rebuilt_ || !rebuilt_->valid(Y)))
+    {
+        return rebuildWhole(oldDisp, stats, combine);
+    }
     if (!rebuilt_ || !rebuilt_->valid(Y))
     {
         const word current

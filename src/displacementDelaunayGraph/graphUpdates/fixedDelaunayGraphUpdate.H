@@ -30,7 +30,8 @@ Description
     maps the step in one (no halving: its points are at two
     configurations); else the step starts from a graph rebuilt whole on the
     current configuration. Either is kept for the next steps while it stays
-    valid. At points0 itself (no displacement yet) the graph on points0
+    valid (with repairs forbidden, delaunayGraphUpdate::repairs, always the
+    latter). At points0 itself (no displacement yet) the graph on points0
     serves, and the motion sub-steps.
 
 Usage
