@@ -172,7 +172,8 @@ Usage
     configuration, in a local Delaunay graph of the control points there
     (the elements that hold them those of a graph rebuilt whole), the other
     points mapped as before; where the repair does not map the step in one,
-    from a graph rebuilt whole on the current configuration. Either is kept
+    from a graph rebuilt whole on the current configuration (always, with
+    mapping rotationAware). Either is kept
     for the next steps while it stays valid (the log names its time; a
     restart starts from points0 again). With
     everyStep the graph is rebuilt on the current configuration at each
