@@ -20,7 +20,13 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 sys.path.insert(0, os.path.join(HERE, '..', '..', 'bin'))
+import foamFamily                                   # noqa: E402
 import foamFiles                                    # noqa: E402
+
+# The sourced OpenFOAM's family: esi (the form of our cases) or foundation
+# (openfoam.org: each case converted before each run, its applications
+# foamRun's solver modules; bin/foamFamily.py)
+FAMILY = foamFamily.family()
 
 TESTS = []
 
@@ -61,7 +67,14 @@ class Case:
         self.path = path
 
     def run(self, app, *args, np_=1, fail=False, log=None):
-        cmd = [app] + list(args)
+        if FAMILY == 'foundation' and app in foamFamily.ESI_ONLY:
+            raise Skipped('%s: ESI only, the Foundation has no %s'
+                          % (FAMILY, app))
+        try:
+            foamFamily.convert(self.path)
+        except foamFamily.Unsupported as e:
+            raise Skipped('%s: %s' % (FAMILY, e))
+        cmd = foamFamily.command(app, args)
         if np_ > 1:
             cmd = ['mpirun', '--allow-run-as-root', '--oversubscribe',
                    '-np', str(np_)] + cmd + ['-parallel']
@@ -92,13 +105,17 @@ class Case:
 
     def set(self, dictFile, entry, value):
         subprocess.check_call(
-            ['foamDictionary', '-entry', entry, '-set', value, dictFile],
+            ['foamDictionary', '-entry',
+             foamFamily.entryPath(dictFile, entry, self.path),
+             '-set', value, dictFile],
             cwd=self.path, stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL)
 
     def remove(self, dictFile, entry):
         subprocess.check_call(
-            ['foamDictionary', '-entry', entry, '-remove', dictFile],
+            ['foamDictionary', '-entry',
+             foamFamily.entryPath(dictFile, entry, self.path),
+             '-remove', dictFile],
             cwd=self.path, stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL)
 
@@ -295,7 +312,8 @@ def rotationMatrix(axis, angle):
 
 def decompose(case, nProcs, coeffs=None, method='simple'):
     """decomposePar with a decomposeParDict of nProcs subdomains (simple
-    (nProcs 1 1) unless coeffs and method say otherwise)"""
+    (nProcs 1 1) unless coeffs and method say otherwise); the coefficients
+    as coeffs (ESI) and <method>Coeffs (the Foundation's only form)"""
     case.write('system/decomposeParDict', """FoamFile
 {
     version 2.0; format ascii; class dictionary; object decomposeParDict;
@@ -303,14 +321,17 @@ def decompose(case, nProcs, coeffs=None, method='simple'):
 numberOfSubdomains %d;
 method %s;
 coeffs { %s }
-""" % (nProcs, method, coeffs or 'n (%d 1 1);' % nProcs))
+%sCoeffs { %s }
+""" % (nProcs, method, coeffs or 'n (%d 1 1);' % nProcs, method,
+       coeffs or 'n (%d 1 1);' % nProcs))
     case.run('decomposePar')
 
 
 # ------------------------------------------- OpenFOAM's movingCone tutorial
 
 MOVING_CONE = os.path.join('incompressible', 'pimpleFoam', 'laminar',
-                           'movingCone')
+                           'movingCone') if FAMILY == 'esi' \
+    else os.path.join('incompressibleFluid', 'movingCone')
 
 
 def movingConeTutorial(runDir, label, endTime):

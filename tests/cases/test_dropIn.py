@@ -16,9 +16,10 @@ import sys
 
 import numpy as np
 
-from caseTestLib import (Case, HERE, check, checkMesh, checkMeshAllTimes,
-                         decompose, movingCone, movingConeTutorial, newCase,
-                         readPatchPointLabels, test)
+from caseTestLib import (FAMILY, Case, HERE, Skipped, check, checkMesh,
+                         checkMeshAllTimes, decompose, movingCone,
+                         movingConeTutorial, newCase, readPatchPointLabels,
+                         test)
 
 
 MESH_QUALITY_TABLE = os.path.join(HERE, '..', '..', 'bin', 'meshQualityTable')
@@ -59,6 +60,8 @@ def openfoamTutorial(runDir, relPath, label):
     """A copy of one of OpenFOAM's tutorials from its source tree (never
     committed), its 0.orig as 0"""
     src = os.path.join(os.environ['FOAM_TUTORIALS'], relPath)
+    if FAMILY == 'foundation' and not os.path.isdir(src):
+        raise Skipped('%s: the tutorial %s is ESI\'s' % (FAMILY, relPath))
     check(os.path.isdir(src), 'no OpenFOAM tutorial ' + src)
     dst = os.path.join(runDir, os.path.basename(relPath) + '-' + label)
     shutil.rmtree(dst, ignore_errors=True)
