@@ -48,6 +48,7 @@ TOPICS = [
     'test_constraints',
     'test_rotationAware',
     'test_dropIn',
+    'test_foundation',
 ]
 
 
