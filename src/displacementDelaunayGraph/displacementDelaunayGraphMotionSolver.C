@@ -23,6 +23,8 @@ Description
 #include "addToRunTimeSelectionTable.H"
 #if !defined(OPENFOAM_ORG)
     #include "mapPolyMesh.H"
+#else
+    #include "polyTopoChangeMap.H"
 #endif
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -116,6 +118,28 @@ Foam::displacementDelaunayGraphMotionSolver::points0() const
 }
 
 
+#if defined(OPENFOAM_ORG)
+const Foam::dictionary&
+Foam::displacementDelaunayGraphMotionSolver::solverDictOf
+(
+    const dictionary& dict,
+    const word& type
+)
+{
+    const word name(dict.dictName());
+    if
+    (
+        (name == type + "Coeffs" || name == type)
+     && &dict.parent() != &dictionary::null
+    )
+    {
+        return dict.parent();
+    }
+    return dict;
+}
+#endif
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 #if defined(OPENFOAM_ORG)
@@ -165,7 +189,7 @@ displacementDelaunayGraphMotionSolver
         type
     ),
     delaunayGraphMotion(mesh, type, extraEntries),
-    dict_(dict)
+    dict_(solverDictOf(dict, type))
 {
     // The settings, with their defaults
     readCoeffs();
@@ -252,6 +276,20 @@ void Foam::displacementDelaunayGraphMotionSolver::topoChange
     const polyTopoChangeMap& map
 )
 {
+    #if OPENFOAM_ORG < 14
+    // 12 and 13's points0MotionSolver::topoChange is NotImplemented (an
+    // abort with a stack): no rest position for the points a change adds,
+    // for any of their displacement motion solvers. Said plainly instead
+    FatalErrorInFunction
+        << typeName << ": the mesh's topology changed (" << map.nOldPoints()
+        << " points before, " << mesh().nPoints() << " now: a refiner or "
+        << "another topoChanger), which OpenFOAM " << OPENFOAM_ORG
+        << "'s displacement motion solvers do not support "
+        << "(points0MotionSolver::topoChange is not implemented there: no "
+        << "rest position, points0, for the points a change adds). Use "
+        << "the topoChanger with 'mover none', or ESI's OpenFOAM, whose "
+        << "points0 follow refinement." << exit(FatalError);
+    #endif
     delaunayGraphMotionBase::topoChange(map);
     topologyChanged();
 }

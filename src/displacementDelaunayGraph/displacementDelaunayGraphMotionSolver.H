@@ -254,6 +254,19 @@ class displacementDelaunayGraphMotionSolver
 
     // Private Member Functions
 
+        #if defined(OPENFOAM_ORG)
+        //- The solver's dictionary from the one it is given: the
+        //  Foundation's selection gives its <type>Coeffs sub-dictionary
+        //  where there is one (13's motionSolver::New, 14's
+        //  pointMeshMover::New, also a sub-dictionary named <type>), whose
+        //  parent is the solver's (the mover's) dictionary
+        static const dictionary& solverDictOf
+        (
+            const dictionary& dict,
+            const word& type
+        );
+        #endif
+
         //- No copy construct
         displacementDelaunayGraphMotionSolver
         (

@@ -14,7 +14,7 @@ License
     (at your option) any later version.
 
 Description
-    Foundation stand-in for ESI's flatOutput: a list on one line, (a b c)
+    Foundation stand-in for ESI's flatOutput: a list on one line, N(a b c)
 
     On the include path of the Foundation's family only (Make/options); in
     a folder named noLink, so never linked into lnInclude (ESI builds never
@@ -36,7 +36,8 @@ inline FlatOutputList<T> flatOutput(const UList<T>& list) { return {list}; }
 template<class T>
 inline Ostream& operator<<(Ostream& os, const FlatOutputList<T>& f)
 {
-    os << token::BEGIN_LIST;
+    // As ESI's: the size, then the list (N(a b c))
+    os << f.list.size() << token::BEGIN_LIST;
     forAll(f.list, i) { if (i) os << token::SPACE; os << f.list[i]; }
     return os << token::END_LIST;
 }
