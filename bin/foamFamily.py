@@ -6,13 +6,16 @@ cases and tutorials are written in) and the Foundation's (openfoam.org 12,
 
     foamFamily.py family                  esi or foundation (the sourced one)
     foamFamily.py command APP [ARGS...]   the command that runs ESI's APP
-    foamFamily.py convert [DIR]           the case DIR (default .) in the
-                                          sourced family's form, in place
+    foamFamily.py convert [DIR [APP]]     the case DIR (default .) in the
+                                          sourced family's form, in place,
+                                          to run ESI's APP
 
 The Foundation's applications for ESI's: pimpleFoam is foamRun -solver
 incompressibleFluid, rhoPimpleFoam foamRun -solver fluid, moveDynamicMesh
 and moveMesh foamRun -solver movingMesh (which checks no mesh a step: the
-tests run checkMesh), surfaceFeatureExtract surfaceFeatures.
+tests run checkMesh), surfaceFeatureExtract surfaceFeatures; ESI's
+transformPoints -translate/-rotate/-scale options are the Foundation's one
+string of transformations.
 
 What a user changes by hand, done for them (nothing else; idempotent, and
 nothing at all under ESI):
@@ -24,7 +27,14 @@ nothing at all under ESI):
   meshes without a counterpart, a motion solver per cellZone: Unsupported);
 - constant/transportProperties to physicalProperties (viscosityModel
   constant; nu with its dimensions), turbulenceProperties to
-  momentumTransport, thermophysicalProperties to physicalProperties.
+  momentumTransport, thermophysicalProperties to physicalProperties;
+- libs (name ...) in dynamicMeshDict and controlDict as file names
+  ("libname.so"); for moveDynamicMesh a checkMesh function object in
+  controlDict (moveDynamicMesh checks every moved mesh, movingMesh none);
+  snappyHexMeshDict's meshQualityDict by the Foundation's etc name;
+- system/fvSolution: an empty PIMPLE dictionary where it has none
+  (movingMesh reads one), system/surfaceFeatureExtractDict as
+  surfaceFeaturesDict.
 """
 import os
 import re
@@ -59,7 +69,21 @@ def pointMeshMovers():
 def command(app, args=()):
     """The command that runs ESI's application app in the sourced family"""
     if family() == 'foundation':
-        return APPS.get(app, [app]) + list(args)
+        args = list(args)
+        if app == 'transformPoints':
+            # ESI's -translate V, -rotate (n1 n2), -scale V: one string of
+            # transformations, in ESI's order (scale, rotate, translate)
+            steps, rest = {}, []
+            while args:
+                a = args.pop(0)
+                if a in ('-translate', '-rotate', '-scale') and args:
+                    steps[a[1:]] = args.pop(0)
+                else:
+                    rest.append(a)
+            order = [k for k in ('scale', 'rotate', 'translate') if k in steps]
+            return [app, ', '.join('%s=%s' % (k, steps[k]) for k in order)] \
+                + rest
+        return APPS.get(app, [app]) + args
     return [app] + list(args)
 
 
@@ -162,17 +186,61 @@ def convertDynamicMeshDict(text):
             % (moverType, ' '.join(libs), inner))
 
 
-def convert(path='.'):
-    """The case at path in the sourced family's form, in place"""
+def _quoteLibs(text):
+    """libs (name ...) as the Foundation reads them: file names"""
+    return re.sub(r'(\blibs\s*\()([^)]*)\)',
+                  lambda m: m.group(1) + ' '.join(
+                      _libName(n) for n in re.findall(r'"[^"]*"|[^\s"]+',
+                                                      m.group(2))) + ')',
+                  text)
+
+
+CHECK_MESH = """
+    // moveDynamicMesh's check of each moved mesh (foamFamily.py)
+    checkMeshEachStep
+    {
+        type            checkMesh;
+        libs            ("libutilityFunctionObjects.so");
+    }
+"""
+
+
+def _rewrite(path, change):
+    if os.path.exists(path):
+        text = open(path).read()
+        new = change(text)
+        if new != text:
+            open(path, 'w').write(new)
+
+
+def _withCheckMesh(text):
+    """controlDict with the checkMesh function object in its functions"""
+    if 'checkMeshEachStep' in text:
+        return text
+    m = re.search(r'(?m)^functions\s*\{', text)
+    if m:
+        return text[:m.end()] + CHECK_MESH + text[m.end():]
+    return text + '\nfunctions\n{' + CHECK_MESH + '}\n'
+
+
+def convert(path='.', app=None):
+    """The case at path in the sourced family's form, in place; for
+    app moveDynamicMesh also a checkMesh function object (the Foundation's
+    movingMesh checks no mesh)"""
     if family() != 'foundation':
         return
     const = os.path.join(path, 'constant')
     dmd = os.path.join(const, 'dynamicMeshDict')
-    if os.path.exists(dmd):
-        text = open(dmd).read()
-        new = convertDynamicMeshDict(text)
-        if new != text:
-            open(dmd, 'w').write(new)
+    _rewrite(dmd, lambda t: _quoteLibs(convertDynamicMeshDict(t)))
+    controlDict = os.path.join(path, 'system', 'controlDict')
+    _rewrite(controlDict, _quoteLibs)
+    if app == 'moveDynamicMesh':
+        _rewrite(controlDict, _withCheckMesh)
+    # ESI's etc files by the Foundation's names
+    _rewrite(os.path.join(path, 'system', 'snappyHexMeshDict'),
+             lambda t: t.replace('#includeEtc "caseDicts/meshQualityDict"',
+                                 '#includeEtc "caseDicts/mesh/generation/'
+                                 'meshQualityDict.cfg"'))
     phys = os.path.join(const, 'physicalProperties')
     trans = os.path.join(const, 'transportProperties')
     thermo = os.path.join(const, 'thermophysicalProperties')
@@ -193,6 +261,25 @@ def convert(path='.'):
         open(phys, 'w').write(
             _rename(header, 'transportProperties', 'physicalProperties')
             + body)
+    # movingMesh and the fluid modules read PIMPLE (moveDynamicMesh none)
+    fvSolution = os.path.join(path, 'system', 'fvSolution')
+    if os.path.exists(fvSolution):
+        text = open(fvSolution).read()
+        if not re.search(r'(?m)^PIMPLE\b', _split(text)[1]):
+            open(fvSolution, 'w').write(text + '\nPIMPLE\n{\n}\n')
+    # surfaceFeatureExtract's dictionary as surfaceFeatures' (its surfaces
+    # and the first includedAngle)
+    sfe = os.path.join(path, 'system', 'surfaceFeatureExtractDict')
+    sf = os.path.join(path, 'system', 'surfaceFeaturesDict')
+    if os.path.exists(sfe) and not os.path.exists(sf):
+        header, body = _split(open(sfe).read())
+        surfaces = re.findall(r'(?m)^(\S+)\s*\{', body)
+        angle = re.search(r'includedAngle\s+([-+.\deE]+)\s*;', body)
+        open(sf, 'w').write(
+            _rename(header, 'surfaceFeatureExtractDict', 'surfaceFeaturesDict')
+            + '\nsurfaces (%s);\nincludedAngle %s;\n'
+            % (' '.join('"%s"' % x for x in surfaces),
+               angle.group(1) if angle else '150'))
     turb = os.path.join(const, 'turbulenceProperties')
     mom = os.path.join(const, 'momentumTransport')
     if not os.path.exists(mom) and os.path.exists(turb):
@@ -228,7 +315,8 @@ def main(argv):
     elif argv[0] == 'command':
         print(' '.join(command(argv[1], argv[2:])))
     elif argv[0] == 'convert':
-        convert(argv[1] if len(argv) > 1 else '.')
+        convert(argv[1] if len(argv) > 1 else '.',
+                argv[2] if len(argv) > 2 else None)
     else:
         sys.exit('foamFamily.py: unknown verb %s (see -help)' % argv[0])
 

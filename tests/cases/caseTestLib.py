@@ -71,7 +71,7 @@ class Case:
             raise Skipped('%s: ESI only, the Foundation has no %s'
                           % (FAMILY, app))
         try:
-            foamFamily.convert(self.path)
+            foamFamily.convert(self.path, app)
         except foamFamily.Unsupported as e:
             raise Skipped('%s: %s' % (FAMILY, e))
         cmd = foamFamily.command(app, args)
@@ -330,15 +330,20 @@ coeffs { %s }
 # ------------------------------------------- OpenFOAM's movingCone tutorial
 
 MOVING_CONE = os.path.join('incompressible', 'pimpleFoam', 'laminar',
-                           'movingCone') if FAMILY == 'esi' \
-    else os.path.join('incompressibleFluid', 'movingCone')
+                           'movingCone')
 
 
 def movingConeTutorial(runDir, label, endTime):
     """OpenFOAM's movingCone tutorial (wedge) as it is, copied from the
     OpenFOAM source tree at run time, its mesh made, written every 40 steps
     to endTime (the tutorial's 600 steps: 0.003 s)"""
-    src = os.path.join(os.environ['FOAM_TUTORIALS'], MOVING_CONE)
+    # The Foundation's movingCone is another case (the far field's top
+    # moves with the cone, an axis patch, mesh-to-mesh mapping): there
+    # ESI v1912's, as etc/installDependencies unpacks it, converted
+    tutorials = os.environ['FOAM_TUTORIALS'] if FAMILY == 'esi' else \
+        os.path.join(os.environ['DGM_THIRDPARTY'], 'OpenFOAM-v1912',
+                     'tutorials')
+    src = os.path.join(tutorials, MOVING_CONE)
     check(os.path.isdir(src), 'no OpenFOAM tutorial ' + src)
     dst = os.path.join(runDir, 'movingCone-' + label)
     shutil.rmtree(dst, ignore_errors=True)
@@ -406,7 +411,8 @@ def checkMeshAllTimes(case, allGeometry=False):
                     log='log.checkMesh.all')
     out = {}
     for block in re.split(r'\nTime = ', text)[1:]:
-        t = block.split()[0]
+        # The Foundation's checkMesh writes the time with its unit (1s)
+        t = re.sub(r'(?<=\d)s$', '', block.split()[0])
 
         def fig(pattern):
             m = re.search(pattern.replace(r'(\S+)', NUM), block)

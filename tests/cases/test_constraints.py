@@ -33,7 +33,9 @@ def wedgeNormals(case):
 def stepsAllValid(log):
     """moveDynamicMesh checks the mesh at every step: all must pass."""
     nSteps = len(re.findall(r'^Time = ', log, re.M))
-    nOK = log.count('\nMesh OK.')
+    # moveDynamicMesh's 'Mesh OK.', the Foundation's checkMesh function
+    # object's indented
+    nOK = len(re.findall(r'\n *Mesh OK\.', log))
     bad = re.findall(r'\*\*\*.*', log)
     check(nOK == nSteps and not bad,
           '%d of %d steps Mesh OK; errors: %s' % (nOK, nSteps,

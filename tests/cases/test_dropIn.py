@@ -158,6 +158,11 @@ def movingCone_velocityComponentLaplacianDropIn(runDir):
     displacementComponentDelaunayGraph) the same mesh to the bit. The name
     displacementDelaunayGraph on it stops with an error that names
     velocityDelaunayGraph."""
+    if FAMILY == 'foundation':
+        raise Skipped('%s: velocityDelaunayGraph is ESI\'s only (the '
+                      'Foundation\'s displacement bases take no '
+                      'displacement made from velocities: docs/versions.md)'
+                      % FAMILY)
     case = movingConeTutorial(runDir, 'velocity', '0.001')
     replaced = dropIn(case)
     check(replaced == [('velocityComponentLaplacian', 'velocityDelaunayGraph')],

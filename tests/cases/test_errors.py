@@ -12,7 +12,7 @@ import shutil
 
 import numpy as np
 
-from caseTestLib import Skipped, check, checkMesh, newCase, test
+from caseTestLib import FAMILY, Skipped, check, checkMesh, newCase, test
 
 
 @test
@@ -164,6 +164,11 @@ def box2D_graphEntriesChangedDuringTheRunRebuildTheGraph(runDir):
     after the first step): the control set and the graph are made again, so that with
     graphUpdate fixed the later meshes are, to the bit, those of a run with
     the new entry from the start, and not those of the old entry."""
+    if FAMILY == 'foundation':
+        raise Skipped('%s: the Foundation\'s motion solvers are not read '
+                      'again during a run (no IOdictionary, no read())'
+                      % FAMILY)
+
     def make(label, scale=None):
         case = newCase('box2D', runDir, label)
         if scale:

@@ -2,10 +2,11 @@
 Case tests of the Foundation's OpenFOAM only (openfoam.org 12 on; skipped
 under ESI's, which has neither): the adapter's topoChange and distribute.
 A refiner (fvMeshTopoChangers) refines a hexahedral box while its walls
-rotate rigidly: the graphs are made again on the refined points0 and the
-rotation stays exact inside, new points included. A load balancer
-(fvMeshDistributors) moves cells between processors in the middle of a
-run: the graphs are made again and the points equal the serial run's.
+rotate rigidly: on 12 and 13 a clear FatalError (their motion solvers'
+base cannot map points0), from 14 on the rotation exact on the refined
+points. A load balancer (fvMeshDistributors) moves cells between
+processors in the middle of a run: the graphs are made again and the
+points equal the serial run's.
 """
 
 import math
@@ -82,11 +83,6 @@ PIMPLE
     nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0;
 }
 """,
-    'system/setFieldsDict': HEADER % ('dictionary', 'setFieldsDict') + """
-defaultFieldValues (volScalarFieldValue p 0);
-regions (boxToCell { box (0 0 0) (0.5 0.5 1); fieldValues
-    (volScalarFieldValue p 1); });
-""",
     'constant/physicalProperties': HEADER % ('dictionary',
                                              'physicalProperties') + """
 viscosityModel  constant;
@@ -109,12 +105,13 @@ topoChanger
     libs            ("libfvMeshTopoChangers.so");
     refineInterval  1;
     field           p;
-    lowerRefineLevel 0.5;
-    upperRefineLevel 2;
-    unrefineLevel   10;
+    lowerRefineLevel -1e30;
+    upperRefineLevel 1e30;
+    unrefineLevel   -1e30;
     nBufferLayers   1;
     maxRefinement   1;
     maxCells        100000;
+    dumpLevel       false;
 }
 """,
     '0/U': HEADER % ('volVectorField', 'U') + """
@@ -149,12 +146,16 @@ boundaryField
 
 
 @test
-def refinedBox_rotationStaysExactAfterRefinement(runDir):
-    """The refiner refines a quarter of the box (p = 1 there at the start)
-    in the first step, before the motion: topoChange maps points0 and the
-    graphs are made again. Each point, rotated back by the walls' angle,
-    must be a point of the refined box at rest: on the lattice of 1/16
-    (hexRef8's new points are midpoints), to 1e-12."""
+def refinedBox_refinerWithTheMotion(runDir):
+    """The refiner refines every cell once (p is within its bounds
+    everywhere) at the start of the second step, after the first motion.
+    12 and 13 have no rest position for the points a refinement adds
+    (points0MotionSolver::topoChange is not implemented: an abort, for
+    their own solvers too): the run must stop there with our FatalError
+    naming the cause and the way out, nothing written for that time. From
+    14 on (not built here) topoChange maps points0 and the graphs are made
+    again: each point, rotated back by the walls' angle, must be a point
+    of the refined box at rest, on the lattice of 1/16, to 1e-12."""
     foundationOnly('the refiner (fvMeshTopoChangers)')
     path = os.path.join(runDir, 'refinedBox')
     shutil.rmtree(path, ignore_errors=True)
@@ -164,10 +165,19 @@ def refinedBox_rotationStaysExactAfterRefinement(runDir):
             f.write(text)
     case = Case(path)
     case.run('blockMesh')
-    case.run('setFields')
+    if not foamFamily.pointMeshMovers():
+        log = case.run('pimpleFoam', fail=True)
+        check(re.search(r'Selected [1-9]\d* cells for refinement', log),
+              'no refinement in the log:\n' + log[-3000:])
+        check("the mesh's topology changed" in log and 'mover none' in log,
+              'no FatalError naming the topology change:\n' + log[-3000:])
+        check('Not implemented' not in log, 'the base aborted first')
+        check(case.times() == ['0', '0.25'],
+              'written times %s: the refined step written' % case.times())
+        checkMesh(case, '0.25')
+        return 'refinement refused with a FatalError naming it; 0.25 valid'
     log = case.run('pimpleFoam')
-    check(re.search(r'[Rr]efined from \d+ to \d+ cells', log)
-          or 'Refined from' in log or 'refined' in log.lower(),
+    check(re.search(r'Selected [1-9]\d* cells for refinement', log),
           'no refinement in the log:\n' + log[-3000:])
     n0 = len(case.points())
     o = np.array([0.5, 0.5, 0.5])
@@ -189,6 +199,27 @@ def refinedBox_rotationStaysExactAfterRefinement(runDir):
         % (n0, nMax, worst)
 
 
+def addInternalPatch(case):
+    """An empty patch 'internal' of type internal after the others, and
+    its entry in pointDisplacement"""
+    path = case.file('constant', 'polyMesh', 'boundary')
+    text = open(path).read()
+    nFaces = int(re.search(r'nFaces:\s*(\d+)', open(case.file(
+        'constant', 'polyMesh', 'owner')).read()).group(1))
+    m = re.search(r'\n(\d+)\s*\n\(', text)
+    n = int(m.group(1))
+    text = text[:m.start(1)] + str(n + 1) + text[m.end(1):]
+    end = text.rfind(')')
+    text = text[:end] + '    internal\n    {\n        type internal;\n' \
+        '        nFaces 0;\n        startFace %d;\n    }\n' % nFaces \
+        + text[end:]
+    open(path, 'w').write(text)
+    pd = open(case.file('0', 'pointDisplacement')).read()
+    end = pd.rfind('}')
+    pd = pd[:end] + '    internal { type internal; }\n' + pd[end:]
+    case.write('0/pointDisplacement', pd)
+
+
 @test
 def box2D_loadBalancedRunMatchesSerial(runDir):
     """Decomposed unevenly (a quarter of the cells on one processor), the
@@ -203,6 +234,9 @@ def box2D_loadBalancedRunMatchesSerial(runDir):
     slog = serial.run('moveDynamicMesh')
 
     foamFamily.convert(par.path)
+    # The Foundation's distributor asks for a patch of type internal (its
+    # blockMesh tutorials have one, empty)
+    addInternalPatch(par)
     with open(par.file('constant', 'dynamicMeshDict'), 'a') as f:
         f.write("""
 distributor
@@ -238,10 +272,14 @@ simpleCoeffs    { n (2 1 1); }
           'step lines: %d in parallel, %d in serial'
           % (len(stepLines(log)), len(stepLines(slog))))
     par.run('reconstructPar')
+    # After a redistribution reconstructPar numbers the points otherwise:
+    # compared as sets (both sorted by their coordinates to 1e-9)
     worst = 0
     for t in ['0.25', '0.5', '0.75']:
         ps, pp = serial.points(t), par.points(t)
         check(ps.shape == pp.shape, 'point counts differ at %s' % t)
+        ps = ps[np.lexsort(np.round(ps, 9).T[::-1])]
+        pp = pp[np.lexsort(np.round(pp, 9).T[::-1])]
         worst = max(worst, np.abs(ps - pp).max()/np.abs(ps).max())
     check(worst < 1e-12, 'balanced run differs from serial by %.3g' % worst)
     checkMesh(par, '0.75')

@@ -12,8 +12,8 @@ import subprocess
 
 import numpy as np
 
-from caseTestLib import (HERE, check, checkMesh, decompose, newCase,
-                         readPatchPointLabels, stepLines, test)
+from caseTestLib import (FAMILY, HERE, Skipped, check, checkMesh, decompose,
+                         newCase, readPatchPointLabels, stepLines, test)
 
 
 @test
@@ -41,6 +41,9 @@ def box2D_cornerPointPatches(runDir):
 def topologyChange(runDir, name):
     """updateMesh with a renumbering map (tests/apps): the graph and the
     control set are rebuilt on the new numbering, no stale index."""
+    if FAMILY == 'foundation':
+        raise Skipped('%s: tests/apps/Test-delaunayGraphUpdateMesh is built on ESI-only parts '
+                      '(docs/versions.md)' % FAMILY)
     app = os.path.join(HERE, '..', 'apps', 'Test-delaunayGraphUpdateMesh')
     subprocess.check_call(['wmake', '-s', app], stdout=subprocess.DEVNULL,
                           stderr=subprocess.DEVNULL)
@@ -75,6 +78,9 @@ def meshCheckAgrees(runDir, name, dual=False, nProcs=1):
     dual: on the polyhedral dual of the mesh (polyDualMesh); nProcs > 1:
     decomposed (coupled faces; each processor perturbs its own copy of a
     shared point, which both checks see alike)."""
+    if FAMILY == 'foundation':
+        raise Skipped('%s: tests/apps/Test-meshMotionCheck is built on ESI-only parts '
+                      '(docs/versions.md)' % FAMILY)
     app = os.path.join(HERE, '..', 'apps', 'Test-meshMotionCheck')
     subprocess.check_call(['wmake', '-s', app], stdout=subprocess.DEVNULL,
                           stderr=subprocess.DEVNULL)

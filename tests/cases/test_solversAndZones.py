@@ -11,8 +11,8 @@ import shutil
 
 import numpy as np
 
-from caseTestLib import (check, checkMesh, decompose, newCase, overlayCase,
-                         readPatchPointLabels, stepLines, test)
+from caseTestLib import (FAMILY, check, checkMesh, decompose, newCase,
+                         overlayCase, readPatchPointLabels, stepLines, test)
 
 
 @test
@@ -37,6 +37,10 @@ def box2D_pimpleFoam(runDir):
 @test
 def box2D_rhoPimpleFoam(runDir):
     case = overlayCase('box2D', runDir, 'rhoPimpleFoam', 'rhoPimple2D')
+    if FAMILY == 'foundation':
+        # The Foundation's fluid solver's scheme of the pressure work
+        case.set('system/fvSchemes', 'divSchemes/div(phi,(p|rho))',
+                 'Gauss linear')
     log = case.run('rhoPimpleFoam')
     check(log.rstrip().endswith('End'), 'rhoPimpleFoam did not end')
     lines = stepLines(log)
