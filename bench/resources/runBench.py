@@ -531,6 +531,34 @@ def scaling(out, small, bandwidthOut):
           'curve (the largest size only).\n\n' % (triad/1e9, triadS/1e9)
           + '\n'.join(rows) + '\n')
 
+    # The graph's upkeep at many control points (issue #24): every
+    # processor gathers all control points and builds the whole graph, so
+    # each one pays this, whatever the number of processors
+    nControl = '2e5' if small else '2e6'
+    text = run([exe, '-controlPoints', nControl],
+               os.path.join(out, 'log.benchScaling.controlPoints'))
+    for line in text.splitlines():
+        f = line.split(',')
+        if f[:2] == ['csv', 'controlPoints']:
+            nc, ne = int(f[2]), int(f[3])
+            build, locate, withT, kept, peak = (float(x) for x in f[4:9])
+            md += ('\n### The graph at %d control points (3D)\n\n'
+                   'Half on a sphere, half on a far field 40 times wider, '
+                   'one layer of points between located. Each processor '
+                   'gathers every control point and builds the whole graph '
+                   '(issue #24, item 2 not built): on 1, 2, 4 or 8 '
+                   'processors the largest processor holds all %d vertices '
+                   'and pays these figures, the machine P times them.\n\n'
+                   '| control points | graph elements | build (s) | build '
+                   '(us a control point) | locate (us a point) | with the '
+                   'triangulation (MB) | kept: flat arrays (MB) | build\'s '
+                   'peak (MB) | kept (B a control point) |\n'
+                   '|---|---|---|---|---|---|---|---|---|\n'
+                   '| %d | %d | %s | %.2f | %.2f | %.0f | %.0f | %.0f | %.0f '
+                   '|\n' % (nc, nc, nc, ne, fmt(build), build/nc*1e6,
+                             locate*1e6, withT, kept, peak,
+                             kept*1024*1024/nc))
+
     try:
         import matplotlib
         matplotlib.use('Agg')

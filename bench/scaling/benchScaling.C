@@ -46,9 +46,18 @@ Description
 
     Prints a table per dimension and a CSV line per size ("csv,").
 
+    -controlPoints N instead: the graph's upkeep at N control points (3D;
+    half on the body, half on the far field, one layer of mesh points
+    between), as every processor pays it today (the control points are
+    gathered to all and each builds the whole graph): the build's time,
+    a located point's, the graph's memory kept (resident size after the
+    build less before) and at the build's peak (high-water mark less the
+    size before). CSV line "csv,controlPoints,...".
+
 Usage
     \verbatim
     benchScaling [-max N] [-min N] [-streamMB M] [-numbering layers|spatial]
+    benchScaling -controlPoints N
     \endverbatim
     Sizes from -min (1e4) in steps of about sqrt(10), and -max (2e6);
     triad arrays of -streamMB (256) MB each.
@@ -59,6 +68,8 @@ Usage
 #include "stopwatch.H"
 
 #include <algorithm>
+#include <fstream>
+#include <malloc.h>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -327,6 +338,82 @@ timings run(const oGrid& grid, const int nRep)
     return t;
 }
 
+//- VmRSS or VmHWM of this process (MB), from /proc/self/status
+double statusMB(const char* key)
+{
+    std::ifstream is("/proc/self/status");
+    std::string line;
+    const std::size_t n = std::strlen(key);
+    while (std::getline(is, line))
+    {
+        if (!line.compare(0, n, key))
+        {
+            return std::atof(line.c_str() + n + 1)/1024;
+        }
+    }
+    return -1;
+}
+
+
+//- The graph's upkeep at nc control points (3D): build, locate, memory
+int controlPointsRun(const double nc)
+{
+    const int dim = 3;
+    const std::size_t ns = std::size_t(nc/2);
+    std::vector<double> control, points;
+    double d[3];
+    for (const double r : {0.5, 20.0})
+    {
+        for (std::size_t k = 0; k < ns; ++k)
+        {
+            direction(dim, k, ns, d);
+            for (int c = 0; c < dim; ++c) control.push_back(r*d[c]);
+        }
+    }
+    // One layer of mesh points between, turned against the body's
+    for (std::size_t k = 0; k < ns; ++k)
+    {
+        direction(dim, k, ns, d);
+        const double r = 2.0, a = 0.61, ca = std::cos(a), sa = std::sin(a);
+        points.push_back(r*(ca*d[0] - sa*d[1]));
+        points.push_back(r*(sa*d[0] + ca*d[1]));
+        points.push_back(r*d[2]);
+    }
+    const std::size_t n = points.size()/dim;
+
+    const double before = statusMB("VmRSS:");
+    stopwatch watch;
+    graph g(dim, control.data(), 2*ns);
+    const double build = watch.seconds();
+    const double peak = statusMB("VmHWM:") - before;
+    const double kept = statusMB("VmRSS:") - before;
+
+    pointWeights w;
+    watch.restart();
+    g.locate(points.data(), n, w);
+    const double locate = watch.seconds();
+    // As the solver keeps it: the flat arrays, the triangulation released
+    // (and handed back to the system, so that the resident size shows it)
+    g.releaseTriangulation();
+    malloc_trim(0);
+    const double keptFlat = statusMB("VmRSS:") - before
+        - double(w.vertices.size()*sizeof(int)
+          + w.weights.size()*sizeof(double) + w.elements.size()*sizeof(int)
+          + w.occupied.size())/(1024*1024);
+
+    std::printf(
+        "control points | elements | build (s) | build (us a point) | "
+        "locate (us a point) | with the triangulation (MB) | kept: flat "
+        "arrays (MB) | build's peak (MB) | kept (B a control point)\n"
+        "---|---|---|---|---|---|---|---|---\n"
+        "%zu | %zu | %.3f | %.2f | %.2f | %.0f | %.0f | %.0f | %.0f\n",
+        2*ns, g.nElements(), build, build/(2*ns)*1e6, locate/n*1e6,
+        kept, keptFlat, peak, keptFlat*1024*1024/(2*ns));
+    std::printf("csv,controlPoints,%zu,%zu,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+        2*ns, g.nElements(), build, locate/n, kept, keptFlat, peak);
+    return 0;
+}
+
 } // End anonymous namespace
 
 
@@ -338,6 +425,10 @@ int main(int argc, char* argv[])
     {
         if (!std::strcmp(argv[i], "-min")) nMin = std::atof(argv[i + 1]);
         else if (!std::strcmp(argv[i], "-max")) nMax = std::atof(argv[i + 1]);
+        else if (!std::strcmp(argv[i], "-controlPoints"))
+        {
+            return controlPointsRun(std::atof(argv[i + 1]));
+        }
         else if (!std::strcmp(argv[i], "-streamMB"))
             streamMB = std::atof(argv[i + 1]);
         else if (!std::strcmp(argv[i], "-numbering"))
