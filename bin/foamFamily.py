@@ -31,7 +31,8 @@ nothing at all under ESI):
 - libs (name ...) in dynamicMeshDict and controlDict as file names
   ("libname.so"); for moveDynamicMesh a checkMesh function object in
   controlDict (moveDynamicMesh checks every moved mesh, movingMesh none);
-  snappyHexMeshDict's meshQualityDict by the Foundation's etc name;
+  snappyHexMeshDict's (and its variants') meshQualityDict by the
+  Foundation's etc name; #sinclude as #includeIfPresent in controlDict;
 - system/fvSolution: an empty PIMPLE dictionary where it has none
   (movingMesh reads one), system/surfaceFeatureExtractDict as
   surfaceFeaturesDict.
@@ -233,14 +234,20 @@ def convert(path='.', app=None):
     dmd = os.path.join(const, 'dynamicMeshDict')
     _rewrite(dmd, lambda t: _quoteLibs(convertDynamicMeshDict(t)))
     controlDict = os.path.join(path, 'system', 'controlDict')
-    _rewrite(controlDict, _quoteLibs)
+    # ESI's #sinclude is the Foundation's #includeIfPresent
+    _rewrite(controlDict, lambda t: _quoteLibs(
+        t.replace('#sinclude', '#includeIfPresent')))
     if app == 'moveDynamicMesh':
         _rewrite(controlDict, _withCheckMesh)
     # ESI's etc files by the Foundation's names
-    _rewrite(os.path.join(path, 'system', 'snappyHexMeshDict'),
-             lambda t: t.replace('#includeEtc "caseDicts/meshQualityDict"',
-                                 '#includeEtc "caseDicts/mesh/generation/'
-                                 'meshQualityDict.cfg"'))
+    system = os.path.join(path, 'system')
+    for name in (os.listdir(system) if os.path.isdir(system) else []):
+        if name.startswith('snappyHexMeshDict'):
+            _rewrite(os.path.join(system, name),
+                     lambda t: t.replace(
+                         '#includeEtc "caseDicts/meshQualityDict"',
+                         '#includeEtc "caseDicts/mesh/generation/'
+                         'meshQualityDict.cfg"'))
     phys = os.path.join(const, 'physicalProperties')
     trans = os.path.join(const, 'transportProperties')
     thermo = os.path.join(const, 'thermophysicalProperties')
