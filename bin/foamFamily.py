@@ -214,6 +214,17 @@ def _rewrite(path, change):
             open(path, 'w').write(new)
 
 
+def _renamed(folder, old, new, change=None):
+    """folder/new written from folder/old (its header's object renamed, its
+    body changed by change), where new is missing and old is there"""
+    src, dst = os.path.join(folder, old), os.path.join(folder, new)
+    if os.path.exists(dst) or not os.path.exists(src):
+        return
+    header, body = _split(open(src).read())
+    open(dst, 'w').write(_rename(header, old, new)
+                         + (change(body) if change else body))
+
+
 def _withCheckMesh(text):
     """controlDict with the checkMesh function object in its functions"""
     if 'checkMeshEachStep' in text:
@@ -248,26 +259,20 @@ def convert(path='.', app=None):
                          '#includeEtc "caseDicts/meshQualityDict"',
                          '#includeEtc "caseDicts/mesh/generation/'
                          'meshQualityDict.cfg"'))
-    phys = os.path.join(const, 'physicalProperties')
-    trans = os.path.join(const, 'transportProperties')
-    thermo = os.path.join(const, 'thermophysicalProperties')
-    if not os.path.exists(phys) and os.path.exists(thermo):
-        header, body = _split(open(thermo).read())
-        open(phys, 'w').write(
-            _rename(header, 'thermophysicalProperties', 'physicalProperties')
-            + body)
-    elif not os.path.exists(phys) and os.path.exists(trans):
-        header, body = _split(open(trans).read())
+    def nu(body):
+        # viscosityModel for transportModel, nu with its dimensions: the
+        # Foundation's reader asks for them
         m = _topLevel(body, 'transportModel')
         if m:
             body = body[:m.start()] + 'viscosityModel  constant;\n' \
                 + body[m.end():]
-        # nu with its dimensions: the Foundation's reader asks for them
-        body = re.sub(r'(?m)^nu\s+([-+.\deE]+)\s*;',
+        return re.sub(r'(?m)^nu\s+([-+.\deE]+)\s*;',
                       r'nu              [0 2 -1 0 0 0 0] \1;', body)
-        open(phys, 'w').write(
-            _rename(header, 'transportProperties', 'physicalProperties')
-            + body)
+
+    if os.path.exists(os.path.join(const, 'thermophysicalProperties')):
+        _renamed(const, 'thermophysicalProperties', 'physicalProperties')
+    else:
+        _renamed(const, 'transportProperties', 'physicalProperties', nu)
     # movingMesh and the fluid modules read PIMPLE (moveDynamicMesh none)
     fvSolution = os.path.join(path, 'system', 'fvSolution')
     if os.path.exists(fvSolution):
@@ -287,13 +292,7 @@ def convert(path='.', app=None):
             + '\nsurfaces (%s);\nincludedAngle %s;\n'
             % (' '.join('"%s"' % x for x in surfaces),
                angle.group(1) if angle else '150'))
-    turb = os.path.join(const, 'turbulenceProperties')
-    mom = os.path.join(const, 'momentumTransport')
-    if not os.path.exists(mom) and os.path.exists(turb):
-        header, body = _split(open(turb).read())
-        open(mom, 'w').write(
-            _rename(header, 'turbulenceProperties', 'momentumTransport')
-            + body)
+    _renamed(const, 'turbulenceProperties', 'momentumTransport')
 
 
 def entryPath(dictFile, entry, path='.'):
