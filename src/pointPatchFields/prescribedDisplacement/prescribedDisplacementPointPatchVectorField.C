@@ -86,7 +86,12 @@ void Foam::prescribedDisplacementPointPatchVectorField::initialise
 {
     if (dict.found("value"))
     {
+        // The Foundation's base read it already (12 to 14 read a value
+        // given even where it is not required), and a list read twice
+        // there is found moved out (a restart's nonuniform value)
+        #if !defined(OPENFOAM_ORG)
         vectorField::operator=(vectorField("value", dict, p0_.size()));
+        #endif
     }
     else
     {
