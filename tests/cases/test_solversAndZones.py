@@ -51,6 +51,100 @@ def box2D_rhoPimpleFoam(runDir):
     return '5 compressible PIMPLE steps on the moving mesh'
 
 
+# A body free to heave and pitch on springs, released with a velocity and
+# a pitch rate; its centre of rotation (the heave line's) is not its
+# centre of mass, so that the moment of inertia is corrected by parallel
+# axes (which the Foundation's motion writes corrected: read back as
+# given, a restart would correct it twice)
+SIX_DOF_BODY = """
+        type            sixDoFRigidBodyDisplacement;
+        mass            2;
+        centreOfMass    (0.05 0 0.05);
+        momentOfInertia (0.01 0.2 0.2);
+        velocity        (0 0.5 0);
+        angularMomentum (0 0 -0.2);
+        rho             rhoInf;
+        rhoInf          1;
+        report          on;
+        solver          { type symplectic; }
+        constraints
+        {
+            heave
+            {
+                sixDoFRigidBodyMotionConstraint line;
+                centreOfRotation    (-0.1 0 0.05);
+                direction           (0 1 0);
+            }
+            pitch
+            {
+                sixDoFRigidBodyMotionConstraint axis;
+                axis                (0 0 1);
+            }
+        }
+        restraints
+        {
+            heaveSpring
+            {
+                sixDoFRigidBodyMotionRestraint linearSpring;
+                anchor              (-0.1 0 0.05);
+                refAttachmentPt     (-0.1 0 0.05);
+                stiffness           20;
+                damping             0;
+                restLength          0;
+            }
+        }
+        value           uniform (0 0 0);
+"""
+
+
+@test
+def box2D_sixDoFBodyRestartsAsOneRun(runDir):
+    """A body moved by the flow (sixDoFRigidBodyDisplacement: ESI's, ours
+    on the Foundation) in pimpleFoam: a run stopped and restarted from its
+    written time continues the body's motion and the mesh as the run
+    without the stop does (the body's state and entries written whole).
+    Under ESI the body turns about its centre of mass: v1912's condition
+    writes its moment of inertia corrected by parallel axes and corrects
+    it again on a restart (docs/limits.md)."""
+    body = SIX_DOF_BODY
+    if FAMILY != 'foundation':
+        body = body.replace('(-0.1 0 0.05)', '(0.05 0 0.05)')
+
+    def bodyCase(label):
+        case = overlayCase('box2D', runDir, label, 'pimple2D')
+        case.setConditions(['body'], '    {' + body + '    }\n')
+        case.set('constant/dynamicMeshDict', 'motionSolverLibs',
+                 '(delaunayGraphMotion sixDoFRigidBodyMotion)')
+        case.set('system/controlDict', 'endTime', '0.06')
+        case.set('system/controlDict', 'writeInterval', '3')
+        return case
+
+    whole = bodyCase('sixDoFWhole')
+    whole.run('pimpleFoam')
+    stopped = bodyCase('sixDoFRestarted')
+    stopped.set('system/controlDict', 'endTime', '0.03')
+    stopped.run('pimpleFoam', log='log.pimpleFoam.first')
+    stopped.set('system/controlDict', 'startFrom', 'latestTime')
+    stopped.set('system/controlDict', 'endTime', '0.06')
+    stopped.run('pimpleFoam', log='log.pimpleFoam.restart')
+
+    p0 = whole.points()
+    bodyPoints = readPatchPointLabels(whole, 'body')
+    moved = np.abs(whole.points('0.06')[bodyPoints]
+                   - p0[bodyPoints]).max()
+    check(moved > 1e-3, 'the body moved %.3g only' % moved)
+    diffs = []
+    for t in ['0.03', '0.06']:
+        d = np.abs(stopped.points(t) - whole.points(t)).max()
+        diffs.append(d)
+    check(max(diffs) <= 1e-12*moved,
+          'restarted run differs by %.3g at 0.03 and %.3g at 0.06 (body '
+          'moved %.3g)' % (diffs[0], diffs[1], moved))
+    checkMesh(stopped, '0.06')
+    return 'body moved %.3g; restarted run equal to %.2g, %.2g' \
+        % (moved, diffs[0], diffs[1])
+
+
 @test
 def sphere3D_multiMotionSolverCellZone(runDir):
     """Inside dynamicMultiMotionSolverFvMesh for one cellZone: the same
