@@ -46,7 +46,8 @@ def readLog(path):
             continue
         text = text.strip()
         if text.startswith('Time = '):
-            cur = {'t': float(text.split()[2]), 'start': stamp,
+            # the Foundation's logs write the time's unit: 'Time = 1.5s'
+            cur = {'t': float(text.split()[2].rstrip('s')), 'start': stamp,
                    'update': None, 'own': None}
             steps.append(cur)
         elif cur is None:
