@@ -274,24 +274,21 @@ def convert(path='.', app=None):
     else:
         _renamed(const, 'transportProperties', 'physicalProperties', nu)
     # movingMesh and the fluid modules read PIMPLE (moveDynamicMesh none)
-    fvSolution = os.path.join(path, 'system', 'fvSolution')
-    if os.path.exists(fvSolution):
-        text = open(fvSolution).read()
-        if not re.search(r'(?m)^PIMPLE\b', _split(text)[1]):
-            open(fvSolution, 'w').write(text + '\nPIMPLE\n{\n}\n')
+    _rewrite(os.path.join(system, 'fvSolution'),
+             lambda t: t if re.search(r'(?m)^PIMPLE\b', _split(t)[1])
+             else t + '\nPIMPLE\n{\n}\n')
+
     # surfaceFeatureExtract's dictionary as surfaceFeatures' (its surfaces
     # and the first includedAngle)
-    sfe = os.path.join(path, 'system', 'surfaceFeatureExtractDict')
-    sf = os.path.join(path, 'system', 'surfaceFeaturesDict')
-    if os.path.exists(sfe) and not os.path.exists(sf):
-        header, body = _split(open(sfe).read())
+    def features(body):
         surfaces = re.findall(r'(?m)^(\S+)\s*\{', body)
         angle = re.search(r'includedAngle\s+([-+.\deE]+)\s*;', body)
-        open(sf, 'w').write(
-            _rename(header, 'surfaceFeatureExtractDict', 'surfaceFeaturesDict')
-            + '\nsurfaces (%s);\nincludedAngle %s;\n'
+        return '\nsurfaces (%s);\nincludedAngle %s;\n' \
             % (' '.join('"%s"' % x for x in surfaces),
-               angle.group(1) if angle else '150'))
+               angle.group(1) if angle else '150')
+
+    _renamed(system, 'surfaceFeatureExtractDict', 'surfaceFeaturesDict',
+             features)
     _renamed(const, 'turbulenceProperties', 'momentumTransport')
 
 

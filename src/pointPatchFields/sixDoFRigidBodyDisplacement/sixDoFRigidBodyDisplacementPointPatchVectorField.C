@@ -247,7 +247,12 @@ void Foam::sixDoFRigidBodyDisplacementPointPatchVectorField::updateCoeffs()
     forcesDict.add("rhoInf", rhoInf_);
     forcesDict.add("rho", rhoName_);
     forcesDict.add("CofR", motion_.centreOfRotation());
-    functionObjects::forces f(functionObjects::forces::typeName, mesh, forcesDict);
+    functionObjects::forces f
+    (
+        functionObjects::forces::typeName,
+        mesh,
+        forcesDict
+    );
     f.calcForcesMoments();
 
     motion_.update
