@@ -11,7 +11,7 @@ endif()
 
 set(coreDir ${CMAKE_CURRENT_SOURCE_DIR}/../../src/delaunayGraph)
 set(coreSources ${coreDir}/delaunayGraph.C ${coreDir}/delaunayGraphGradients.C
-    ${coreDir}/hullFit.C ${coreDir}/delaunayGraphCGAL.C)
+    ${coreDir}/hullFit.C ${coreDir}/nearWall.C ${coreDir}/delaunayGraphCGAL.C)
 
 # OpenFOAM's .C suffix: tell CMake these are C++. -O3 as wmake's Opt, and
 # CGAL's assertions off as in the library (Make/options)

@@ -125,7 +125,7 @@ bool moveLevel
     const int maxLevels,
     const int forcedLevels,
     motionStats& stats,
-    const combineFunction& combine,
+    const buildOptions& options,
     const mapping& m,
     const std::size_t nInvertedAtY = unknownCount
 )
@@ -140,7 +140,9 @@ bool moveLevel
     // Moved graph valid: map and done
     stopwatch watch;
     const std::size_t nBad =
-        nInvertedAtY == unknownCount ? g.nInverted(Y, &w) : nInvertedAtY;
+        nInvertedAtY == unknownCount
+      ? options.total(g.nInverted(Y, &w))
+      : nInvertedAtY;
     stats.mapTime += watch.seconds();
 
     if (nBad == 0 && level >= forcedLevels)
@@ -160,12 +162,12 @@ bool moveLevel
         pointWeights wN;
         const std::unique_ptr<graph> gN
         (
-            buildAndLocate(dim, X, nc, P, n, wN, stats, Y, combine)
+            buildAndLocate(dim, X, nc, P, n, wN, stats, Y, options)
         );
         moveLevel
         (
             *gN, wN, Y, P, n, disp, level, maxLevels, forcedLevels, stats,
-            combine, m
+            options, m
         );
         return false;
     }
@@ -194,7 +196,7 @@ bool moveLevel
     moveLevel
     (
         g, w, M.data(), P, n, half.data(), level + 1, maxLevels, forcedLevels,
-        stats, combine, m
+        stats, options, m
     );
 
     // Rebuild the graph at the midway configuration and locate the points
@@ -208,14 +210,14 @@ bool moveLevel
     pointWeights wM;
     const std::unique_ptr<graph> gM
     (
-        buildAndLocate(dim, M.data(), nc, PM.data(), n, wM, stats, Y, combine)
+        buildAndLocate(dim, M.data(), nc, PM.data(), n, wM, stats, Y, options)
     );
 
     // Second half from there
     moveLevel
     (
         *gM, wM, Y, PM.data(), n, half.data(), level + 1, maxLevels,
-        forcedLevels, stats, combine, m
+        forcedLevels, stats, options, m
     );
 
     for (std::size_t i = 0; i < half.size(); ++i)
@@ -293,22 +295,38 @@ std::unique_ptr<graph> buildAndLocate
     pointWeights& w,
     motionStats& stats,
     const double* target,
-    const combineFunction& combine
+    const buildOptions& options
 )
 {
     stopwatch watch;
-    std::unique_ptr<graph> g(new graph(dim, X, nc, target));
-    stats.buildTime += watch.seconds();
-    ++stats.nGraphBuilds;
+    std::unique_ptr<graph> g;
+    if (options.distributed)
+    {
+        // The share of P: built and located together (the location tells
+        // which elements it must hold)
+        share s;
+        s.points = P;
+        s.nPoints = n;
+        s.stars = options.stars;
+        s.hull = options.hull;
+        g.reset(new graph(dim, X, nc, target, s));
+        w = std::move(s.located);
+        stats.buildTime += watch.seconds();
+        ++stats.nGraphBuilds;
+        watch.restart();
+    }
+    else
+    {
+        g.reset(new graph(dim, X, nc, target, options.hull));
+        stats.buildTime += watch.seconds();
+        ++stats.nGraphBuilds;
 
-    watch.restart();
-    g->locate(P, n, w);
+        watch.restart();
+        g->locate(P, n, w);
+    }
     // Nothing locates in it again: the flat arrays serve the rest
     g->releaseTriangulation();
-    if (combine)
-    {
-        combine(w.occupied);
-    }
+    options.combineOccupied(w.occupied);
 
     stats.locateTime += watch.seconds();
 
@@ -326,7 +344,7 @@ std::unique_ptr<graph> patchGraph
     pointWeights& wPatched,
     std::vector<std::size_t>& which,
     motionStats& stats,
-    const combineFunction& combine
+    const buildOptions& options
 )
 {
     const int dim = g.dim();
@@ -388,6 +406,18 @@ std::unique_ptr<graph> patchGraph
         }
         addRing(seeds);
     }
+    // Each processor's repaired elements, if the graph is distributed
+    if (options.distributed && options.combine)
+    {
+        options.combine(inSubset);
+    }
+
+    // The other graph is whole on every processor (its control points are
+    // combined), so its occupancy is combined, distributed or not; it is
+    // of a subset, with corners and hull of its own
+    buildOptions local(options);
+    local.distributed = false;
+    local.hull = nullptr;
 
     constexpr int maxGrowths = 8;
     std::unique_ptr<graph> other;
@@ -409,7 +439,7 @@ std::unique_ptr<graph> patchGraph
         other = buildAndLocate
         (
             dim, XS.data(), subset.size(), Pw.data(), nw, wOther, stats,
-            nullptr, combine
+            nullptr, local
         );
 
         // What the subset lacks: control points inside the circumsphere of
@@ -445,9 +475,9 @@ std::unique_ptr<graph> patchGraph
                 if (d2 < r2*(1 - 1e-10)) add[i] = 1;
             }
         }
-        if (combine)
+        if (options.combine)
         {
-            combine(add);
+            options.combine(add);
         }
         if (std::find(add.begin(), add.end(), 1) == add.end())
         {
@@ -460,7 +490,7 @@ std::unique_ptr<graph> patchGraph
             wOther = pointWeights();
             other = buildAndLocate
             (
-                dim, X, nc, Pw.data(), nw, wOther, stats, nullptr, combine
+                dim, X, nc, Pw.data(), nw, wOther, stats, nullptr, local
             );
             break;
         }
@@ -612,7 +642,7 @@ motionResult move(const motion& mv, const double* disp0, motionStats& stats)
     if (!mv.validAtY)
     {
         const stopwatch watch;
-        nInvertedAtY = g.nInverted(mv.Y, &mv.w);
+        nInvertedAtY = hooks.options.total(g.nInverted(mv.Y, &mv.w));
         stats.mapTime += watch.seconds();
     }
 
@@ -631,7 +661,7 @@ motionResult move(const motion& mv, const double* disp0, motionStats& stats)
             moveLevel
             (
                 g, mv.w, mv.Y, mv.P, mv.n, result.disp.data(), 0,
-                mv.maxLevels, forced, stats, hooks.combineOccupied, m,
+                mv.maxLevels, forced, stats, hooks.options, m,
                 nInvertedAtY
             );
 
@@ -659,7 +689,7 @@ motionResult move(const motion& mv, const double* disp0, motionStats& stats)
             moveLevel
             (
                 g, mv.w, mv.Y, mv.P, mv.n, result.disp.data(), 0,
-                mv.maxLevels, forced, stats, hooks.combineOccupied, rotating,
+                mv.maxLevels, forced, stats, hooks.options, rotating,
                 nInvertedAtY
             );
             const stopwatch watchRotating;

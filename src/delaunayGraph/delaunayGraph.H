@@ -34,14 +34,22 @@ Description
       points would invert: those points located anew, at another
       configuration, in the Delaunay graph of a subset of the control
       points grown until their elements are those of the Delaunay graph of
-      all (no control point in their circumspheres).
+      all (no control point in their circumspheres);
+    - share: a processor's share of the graph (a distributed graph), the
+      elements of the graph of all control points that hold its points,
+      built from a subset of the control points grown the same way (CGAL's
+      exact test), so that they are the whole graph's, vertex for vertex;
+      hullPoints, the hull the virtual corners follow, found by the
+      processors together.
 
     Coordinates are flat arrays of doubles, dim per point.
 
     The graph has 2^dim virtual corners besides the control points: the
     corners of their bounding box grown by half its size, moving with the
     least-squares affine fit of the displacement of the control points on
-    the hull (exact for an affine motion, still for a fixed far field).
+    the hull (exact for an affine motion, still for a fixed far field; the
+    hull given, e.g. of the control points as first given, else the
+    graph's own).
     Points on a flat boundary thus get elements on both sides, with no
     round-off slivers on the hull that would tie them to nothing, and mesh
     points that round-off puts just outside the hull are inside. Points in
@@ -155,6 +163,39 @@ struct pointWeights
 
 
 /*---------------------------------------------------------------------------*\
+                           Struct share Declaration
+\*---------------------------------------------------------------------------*/
+
+//- A processor's share of the graph of all control points (a distributed
+//  graph): the elements of the whole graph that hold its points, built
+//  from the control points near them, grown until no control point is
+//  inside the circumsphere of any of those elements (exact, with CGAL's
+//  symbolic perturbation: the whole graph is unique, so they are its
+//  elements, vertex for vertex)
+struct share
+{
+    //- The processor's points (dim coordinates each)
+    const double* points = nullptr;
+    std::size_t nPoints = 0;
+
+    //- Also the elements around every vertex of those elements, so that
+    //  the rotation-aware map's gradient fits see all their neighbours
+    bool stars = false;
+
+    //- The control points on the hull of all (sorted, as hullPoints): the
+    //  virtual corners' fit, which a share cannot tell alone; nullptr:
+    //  found here from all of them
+    const std::vector<int>* hull = nullptr;
+
+    //- Out: the location of the points, growths of the control subset,
+    //  and the elements certified (circumspheres tested)
+    pointWeights located;
+    int nGrowths = 0;
+    std::size_t nCertified = 0;
+};
+
+
+/*---------------------------------------------------------------------------*\
                            Class graph Declaration
 \*---------------------------------------------------------------------------*/
 
@@ -187,13 +228,29 @@ public:
         //  or 3 dimensions; with a target, triangulated at the points
         //  nudged a hair towards it (weights and positions stay those of
         //  the points). Throws error for fewer than dim + 1 distinct points
-        //  or points that do not span dim dimensions.
+        //  or points that do not span dim dimensions. hull: the control
+        //  points the virtual corners' fit takes (sorted), if not those on
+        //  the hull of these points
         graph
         (
             int dim,
             const double* points,
             std::size_t nPoints,
-            const double* target = nullptr
+            const double* target = nullptr,
+            const std::vector<int>* hull = nullptr
+        );
+
+        //- A processor's share (share) of the Delaunay graph of the
+        //  nPoints control points (all of them, in the whole graph's
+        //  numbering; those outside the share are no vertices), nudged
+        //  towards target if given; the share's points located in it
+        graph
+        (
+            int dim,
+            const double* points,
+            std::size_t nPoints,
+            const double* target,
+            share& s
         );
 
         //- A patch of base (patchGraph): its elements and those of other,
@@ -384,6 +441,17 @@ struct motionStats
 //  positively oriented (exact predicate)
 bool positivelyOriented(int dim, const double* simplex);
 
+//- The points (indices into x, dim coordinates each) on the boundary of
+//  the convex hull of those given (every one on a facet, not only its
+//  corners), sorted: the hull a graph of them fits its virtual corners'
+//  motion to. All of them if they do not span dim dimensions
+std::vector<int> hullPoints
+(
+    int dim,
+    const double* x,
+    const std::vector<int>& indices
+);
+
 //- disp[p] += sum_j w_pj (y[v_pj] - x[v_pj]) for every point located in w,
 //  with x the graph's build positions and y its positions with the control
 //  points at Y: the per-step map, a gather and a weighted sum
@@ -404,9 +472,69 @@ void mapIncrement
 typedef std::function<bool(const double* disp, const pointWeights* single)>
     acceptFunction;
 
-//- Combines the elements that hold points (pointWeights::occupied) over
-//  the processors of a decomposed run (an OR), so that all decide alike
-typedef std::function<void(std::vector<char>& occupied)> combineFunction;
+//- Combines flags (an OR) over the processors of a decomposed run: the
+//  elements of a graph every processor holds whole that hold points
+//  (pointWeights::occupied), or control points wanted, so that all decide
+//  alike
+typedef std::function<void(std::vector<char>& flags)> combineFunction;
+
+//- What every graph a motion builds shares: the control points its
+//  virtual corners' fit takes, and the processors of a decomposed run
+//  (all empty in a serial run). With a replicated graph (every processor
+//  the whole) they combine its occupancy; with a distributed one (each its
+//  share) they add up the inverted elements each finds
+struct buildOptions
+{
+    //- The control points the virtual corners' fit takes (sorted: those
+    //  on the hull of the control points as first given, hullPoints);
+    //  nullptr: each graph's own hull
+    const std::vector<int>* hull = nullptr;
+
+    //- Each processor holds its share of every graph (share), not all
+    bool distributed = false;
+
+    //- Its shares hold the stars of their vertices (share::stars)
+    bool stars = false;
+
+    //- This processor and how many there are
+    int rank = 0;
+    int nRanks = 1;
+
+    //- OR of flags over the processors (combineFunction)
+    combineFunction combine;
+
+    //- Sum of a count over the processors
+    std::function<std::size_t(std::size_t)> sum;
+
+    //- Every processor's list, concatenated in processor order, on every
+    //  processor
+    std::function<void(std::vector<int>&)> gather;
+
+    //- A count of inverted elements, of every processor's if distributed
+    std::size_t total(const std::size_t n) const
+    {
+        return distributed && sum ? sum(n) : n;
+    }
+
+    //- The combination of a replicated graph's occupancy (nothing to
+    //  combine in a distributed graph's, whose elements are its own)
+    void combineOccupied(std::vector<char>& occupied) const
+    {
+        if (combine && !distributed) combine(occupied);
+    }
+};
+
+//- The control points on the hull of all nc control points x, as
+//  hullPoints, computed by the processors together: each takes the hull of
+//  its block of them (a point on the hull of all is on its block's), and
+//  every one the hull of the union of those gathered
+std::vector<int> hullPoints
+(
+    int dim,
+    const double* x,
+    std::size_t nc,
+    const buildOptions& options
+);
 
 //- How mesh points follow the control points
 struct mapping
@@ -479,12 +607,13 @@ void mapIncrement
 struct motionHooks
 {
     acceptFunction accept;
-    combineFunction combineOccupied;
+    buildOptions options;
 };
 
 //- Build the graph of nc control points X (triangulated nudged towards
 //  target, if given) and locate the n points P in it; the times go to
-//  stats; the occupancy is combined with combine, if given
+//  stats. In a decomposed run (options) the occupancy of a replicated graph
+//  is combined; a distributed one is the share of P
 std::unique_ptr<graph> buildAndLocate
 (
     int dim,
@@ -495,7 +624,7 @@ std::unique_ptr<graph> buildAndLocate
     pointWeights& w,
     motionStats& stats,
     const double* target = nullptr,
-    const combineFunction& combine = combineFunction()
+    const buildOptions& options = buildOptions()
 );
 
 //- The local repair of graph g where its elements `elements` (those that
@@ -506,8 +635,9 @@ std::unique_ptr<graph> buildAndLocate
 //  with those points in the other graph's elements, the repaired elements
 //  no longer occupied, and which: the points re-located. In a decomposed
 //  run every processor repairs its points of the same elements (told by
-//  the combined occupancy). The times go to stats; the other graph's
-//  occupancy is combined with combine, if given
+//  the combined occupancy; in a distributed graph each its own). The
+//  other graph is the same on every processor (the control points it
+//  takes combined); the times go to stats
 std::unique_ptr<graph> patchGraph
 (
     const graph& g,
@@ -518,7 +648,7 @@ std::unique_ptr<graph> patchGraph
     pointWeights& wPatched,
     std::vector<std::size_t>& which,
     motionStats& stats,
-    const combineFunction& combine = combineFunction()
+    const buildOptions& options = buildOptions()
 );
 
 //- A motion to be made: n points P located (w) in graph g at its build
@@ -592,9 +722,10 @@ struct motionResult
 //  If hooks.accept rejects the result, the motion is done again (first,
 //  with the adaptive map, with the rotation-aware map at the same
 //  halvings) with one more forced halving, up to maxLevels. Throws error if
-//  the motion cannot be made valid. In a decomposed run w must hold the
-//  occupancy combined over the processors, and hooks.combineOccupied
-//  combines that of the graphs built here. With the rotation-aware map the
+//  the motion cannot be made valid. In a decomposed run (hooks.options) w
+//  must hold the occupancy combined over the processors if the graph is
+//  replicated; the graphs built here are of the same kind, and the
+//  inverted elements counted over all. With the rotation-aware map the
 //  gradients are fitted on each graph used, relative to its build
 //  configuration, and hooks.accept gets no single location (the map is
 //  not affine inside an element).

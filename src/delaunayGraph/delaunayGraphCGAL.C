@@ -28,8 +28,11 @@ Description
 #include "delaunayGraph.H"
 #include "hullFit.H"
 #include "mortonOrder.H"
+#include "nearWall.H"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Gmpq.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -52,6 +55,20 @@ namespace delaunayGraph
 {
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+
+//- Exact rational constructions (GMP), for a circumcentre that the
+//  inexact one does not give to round-off (an element nearly flat)
+typedef CGAL::Simple_cartesian<CGAL::Gmpq> ExactKernel;
+
+//- What a graph's triangulation keeps per element: its index, and (a
+//  share's) the vertices, sorted, it had when its circumsphere was tested
+//  (a 2D insertion flips edges, which keeps a face and changes its
+//  vertices)
+struct cellInfo
+{
+    int index = -1;
+    int tested[4] = {-1, -1, -1, -1};
+};
 
 
 /*---------------------------------------------------------------------------*\
@@ -285,7 +302,7 @@ double signedFlatness(const double* const v[Dim + 1])
 struct cgal2
 {
     typedef CGAL::Triangulation_vertex_base_with_info_2<int, Kernel> Vb;
-    typedef CGAL::Triangulation_face_base_with_info_2<int, Kernel> Fb;
+    typedef CGAL::Triangulation_face_base_with_info_2<cellInfo, Kernel> Fb;
     typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
     typedef CGAL::Delaunay_triangulation_2<Kernel, Tds> Triangulation;
     typedef Kernel::Point_2 Point;
@@ -329,6 +346,50 @@ struct cgal2
          == CGAL::POSITIVE;
     }
 
+    //- Whether p is inside the circumcircle of f (exact, with CGAL's
+    //  symbolic perturbation: never on it)
+    static bool inSphere(const Triangulation& dt, Cell f, const Point& p)
+    {
+        return
+            dt.side_of_oriented_circle(f, p, true) == CGAL::ON_POSITIVE_SIDE;
+    }
+
+    static Point circumcentre(const Cell& f)
+    {
+        return CGAL::circumcenter
+        (
+            f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()
+        );
+    }
+
+    static Point exactCircumcentre(const Cell& f)
+    {
+        typedef ExactKernel::Point_2 P;
+        auto e = [&f](int j)
+        {
+            return P(f->vertex(j)->point().x(), f->vertex(j)->point().y());
+        };
+        const P c(CGAL::circumcenter(e(0), e(1), e(2)));
+        return Point(CGAL::to_double(c.x()), CGAL::to_double(c.y()));
+    }
+
+    //- The finite elements around vertex v
+    template<class Visit>
+    static void aroundVertex
+    (
+        const Triangulation& dt,
+        const Triangulation::Vertex_handle& v,
+        const Visit& visit
+    )
+    {
+        auto fc = dt.incident_faces(v), done(fc);
+        if (fc == nullptr) return;
+        do
+        {
+            if (!dt.is_infinite(fc)) visit(Cell(fc));
+        } while (++fc != done);
+    }
+
     static void weights(const double* p, const double* const v[3], double* e)
     {
         weights2(p, v, e);
@@ -340,7 +401,8 @@ struct cgal3
 {
     typedef CGAL::Triangulation_vertex_base_with_info_3<int, Kernel> Vb;
     typedef CGAL::Delaunay_triangulation_cell_base_3<Kernel> Dcb;
-    typedef CGAL::Triangulation_cell_base_with_info_3<int, Kernel, Dcb> Cb;
+    typedef CGAL::Triangulation_cell_base_with_info_3<cellInfo, Kernel, Dcb>
+        Cb;
     typedef CGAL::Triangulation_data_structure_3<Vb, Cb> Tds;
     typedef CGAL::Delaunay_triangulation_3<Kernel, Tds> Triangulation;
     typedef Kernel::Point_3 Point;
@@ -386,6 +448,49 @@ struct cgal3
                 point(v[0]), point(v[1]), point(v[2]), point(v[3])
             )
          == CGAL::POSITIVE;
+    }
+
+    static bool inSphere(const Triangulation& dt, Cell c, const Point& p)
+    {
+        return dt.side_of_sphere(c, p, true) == CGAL::ON_BOUNDED_SIDE;
+    }
+
+    static Point circumcentre(const Cell& c)
+    {
+        return CGAL::circumcenter
+        (
+            c->vertex(0)->point(), c->vertex(1)->point(),
+            c->vertex(2)->point(), c->vertex(3)->point()
+        );
+    }
+
+    static Point exactCircumcentre(const Cell& c)
+    {
+        typedef ExactKernel::Point_3 P;
+        auto e = [&c](int j)
+        {
+            const Point& p = c->vertex(j)->point();
+            return P(p.x(), p.y(), p.z());
+        };
+        const P cc(CGAL::circumcenter(e(0), e(1), e(2), e(3)));
+        return Point
+        (
+            CGAL::to_double(cc.x()), CGAL::to_double(cc.y()),
+            CGAL::to_double(cc.z())
+        );
+    }
+
+    template<class Visit>
+    static void aroundVertex
+    (
+        const Triangulation& dt,
+        const Triangulation::Vertex_handle& v,
+        const Visit& visit
+    )
+    {
+        std::vector<Cell> cells;
+        dt.finite_incident_cells(v, std::back_inserter(cells));
+        for (const Cell& c : cells) visit(c);
     }
 
     static void weights(const double* p, const double* const v[4], double* e)
@@ -464,56 +569,29 @@ class graphDim
         }
     }
 
-public:
-
-    graphDim(const double* p, std::size_t n, const double* target)
+    //- The triangulation's coordinates of control point i: x(i), or
+    //  nudged a hair towards the target, so that where the Delaunay graph
+    //  is ambiguous (cocircular points of structured or ruled surfaces) it
+    //  is the one that the motion keeps valid
+    void triangulationPoint(int i, const double* target, double* xn) const
     {
-        nControl_ = n;
-        points_.assign(p, p + Dim*n);
-        nudged_ = (target != nullptr);
-
-        // The triangulation's own coordinates: the control points, or
-        // nudged a hair towards the target, so that where the Delaunay
-        // graph is ambiguous (cocircular points of structured or ruled
-        // surfaces) it is the one that the motion keeps valid
-        std::vector<std::pair<Point, int>> input;
-        input.reserve(n + (1 << Dim));
-        for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < Dim; ++k)
         {
-            if (target)
-            {
-                double xn[Dim];
-                for (int k = 0; k < Dim; ++k)
-                {
-                    xn[k] = x(i)[k] + nudge*(target[Dim*i + k] - x(i)[k]);
-                }
-                input.emplace_back(Cgal::point(xn), int(i));
-            }
-            else
-            {
-                input.emplace_back(Cgal::point(x(i)), int(i));
-            }
+            xn[k] =
+                target
+              ? x(i)[k] + nudge*(target[Dim*i + k] - x(i)[k])
+              : x(i)[k];
         }
+    }
 
-        // Range insertion: spatially sorts, then inserts with hints
-        dt_.insert(input.begin(), input.end());
-
-        if (dt_.dimension() < Dim)
-        {
-            throw error
-            (
-                degenerateMessage(Dim, n, dt_.number_of_vertices(),
-                std::max(dt_.dimension(), 0))
-            );
-        }
-
-        Cgal::hull(dt_, hull_);
-        std::sort(hull_.begin(), hull_.end());
-
-        // Virtual corners of the grown bounding box: every control point
-        // is then inside the graph, so points on flat boundaries get
-        // elements on both sides (no hull slivers), and the mesh points
-        // that round-off puts just outside are inside
+    //- Virtual corners of the control points' bounding box grown: every
+    //  control point is then inside the graph, so points on flat
+    //  boundaries get elements on both sides (no hull slivers), and the
+    //  mesh points that round-off puts just outside are inside. Appended
+    //  to points_ and inserted
+    void insertCorners()
+    {
+        const std::size_t n = nControl_;
         double lo[Dim], hi[Dim], size = 0;
         for (int k = 0; k < Dim; ++k)
         {
@@ -526,7 +604,7 @@ public:
             }
             size = std::max(size, hi[k] - lo[k]);
         }
-        input.clear();
+        std::vector<std::pair<Point, int>> input;
         for (int c = 0; c < (1 << Dim); ++c)
         {
             for (int k = 0; k < Dim; ++k)
@@ -541,7 +619,17 @@ public:
             input.emplace_back(Cgal::point(x(n + c)), int(n + c));
         }
         dt_.insert(input.begin(), input.end());
+    }
 
+    //- The flat arrays of the triangulation's elements (each element's
+    //  index its cell's info), and the vertices of the control points
+    //  with the hash table of their coordinates
+    void indexTriangulation()
+    {
+        const std::size_t n = nControl_;
+        elements_.clear();
+        flat_.clear();
+        thin_.clear();
         for (auto c : Cgal::cells(dt_))
         {
             const double* v[nv];
@@ -551,15 +639,15 @@ public:
                 v[j] = x(c->vertex(j)->info());
             }
             const double f = std::abs(signedFlatness<Dim>(v));
-            c->info() = int(flat_.size());
+            c->info().index = int(flat_.size());
             thin_.push_back(f < thinTolerance);
             flat_.push_back(f < flatTolerance);
         }
 
         nVertices_ = dt_.number_of_vertices() - (1 << Dim);
-        vertices_.resize(n);
+        vertices_.assign(n, Vertex());
         std::size_t tableSize = 1;
-        while (tableSize < 2*n)
+        while (tableSize < 2*nVertices_)
         {
             tableSize <<= 1;
         }
@@ -578,6 +666,379 @@ public:
                 }
                 table_[s] = i;
             }
+        }
+    }
+
+public:
+
+    graphDim
+    (
+        const double* p,
+        std::size_t n,
+        const double* target,
+        const std::vector<int>* hull
+    )
+    {
+        nControl_ = n;
+        points_.assign(p, p + Dim*n);
+        nudged_ = (target != nullptr);
+
+        std::vector<std::pair<Point, int>> input;
+        input.reserve(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            double xn[Dim];
+            triangulationPoint(int(i), target, xn);
+            input.emplace_back(Cgal::point(xn), int(i));
+        }
+
+        // Range insertion: spatially sorts, then inserts with hints
+        dt_.insert(input.begin(), input.end());
+
+        if (dt_.dimension() < Dim)
+        {
+            throw error
+            (
+                degenerateMessage(Dim, n, dt_.number_of_vertices(),
+                std::max(dt_.dimension(), 0))
+            );
+        }
+
+        if (hull)
+        {
+            hull_ = *hull;
+        }
+        else
+        {
+            Cgal::hull(dt_, hull_);
+            std::sort(hull_.begin(), hull_.end());
+        }
+
+        insertCorners();
+        indexTriangulation();
+    }
+
+    //- A processor's share: the control points in the bounding box of its
+    //  points, and every control point inside the circumsphere of an
+    //  element that holds one of them (of the elements around their
+    //  vertices too, with stars), until there is none: those elements are
+    //  then the whole graph's (the Delaunay graph with CGAL's symbolic
+    //  perturbation is unique, and the test is exact). Only the elements
+    //  created since the last test are tested again: one that survives an
+    //  insertion had the point outside its circumsphere.
+    graphDim
+    (
+        const double* p,
+        std::size_t n,
+        const double* target,
+        share& sh
+    )
+    {
+        nControl_ = n;
+        points_.assign(p, p + Dim*n);
+        nudged_ = (target != nullptr);
+
+        std::vector<double> xt(Dim*n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            triangulationPoint(int(i), target, &xt[Dim*i]);
+        }
+        if (sh.hull)
+        {
+            hull_ = *sh.hull;
+        }
+        else
+        {
+            std::vector<int> all(n);
+            std::iota(all.begin(), all.end(), 0);
+            hull_ = hullPoints(Dim, xt.data(), all);
+        }
+
+        // The control points in the box of the share's points, and the
+        // nearest to each of them (a sample), so that a box with none in
+        // it (a share of the far field) does not start from the corners
+        // alone, whose circumspheres hold everything
+        const double* q = sh.points;
+        const std::size_t nq = sh.nPoints;
+        double lo[Dim], hi[Dim];
+        for (int k = 0; k < Dim; ++k)
+        {
+            lo[k] = std::numeric_limits<double>::max();
+            hi[k] = -lo[k];
+            for (std::size_t i = 0; i < nq; ++i)
+            {
+                lo[k] = std::min(lo[k], q[Dim*i + k]);
+                hi[k] = std::max(hi[k], q[Dim*i + k]);
+            }
+        }
+        std::vector<char> inShare(n, 0);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            bool in = true;
+            for (int k = 0; k < Dim; ++k)
+            {
+                in = in && xt[Dim*i + k] >= lo[k] && xt[Dim*i + k] <= hi[k];
+            }
+            inShare[i] = in;
+        }
+        // Every control point in the box is in the share: a circumsphere
+        // inside it (to round-off) holds none outside
+        double boxSize = 0;
+        for (int k = 0; k < Dim; ++k)
+        {
+            boxSize = std::max(boxSize, hi[k] - lo[k]);
+        }
+        auto inBox = [&](const double* c, const double r2)
+        {
+            const double r = std::sqrt(r2) + 1e-9*boxSize;
+            for (int k = 0; k < Dim; ++k)
+            {
+                if (c[k] - r < lo[k] || c[k] + r > hi[k]) return false;
+            }
+            return true;
+        };
+        // The control points outside the box at the triangulation's
+        // coordinates, for the nearest and the circumsphere searches (one
+        // the share takes later is skipped)
+        pointTree tree;
+        {
+            std::vector<int> ids;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                if (!inShare[i]) ids.push_back(int(i));
+            }
+            tree.build(Dim, xt.data(), ids.data(), ids.size());
+        }
+        {
+            const std::size_t stride = std::max<std::size_t>(1, nq/65536);
+            for (std::size_t i = 0; i < nq; i += stride)
+            {
+                double d2[3];
+                int j[3];
+                const int found = tree.nearest(&q[Dim*i], Dim, -1, d2, j);
+                for (int k = 0; k < found; ++k) inShare[j[k]] = 1;
+            }
+        }
+        std::vector<std::pair<Point, int>> input;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (inShare[i])
+            {
+                input.emplace_back(Cgal::point(&xt[Dim*i]), int(i));
+            }
+        }
+        dt_.insert(input.begin(), input.end());
+        insertCorners();
+        std::size_t nShare = input.size();
+
+        constexpr int maxGrowths = 64;
+        constexpr int maxAdds = 4;
+        const std::size_t exactBudget = 4*n + 100000;
+        std::size_t nExact = 0;
+        sh.nGrowths = 0;
+        sh.nCertified = 0;
+        std::vector<int> walked;
+        for (;;)
+        {
+            indexTriangulation();
+            locateAll(q, nq, sh.located, &walked);
+
+            std::vector<Cell> cells(flat_.size());
+            for (auto c : Cgal::cells(dt_))
+            {
+                cells[c->info().index] = c;
+            }
+
+            // The elements the share needs: those its points are in (not
+            // a point on a vertex: that vertex alone moves it), a sliver
+            // a point left and its neighbours, and with stars the elements
+            // around their vertices
+            std::vector<char> needed(flat_.size(), 0);
+            const pointWeights& w = sh.located;
+            for (std::size_t i = 0; i < nq; ++i)
+            {
+                const double* e = &w.weights[nv*i];
+                if (std::count(e, e + nv, 1.0) == 1) continue;
+                needed[w.elements[i]] = 1;
+                if (walked[i] != w.elements[i])
+                {
+                    const Cell c = cells[walked[i]];
+                    needed[walked[i]] = 1;
+                    for (int f = 0; f < nv; ++f)
+                    {
+                        if (!dt_.is_infinite(c->neighbor(f)))
+                        {
+                            needed[c->neighbor(f)->info().index] = 1;
+                        }
+                    }
+                }
+            }
+            if (sh.stars)
+            {
+                std::vector<char> seen(n, 0);
+                const std::vector<char> own(needed);
+                for (std::size_t e = 0; e < own.size(); ++e)
+                {
+                    if (!own[e]) continue;
+                    for (int j = 0; j < nv; ++j)
+                    {
+                        const Vertex v = cells[e]->vertex(j);
+                        if (v->info() >= int(n) || seen[v->info()]) continue;
+                        seen[v->info()] = 1;
+                        Cgal::aroundVertex(dt_, v, [&](const Cell& c)
+                        {
+                            needed[c->info().index] = 1;
+                        });
+                    }
+                }
+            }
+
+            // Control points outside the share inside the circumsphere of
+            // a needed element not yet tested: the floating-point sphere
+            // (grown a little) finds the candidates, the exact predicate
+            // decides; a sphere not known well to round-off (an element
+            // flat to it) takes every control point as a candidate
+            // Every control point in the share: nothing to test
+            if (std::size_t(nShare) == n)
+            {
+                break;
+            }
+            std::vector<int> add;
+            for (std::size_t e = 0; e < needed.size(); ++e)
+            {
+                if (nExact > exactBudget)
+                {
+                    // Points cospherical with elements by the thousand (a
+                    // spherical far field's, each one degenerate to the
+                    // exact test): the whole graph costs less
+                    add.clear();
+                    for (std::size_t i = 0; i < n; ++i)
+                    {
+                        if (!inShare[i]) add.push_back(int(i));
+                    }
+                    break;
+                }
+                if (!needed[e]) continue;
+                const Cell c = cells[e];
+                int tuple[4] = {-1, -1, -1, -1};
+                for (int j = 0; j < nv; ++j)
+                {
+                    tuple[j] = c->vertex(j)->info();
+                }
+                std::sort(tuple, tuple + nv);
+                int* tested = c->info().tested;
+                if (std::equal(tuple, tuple + 4, tested)) continue;
+                std::copy(tuple, tuple + 4, tested);
+                ++sh.nCertified;
+                // The circumsphere: the centre constructed in floating
+                // point, or exactly (rounded) where that one is not known
+                // to 1e-8 of the radius (an element nearly flat; one flat
+                // to round-off may have a zero floating-point determinant)
+                double centre[Dim], r2 = 0, spread = 0;
+                auto sphere = [&](const Point& cc)
+                {
+                    r2 = spread = 0;
+                    for (int k = 0; k < Dim; ++k) centre[k] = cc[k];
+                    double d2[nv];
+                    for (int j = 0; j < nv; ++j)
+                    {
+                        d2[j] = CGAL::to_double
+                        (
+                            CGAL::squared_distance(cc, c->vertex(j)->point())
+                        );
+                        r2 = std::max(r2, d2[j]);
+                    }
+                    for (int j = 0; j < nv; ++j)
+                    {
+                        spread = std::max(spread, r2 - d2[j]);
+                    }
+                };
+                if (!flat_[e])
+                {
+                    sphere(Cgal::circumcentre(c));
+                }
+                if (flat_[e] || !std::isfinite(r2) || spread > 1e-8*r2)
+                {
+                    sphere(Cgal::exactCircumcentre(c));
+                }
+                // The deepest few inside (nearest the centre): more
+                // would be points a large sphere of a graph of too few
+                // holds, which the next graph need not have
+                std::pair<double, int> deepest[maxAdds];
+                int nDeep = 0;
+                // Well inside to round-off (the centre is known to 1e-8 of
+                // the radius), else the exact predicate
+                const bool known = std::isfinite(r2) && spread <= 1e-8*r2;
+                auto test = [&](const int i, const double e2)
+                {
+                    if
+                    (
+                        inShare[i]
+                     || (nDeep == maxAdds && e2 >= deepest[nDeep - 1].first)
+                     || (
+                            !(known && e2 < r2*(1 - 1e-6))
+                         && (
+                                ++nExact,
+                                !Cgal::inSphere(dt_, c, Cgal::point(&xt[Dim*i]))
+                            )
+                        )
+                    )
+                    {
+                        return;
+                    }
+                    int k = nDeep < maxAdds ? nDeep++ : maxAdds - 1;
+                    for (; k > 0 && deepest[k - 1].first > e2; --k)
+                    {
+                        deepest[k] = deepest[k - 1];
+                    }
+                    deepest[k] = {e2, i};
+                };
+                if (known && inBox(centre, r2*(1 + 1e-6)))
+                {
+                    continue;
+                }
+                if (known)
+                {
+                    // Those well inside first, with no exact test: an
+                    // element with one is not the whole graph's, and the
+                    // points on its sphere (a spherical far field's, by
+                    // the million) need no test
+                    tree.within(centre, r2*(1 - 1e-6), test);
+                    if (nDeep == 0)
+                    {
+                        tree.within(centre, r2*(1 + 1e-6), test);
+                    }
+                }
+                else
+                {
+                    for (std::size_t i = 0; i < n; ++i) test(int(i), 0);
+                }
+                for (int k = 0; k < nDeep; ++k)
+                {
+                    inShare[deepest[k].second] = 2;
+                    add.push_back(deepest[k].second);
+                }
+            }
+            if (add.empty())
+            {
+                break;
+            }
+            if (++sh.nGrowths > maxGrowths)
+            {
+                // No share of so few: the whole graph
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    if (!inShare[i]) add.push_back(int(i));
+                }
+            }
+            input.clear();
+            nShare += add.size();
+            for (const int i : add)
+            {
+                inShare[i] = 1;
+                input.emplace_back(Cgal::point(&xt[Dim*i]), i);
+            }
+            dt_.insert(input.begin(), input.end());
         }
     }
 
@@ -651,7 +1112,7 @@ public:
         for (int f = 0; f < nv; ++f)
         {
             const Cell nb = c->neighbor(f);
-            if (dt_.is_infinite(nb) || thin_[nb->info()]) continue;
+            if (dt_.is_infinite(nb) || thin_[nb->info().index]) continue;
             const double* vn[nv];
             for (int j = 0; j < nv; ++j)
             {
@@ -679,6 +1140,23 @@ public:
 
     void locate(const double* q, std::size_t n, pointWeights& w) const
     {
+        locateAll(q, n, w, nullptr);
+    }
+
+    //- locate; walked: the element each point's walk ended in, before a
+    //  point left a sliver
+    void locateAll
+    (
+        const double* q,
+        std::size_t n,
+        pointWeights& w,
+        std::vector<int>* walked
+    ) const
+    {
+        if (walked)
+        {
+            walked->assign(n, -1);
+        }
         if (released_)
         {
             throw error
@@ -772,23 +1250,57 @@ public:
                 // facet of, to within the sliver's thickness, if that one
                 // is no sliver. Else it stays (its weights are exact but
                 // in an element flat to round-off, where it always goes)
-                const int ci = c->info();
+                const int ci = c->info().index;
+                if (walked)
+                {
+                    (*walked)[i] = ci;
+                }
                 if (thin_[ci] && (holds || flat_[ci]))
                 {
                     holds = leaveSliver(c, &q[Dim*i], v, e, flat_[ci]) || holds;
                 }
             }
 
-            w.elements[i] = c->info();
+            w.elements[i] = c->info().index;
+            if (walked && (*walked)[i] < 0)
+            {
+                (*walked)[i] = c->info().index;
+            }
             if (holds)
             {
-                w.occupied[c->info()] = 1;
+                w.occupied[c->info().index] = 1;
             }
 
+            // The vertices in the order of their indices and the weights
+            // computed in it: the same bits whichever order the element
+            // has (a processor's share has its own)
+            int order[nv];
+            for (int j = 0; j < nv; ++j)
+            {
+                order[j] = c->vertex(j)->info();
+            }
+            std::sort(order, order + nv);
+            const int atControl =
+                atVertex < 0 ? -1 : c->vertex(atVertex)->info();
             double virtualWeight = 0;
             for (int j = 0; j < nv; ++j)
             {
-                vi[j] = c->vertex(j)->info();
+                vi[j] = order[j];
+                v[j] = x(order[j]);
+            }
+            if (atControl >= 0)
+            {
+                for (int j = 0; j < nv; ++j)
+                {
+                    e[j] = (vi[j] == atControl);
+                }
+            }
+            else
+            {
+                Cgal::weights(&q[Dim*i], v, e);
+            }
+            for (int j = 0; j < nv; ++j)
+            {
                 if (vi[j] >= int(nControl_))
                 {
                     virtualWeight += std::abs(e[j]);
@@ -881,17 +1393,13 @@ private:
 };
 
 
-} // End anonymous namespace
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-graph::graph
+//- A graph's dimension, its number of control points (32-bit indices)
+//  and a hull given for the virtual corners' fit (of those points)
+void checkInput
 (
-    int dim,
-    const double* points,
-    std::size_t nPoints,
-    const double* target
+    const int dim,
+    const std::size_t nPoints,
+    const std::vector<int>* hull
 )
 {
     if (dim != 2 && dim != 3)
@@ -906,13 +1414,59 @@ graph::graph
     {
         throw error("too many control points for 32-bit indices");
     }
+    if (!hull) return;
+    for (const int i : *hull)
+    {
+        if (i < 0 || std::size_t(i) >= nPoints)
+        {
+            throw error("the hull given is not of these control points");
+        }
+    }
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+graph::graph
+(
+    int dim,
+    const double* points,
+    std::size_t nPoints,
+    const double* target,
+    const std::vector<int>* hull
+)
+{
+    checkInput(dim, nPoints, hull);
     if (dim == 2)
     {
-        impl_.reset(new graphDim<2, cgal2>(points, nPoints, target));
+        impl_.reset(new graphDim<2, cgal2>(points, nPoints, target, hull));
     }
     else
     {
-        impl_.reset(new graphDim<3, cgal3>(points, nPoints, target));
+        impl_.reset(new graphDim<3, cgal3>(points, nPoints, target, hull));
+    }
+}
+
+
+graph::graph
+(
+    int dim,
+    const double* points,
+    std::size_t nPoints,
+    const double* target,
+    share& s
+)
+{
+    checkInput(dim, nPoints, s.hull);
+    if (dim == 2)
+    {
+        impl_.reset(new graphDim<2, cgal2>(points, nPoints, target, s));
+    }
+    else
+    {
+        impl_.reset(new graphDim<3, cgal3>(points, nPoints, target, s));
     }
 }
 
@@ -1231,6 +1785,95 @@ bool positivelyOriented(int dim, const double* x)
     }
     const double* v[4] = {x, x + 3, x + 6, x + 9};
     return cgal3::positive(v);
+}
+
+
+namespace
+{
+
+template<class Cgal, int Dim>
+std::vector<int> hullPointsDim
+(
+    const double* x,
+    const std::vector<int>& ids,
+    const std::size_t nAll = 0
+)
+{
+    std::vector<std::pair<typename Cgal::Point, int>> input;
+    input.reserve(ids.size());
+    for (const int i : ids)
+    {
+        input.emplace_back(Cgal::point(x + Dim*i), i);
+    }
+    typename Cgal::Triangulation dt(input.begin(), input.end());
+    std::vector<int> h;
+    if (dt.dimension() < Dim && nAll)
+    {
+        // The candidates hold every extreme point of all
+        throw error
+        (
+            degenerateMessage(Dim, nAll, dt.number_of_vertices(),
+            std::max(dt.dimension(), 0))
+        );
+    }
+    if (dt.dimension() < Dim)
+    {
+        h = ids;
+    }
+    else
+    {
+        Cgal::hull(dt, h);
+    }
+    std::sort(h.begin(), h.end());
+    h.erase(std::unique(h.begin(), h.end()), h.end());
+    return h;
+}
+
+} // End anonymous namespace
+
+
+std::vector<int> hullPoints
+(
+    int dim,
+    const double* x,
+    const std::vector<int>& indices
+)
+{
+    return
+        dim == 2
+      ? hullPointsDim<cgal2, 2>(x, indices)
+      : hullPointsDim<cgal3, 3>(x, indices);
+}
+
+
+std::vector<int> hullPoints
+(
+    int dim,
+    const double* x,
+    std::size_t nc,
+    const buildOptions& options
+)
+{
+    const std::size_t nRanks = std::max(options.nRanks, 1);
+    const std::size_t rank = options.rank;
+    std::vector<int> block;
+    for (std::size_t i = rank*nc/nRanks; i < (rank + 1)*nc/nRanks; ++i)
+    {
+        block.push_back(int(i));
+    }
+    std::vector<int> candidates(hullPoints(dim, x, block));
+    if (options.gather && nRanks > 1)
+    {
+        options.gather(candidates);
+    }
+    else if (nRanks > 1)
+    {
+        throw error("hullPoints: the processors' gather is not given");
+    }
+    return
+        dim == 2
+      ? hullPointsDim<cgal2, 2>(x, candidates, nc)
+      : hullPointsDim<cgal3, 3>(x, candidates, nc);
 }
 
 

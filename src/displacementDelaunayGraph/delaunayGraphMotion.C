@@ -44,16 +44,34 @@ const Foam::word Foam::delaunayGraphMotion::typeName
 namespace
 {
 
-//- The elements that hold points on any processor, so that every processor
-//  sub-steps alike (and as the serial run)
-void combineOverProcessors(std::vector<char>& occupied)
+//- Flags set on any processor: the elements of a replicated graph that hold
+//  points, so that every processor sub-steps alike (and as the serial run),
+//  or control points a repair wants
+void combineOverProcessors(std::vector<char>& flags)
 {
     using namespace Foam;
 
-    boolList any(label(occupied.size()));
-    std::copy(occupied.begin(), occupied.end(), any.begin());
+    boolList any(label(flags.size()));
+    std::copy(flags.begin(), flags.end(), any.begin());
     foamCompat::listCombineAllGather(any, orEqOp<bool>());
-    std::copy(any.begin(), any.end(), occupied.begin());
+    std::copy(any.begin(), any.end(), flags.begin());
+}
+
+//- Every processor's list, concatenated in processor order
+void gatherOverProcessors(std::vector<int>& values)
+{
+    using namespace Foam;
+
+    List<labelList> all(Pstream::nProcs());
+    labelList& mine = all[Pstream::myProcNo()];
+    mine.setSize(label(values.size()));
+    std::copy(values.begin(), values.end(), mine.begin());
+    foamCompat::allGatherList(all);
+    values.clear();
+    for (const labelList& l : all)
+    {
+        values.insert(values.end(), l.begin(), l.end());
+    }
 }
 
 } // End anonymous namespace
@@ -560,6 +578,7 @@ void Foam::delaunayGraphMotion::clearGraphs()
     graphUpdate_.clear();
     nearWall_.reset();
     nearWallGroups_.clear();
+    controlHull_.clear();
 }
 
 
@@ -585,7 +604,7 @@ std::vector<double> Foam::delaunayGraphMotion::moveFrom
     const std::vector<double>& Y,
     delaunayGraph::motionStats& stats,
     const delaunayGraph::mapping& map,
-    const delaunayGraph::combineFunction& combine,
+    const delaunayGraph::buildOptions& options,
     const bool oneMap
 )
 {
@@ -596,7 +615,7 @@ std::vector<double> Foam::delaunayGraphMotion::moveFrom
     );
     mv.maxLevels = oneMap ? 0 : maxSubSteps_;
     mv.map = map;
-    mv.hooks.combineOccupied = combine;
+    mv.hooks.options = options;
     if (checkMeshMotion_)
     {
         mv.hooks.accept =
@@ -980,6 +999,7 @@ Foam::delaunayGraphMotion::delaunayGraphMotion
     graphUpdateType_(whole.graphUpdateType_),
     maxSubSteps_(whole.maxSubSteps_),
     writeGraph_(whole.writeGraph_),
+    distributedGraph_(whole.distributedGraph_),
     checkMeshMotion_(whole.checkMeshMotion_),
     mapping_(whole.mapping_),
     mirrorSlipPatches_(whole.mirrorSlipPatches_),
@@ -1066,15 +1086,45 @@ void Foam::delaunayGraphMotion::solve()
 
     delaunayGraph::motionStats stats;
     const delaunayGraph::mapping map(motionMapping());
-    const delaunayGraph::combineFunction combine =
-        Pstream::parRun()
-      ? delaunayGraph::combineFunction(combineOverProcessors)
-      : delaunayGraph::combineFunction();
+    delaunayGraph::buildOptions options;
+    if (Pstream::parRun())
+    {
+        options.combine = combineOverProcessors;
+        options.distributed = distributedGraph_;
+        options.stars = mapping_ != delaunayGraph::mapping::type::barycentric;
+        options.rank = Pstream::myProcNo();
+        options.nRanks = Pstream::nProcs();
+        options.sum = [](const std::size_t n)
+        {
+            return std::size_t(returnReduce(label(n), sumOp<label>()));
+        };
+        options.gather = gatherOverProcessors;
+    }
     acceptedDisp_.clear();
 
-    // 1. The graph the step starts from (none: nothing moves)
-    const locatedDelaunayGraph* from =
-        graphUpdate_->start(Y, oldDisp, stats, combine);
+    // 1. The graph the step starts from (none: nothing moves), its corners
+    //    following the hull of points0 (found once, by the processors
+    //    together)
+    const locatedDelaunayGraph* from = nullptr;
+    try
+    {
+        if (controlHull_.empty())
+        {
+            const std::vector<double>& X0 = controls_->points0();
+            controlHull_ = delaunayGraph::hullPoints
+            (
+                space_->nDim(), X0.data(), X0.size()/space_->nDim(), options
+            );
+        }
+        options.hull = &controlHull_;
+        from = graphUpdate_->start(Y, oldDisp, stats, options);
+    }
+    catch (const delaunayGraph::error& err)
+    {
+        FatalErrorInFunction
+            << "Delaunay graph of mesh " << mesh().name() << ": "
+            << err.what() << exit(FatalError);
+    }
 
     // The near-wall blend of this step, once for every candidate
     {
@@ -1099,7 +1149,7 @@ void Foam::delaunayGraphMotion::solve()
     {
         try
         {
-            disp = moveFrom(*from, Y, stats, map, combine, true);
+            disp = moveFrom(*from, Y, stats, map, options, true);
         }
         catch (const delaunayGraph::error&)
         {
@@ -1107,13 +1157,13 @@ void Foam::delaunayGraphMotion::solve()
                 << "it inverts does not map the step in one: rebuilt whole"
                 << endl;
             acceptedDisp_.clear();
-            from = graphUpdate_->rebuildWhole(oldDisp, stats, combine);
-            disp = moveFrom(*from, Y, stats, map, combine);
+            from = graphUpdate_->rebuildWhole(oldDisp, stats, options);
+            disp = moveFrom(*from, Y, stats, map, options);
         }
     }
     else
     {
-        disp = moveFrom(*from, Y, stats, map, combine);
+        disp = moveFrom(*from, Y, stats, map, options);
     }
     if (from && writeGraph_ && time().writeTime())
     {

@@ -106,6 +106,10 @@ private:
             //- Write the graph (VTK) at write times
             bool writeGraph_;
 
+            //- In a decomposed run each processor builds its share of the
+            //  graph alone (delaunayGraph::share)
+            bool distributedGraph_;
+
             //- Check the moved mesh (polyMesh::checkMeshMotion) and sub-step
             //  a motion that would invert cells
             bool checkMeshMotion_;
@@ -158,6 +162,11 @@ private:
 
             //- The control points
             std::unique_ptr<delaunayGraphControls> controls_;
+
+            //- The control points on the hull of points0 (found once for
+            //  the control set), whose displacement the virtual corners of
+            //  every graph follow
+            std::vector<int> controlHull_;
 
             //- The constraints on the displacement
             std::unique_ptr<displacementConstraints> constraints_;
@@ -291,7 +300,7 @@ private:
                 const std::vector<double>& Y,
                 delaunayGraph::motionStats& stats,
                 const delaunayGraph::mapping& map,
-                const delaunayGraph::combineFunction& combine,
+                const delaunayGraph::buildOptions& options,
                 const bool oneMap = false
             );
 

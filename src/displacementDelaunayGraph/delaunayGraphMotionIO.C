@@ -282,6 +282,8 @@ void Foam::delaunayGraphMotion::readCoeffs()
         delaunayGraphOptions::get<bool>(dict, "mirrorSlipPatches");
     graphPerRegion_ =
         delaunayGraphOptions::get<bool>(dict, "graphPerRegion");
+    distributedGraph_ =
+        delaunayGraphOptions::get<bool>(dict, "distributedGraph");
 
     if (nearWallScale_ < 0 || nearWallScale_ > 10)
     {
@@ -581,9 +583,22 @@ void Foam::delaunayGraphMotion::writeLog
     if (g)
     {
         const delaunayGraph::graph& dg = g->graph();
-        Info<< dg.nVertices() << " vertices " << dg.nElements()
-            << (space_->nDim() == 2 ? " triangles" : " tetrahedra")
-            << " (" << dg.nFlatElements() << " flat)";
+        if (distributedGraph_ && Pstream::parRun())
+        {
+            // Each processor's share: the largest
+            Info<< "distributed, largest share "
+                << returnReduce(label(dg.nVertices()), maxOp<label>())
+                << " vertices "
+                << returnReduce(label(dg.nElements()), maxOp<label>())
+                << (space_->nDim() == 2 ? " triangles" : " tetrahedra")
+                << " (of " << controls_->size() << " control points)";
+        }
+        else
+        {
+            Info<< dg.nVertices() << " vertices " << dg.nElements()
+                << (space_->nDim() == 2 ? " triangles" : " tetrahedra")
+                << " (" << dg.nFlatElements() << " flat)";
+        }
     }
     else
     {
@@ -635,9 +650,20 @@ void Foam::delaunayGraphMotion::writeGraphVTK
     const word& timeName
 ) const
 {
-    if (!Pstream::master())
+    // A distributed graph: each processor's share (they overlap)
+    const bool shares = distributedGraph_ && Pstream::parRun();
+    if (!shares && !Pstream::master())
     {
         return;
+    }
+    word name("graph");
+    if (regioni_ >= 0)
+    {
+        name += "_region" + Foam::name(regioni_);
+    }
+    if (shares)
+    {
+        name += "_processor" + Foam::name(Pstream::myProcNo());
     }
 
     const fileName dir
@@ -645,15 +671,7 @@ void Foam::delaunayGraphMotion::writeGraphVTK
         time().globalPath()/"postProcessing"/"delaunayGraph"/timeName
     );
     mkDir(dir);
-    OFstream os
-    (
-        dir
-       /(
-            regioni_ < 0
-          ? word("graph.vtk")
-          : word("graph_region" + Foam::name(regioni_) + ".vtk")
-        )
-    );
+    OFstream os(dir/(name + ".vtk"));
     os.precision(12);
 
     const std::vector<double> x(g.allPoints(y.data()));

@@ -99,6 +99,14 @@ const option options[] =
         true
     },
     {
+        "distributedGraph", "bool", "false", "false",
+        "in a decomposed run each processor builds only the elements of the "
+        "graph of all control points that hold its own points (the same "
+        "elements, from its control points and those near them), not the "
+        "whole graph; the control points' positions are still gathered",
+        true
+    },
+    {
         "graphPerRegion", "bool", "true", "true",
         "a mesh of disconnected regions (an overset mesh and its "
         "background; regions a cyclicAMI joins count as one), each with "

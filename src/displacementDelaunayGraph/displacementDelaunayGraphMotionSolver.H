@@ -77,7 +77,12 @@ Description
 
     Decomposed runs gather the control points on every processor (sorted
     and merged by coordinates), so that each builds the same graph as the
-    serial run; each processor then locates and maps its own points.
+    serial run; each processor then locates and maps its own points. With
+    distributedGraph each builds only its share of that graph: the
+    elements that hold its points (and, for the rotation-aware map, those
+    around their vertices), from the control points near them, grown until
+    no control point is inside their circumspheres (CGAL's exact test):
+    the serial graph's elements, vertex for vertex.
 
 Usage
     Example of the motion solver specification in dynamicMeshDict:
@@ -124,6 +129,10 @@ Usage
         // (exact for affine motions symmetric about them only)
         mirrorSlipPatches   true;
 
+        // Decomposed runs: each processor builds only its share of the
+        // graph (the elements holding its points), not the whole
+        distributedGraph    false;
+
         // A mesh of disconnected regions (an overset mesh and its
         // background): a graph for each, of its own control patches
         graphPerRegion      true;
@@ -156,12 +165,13 @@ Usage
         cornerPointPatches | Patches by their corners  | no | ()
         nearWall           | Near-wall blend's scale (0: off) | no | 2
         mirrorSlipPatches  | Images across sliding planes | no | true
+        distributedGraph   | Each processor its share of the graph | no | false
         graphPerRegion     | A graph per disconnected region | no | true
     \endtable
 
     The entries and their defaults are those of delaunayGraphOptions, the
     one list that the solver reads and checks them by (an unknown entry's
-    FatalIOError prints it); the last four serve special set-ups.
+    FatalIOError prints it); the last five serve special set-ups.
 
     With graphUpdate fixed the graph is built once on points0 and each step
     maps the total displacement while that graph stays valid: the mesh is

@@ -27,7 +27,7 @@ Foam::locatedDelaunayGraph::locatedDelaunayGraph
     const vectorField* D,
     const word& timeName,
     delaunayGraph::motionStats& stats,
-    const delaunayGraph::combineFunction& combine
+    const delaunayGraph::buildOptions& options
 )
 :
     space_(space),
@@ -38,14 +38,15 @@ Foam::locatedDelaunayGraph::locatedDelaunayGraph
       ? space.projectMapped(*D)
       : std::vector<double>(points_.size(), 0.0)
     ),
-    timeName_(timeName)
+    timeName_(timeName),
+    distributed_(options.distributed)
 {
     const label nd = space.nDim();
 
     graph_ = delaunayGraph::buildAndLocate
     (
         nd, X.data(), X.size()/nd, points_.data(), points_.size()/nd,
-        weights_, stats, nullptr, combine
+        weights_, stats, nullptr, options
     );
 }
 
@@ -59,19 +60,20 @@ Foam::locatedDelaunayGraph::locatedDelaunayGraph
     const std::vector<double>& Y,
     const word& timeName,
     delaunayGraph::motionStats& stats,
-    const delaunayGraph::combineFunction& combine
+    const delaunayGraph::buildOptions& options
 )
 :
     space_(base.space_),
     points_(base.points_),
     disp_(base.disp_),
     timeName_(base.timeName_),
-    patchTime_(timeName)
+    patchTime_(timeName),
+    distributed_(options.distributed)
 {
     const label nd = space_.nDim();
 
-    // The elements that invert, told alike on every processor (the
-    // occupancy is combined)
+    // The elements that invert: told alike on every processor (the
+    // occupancy is combined), or each processor's own of its share
     const std::vector<std::size_t> inverted
     (
         base.graph().invertedElements(Y.data(), &base.weights())
@@ -83,7 +85,7 @@ Foam::locatedDelaunayGraph::locatedDelaunayGraph
     graph_ = delaunayGraph::patchGraph
     (
         base.graph(), base.weights(), inverted, P.data(), X.data(),
-        weights_, which, stats, combine
+        weights_, which, stats, options
     );
 
     // The re-located points move from there
@@ -108,9 +110,13 @@ bool Foam::locatedDelaunayGraph::valid(const std::vector<double>& Y) const
         return true;
     }
     const std::size_t e = graph_->firstInverted(Y.data(), &weights_, witness_);
-    if (e < graph_->nElements())
+    const bool inverts = e < graph_->nElements();
+    if (inverts)
     {
         witness_ = e;
+    }
+    if (distributed_ ? returnReduce(inverts, orOp<bool>()) : inverts)
+    {
         return false;
     }
     validAt_ = Y;

@@ -33,7 +33,7 @@ Usage
     const locatedDelaunayGraph located
     (
         space, controls.points0(), points0, nullptr, "0", stats,
-        delaunayGraph::combineFunction()
+        delaunayGraph::buildOptions()
     );
 
     delaunayGraph::motion mv
@@ -100,6 +100,10 @@ class locatedDelaunayGraph
         word patchTime_;
         label nPatched_ = 0;
 
+        //- Each processor holds its share of the graph (the processors'
+        //  answers to valid are combined)
+        bool distributed_ = false;
+
         //- Cells that straddle the elements holding points, once found
         mutable std::unique_ptr<bitSet> straddling_;
 
@@ -126,7 +130,8 @@ public:
 
         //- Build the graph of the control points X (nDim per point) and
         //  locate the mapped points at points0 + D (points0 if D is null);
-        //  the times go to stats, the occupancy is combined with combine
+        //  the times go to stats; built with options (the hull its corners
+        //  follow, the processors of a decomposed run)
         locatedDelaunayGraph
         (
             const delaunayGraphSpace& space,
@@ -135,7 +140,7 @@ public:
             const vectorField* D,
             const word& timeName,
             delaunayGraph::motionStats& stats,
-            const delaunayGraph::combineFunction& combine
+            const delaunayGraph::buildOptions& options
         );
 
 
@@ -153,7 +158,7 @@ public:
             const std::vector<double>& Y,
             const word& timeName,
             delaunayGraph::motionStats& stats,
-            const delaunayGraph::combineFunction& combine
+            const delaunayGraph::buildOptions& options
         );
 
 

@@ -2154,6 +2154,285 @@ TEST_P(coreTest, nearWallFadesOutBesideAWallOfAnotherMotion)
 }
 
 
+//- Control points with many cocircular sets: the box's faces on a
+//  structured m-grid, and the body's points of controlPoints
+field structuredControls(int dim, int m, std::mt19937& rng)
+{
+    field x;
+    const int nGrid = dim == 3 ? m*m*m : m*m;
+    for (int g = 0; g < nGrid; ++g)
+    {
+        const int idx[3] = {g % m, (g/m) % m, dim == 3 ? g/(m*m) : 0};
+        bool onFace = false;
+        for (int k = 0; k < dim; ++k)
+        {
+            onFace = onFace || idx[k] == 0 || idx[k] == m - 1;
+        }
+        if (!onFace) continue;
+        for (int k = 0; k < dim; ++k)
+        {
+            x.push_back(-1 + 2.0*idx[k]/(m - 1));
+        }
+    }
+    const field body(controlPoints(dim, 150, rng));
+    x.insert(x.end(), body.begin() + dim*(1 << dim), body.end());
+    return x;
+}
+
+
+//- Mesh points: random ones and a lattice (points on the graph's faces
+//  and edges), outside the body
+field latticeAndRandomPoints(int dim, std::mt19937& rng)
+{
+    field p(meshPoints(dim, 2000, rng));
+    const int m = 13;
+    const int nGrid = dim == 3 ? m*m*m : m*m;
+    for (int g = 0; g < nGrid; ++g)
+    {
+        const int idx[3] = {g % m, (g/m) % m, dim == 3 ? g/(m*m) : 0};
+        double v[3] = {0, 0, 0}, r2 = 0;
+        for (int k = 0; k < dim; ++k)
+        {
+            v[k] = -0.96 + 1.92*idx[k]/(m - 1);
+            r2 += v[k]*v[k];
+        }
+        if (r2 > 0.35*0.35) p.insert(p.end(), v, v + dim);
+    }
+    return p;
+}
+
+
+//- The points of P (dim each) of rank's slab in x of nRanks, equal counts
+field slab(int dim, const field& P, int rank, int nRanks)
+{
+    const std::size_t n = P.size()/dim;
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&](std::size_t a, std::size_t b) { return P[dim*a] < P[dim*b]; }
+    );
+    field mine;
+    for (std::size_t k = rank*n/nRanks; k < (rank + 1)*n/nRanks; ++k)
+    {
+        mine.insert(mine.end(), &P[dim*order[k]], &P[dim*order[k]] + dim);
+    }
+    return mine;
+}
+
+
+//- The elements of g as sorted vertex tuples
+std::set<std::vector<int>> elementSet(const graph& g)
+{
+    const int nv = g.dim() + 1;
+    std::set<std::vector<int>> all;
+    for (std::size_t e = 0; e < g.nElements(); ++e)
+    {
+        std::vector<int> t
+        (
+            g.elements().begin() + nv*e, g.elements().begin() + nv*(e + 1)
+        );
+        std::sort(t.begin(), t.end());
+        all.insert(t);
+    }
+    return all;
+}
+
+
+TEST_P(coreTest, sharesHoldTheWholeGraphsElementsOfTheirPoints)
+{
+    // Each processor's share of the graph (share) holds, for its points,
+    // the elements of the graph of all control points, vertex for vertex,
+    // and locates them there to the bit: on structured control points full
+    // of cocircular sets, nudged or not
+    const int dim = GetParam();
+    const int nv = dim + 1;
+    const field X(structuredControls(dim, dim == 3 ? 9 : 17, rng));
+    const std::size_t nc = X.size()/dim;
+    const field Pall(latticeAndRandomPoints(dim, rng));
+    const field Y(bodyTurned(dim, X, 0.2));
+
+    for (const bool nudged : {false, true})
+    {
+        const double* target = nudged ? Y.data() : nullptr;
+        const graph whole(dim, X.data(), nc, target);
+        const std::set<std::vector<int>> wholeElements(elementSet(whole));
+
+        for (const int nRanks : {1, 2, 4})
+        {
+            for (int rank = 0; rank < nRanks; ++rank)
+            {
+                SCOPED_TRACE
+                (
+                    std::string(nudged ? "nudged, " : "")
+                  + "share " + std::to_string(rank) + " of "
+                  + std::to_string(nRanks)
+                );
+                const field P(slab(dim, Pall, rank, nRanks));
+                const std::size_t n = P.size()/dim;
+                pointWeights w;
+                whole.locate(P.data(), n, w);
+
+                share s;
+                s.points = P.data();
+                s.nPoints = n;
+                const graph part(dim, X.data(), nc, target, s);
+                const pointWeights& ws = s.located;
+                ASSERT_EQ(ws.size(), n);
+                // The outer slabs of four leave out the far side's points
+                // (the inner ones' elements reach across this coarse set)
+                if (nRanks == 4 && (rank == 0 || rank == nRanks - 1))
+                {
+                    EXPECT_LT(part.nVertices(), whole.nVertices());
+                }
+
+                // Every element that holds a point is the whole graph's
+                std::size_t nHolding = 0;
+                for (std::size_t e = 0; e < part.nElements(); ++e)
+                {
+                    if (!ws.occupied[e]) continue;
+                    ++nHolding;
+                    std::vector<int> t
+                    (
+                        part.elements().begin() + nv*e,
+                        part.elements().begin() + nv*(e + 1)
+                    );
+                    std::sort(t.begin(), t.end());
+                    EXPECT_TRUE(wholeElements.count(t))
+                        << "share element " << e << " is not the whole's";
+                }
+                EXPECT_GT(nHolding, 0u);
+
+                // A point strictly inside: the same element, the same
+                // weights to the bit
+                std::size_t nSame = 0;
+                for (std::size_t p = 0; p < n; ++p)
+                {
+                    const double* e = &w.weights[nv*p];
+                    if (*std::min_element(e, e + nv) <= 1e-9) continue;
+                    for (int j = 0; j < nv; ++j)
+                    {
+                        ASSERT_EQ(ws.vertices[nv*p + j], w.vertices[nv*p + j])
+                            << "point " << p;
+                        ASSERT_EQ(ws.weights[nv*p + j], w.weights[nv*p + j])
+                            << "point " << p;
+                    }
+                    ++nSame;
+                }
+                EXPECT_GT(nSame, n/2);
+
+                // Every point maps alike (one on a face to round-off)
+                field d(dim*n, 0.0), ds(dim*n, 0.0);
+                mapIncrement(whole, w, Y.data(), d.data());
+                mapIncrement(part, ws, Y.data(), ds.data());
+                for (std::size_t i = 0; i < d.size(); ++i)
+                {
+                    ASSERT_NEAR(ds[i], d[i], 1e-12) << "point " << i/dim;
+                }
+                EXPECT_EQ(ws.nOutside, w.nOutside);
+            }
+        }
+    }
+}
+
+
+TEST_P(coreTest, shareStarsGiveTheWholeGraphsRotationAwareMap)
+{
+    // With stars a share holds every neighbour of its elements' vertices:
+    // the rotation-aware map's gradient fits, and so the map, are the
+    // whole graph's
+    const int dim = GetParam();
+    const field X(structuredControls(dim, dim == 3 ? 9 : 17, rng));
+    const std::size_t nc = X.size()/dim;
+    const field Pall(latticeAndRandomPoints(dim, rng));
+    const field Y(bodyTurned(dim, X, 0.3));
+    mapping m;
+    m.kind = mapping::type::rotationAware;
+    for (std::size_t i = 0; i < nc; ++i)
+    {
+        // The box's points one group, the body's another
+        double r2 = 0;
+        for (int k = 0; k < dim; ++k) r2 += X[dim*i + k]*X[dim*i + k];
+        m.groups.push_back(r2 < 0.5);
+    }
+
+    const graph whole(dim, X.data(), nc);
+    const int nRanks = 3;
+    for (int rank = 0; rank < nRanks; ++rank)
+    {
+        SCOPED_TRACE("share " + std::to_string(rank));
+        const field P(slab(dim, Pall, rank, nRanks));
+        const std::size_t n = P.size()/dim;
+        pointWeights w;
+        whole.locate(P.data(), n, w);
+        share s;
+        s.points = P.data();
+        s.nPoints = n;
+        s.stars = true;
+        const graph part(dim, X.data(), nc, nullptr, s);
+
+        field d(dim*n, 0.0), ds(dim*n, 0.0);
+        mapIncrement(whole, w, Y.data(), P.data(), d.data(), m);
+        mapIncrement(part, s.located, Y.data(), P.data(), ds.data(), m);
+        double dMax = 0;
+        for (std::size_t i = 0; i < d.size(); ++i)
+        {
+            ASSERT_NEAR(ds[i], d[i], 1e-12) << "point " << i/dim;
+            dMax = std::max(dMax, std::abs(d[i]));
+        }
+        EXPECT_GT(dMax, 0.01);
+    }
+}
+
+
+TEST_P(coreTest, hullOfTheProcessorsBlocksIsTheHullOfAll)
+{
+    // hullPoints over processors: each takes its block's hull, all the
+    // hull of the union; the gather is played here by each block's hull
+    // computed beforehand
+    const int dim = GetParam();
+    const field X(structuredControls(dim, dim == 3 ? 7 : 11, rng));
+    const std::size_t nc = X.size()/dim;
+    std::vector<int> all(nc);
+    for (std::size_t i = 0; i < nc; ++i) all[i] = int(i);
+    const std::vector<int> hull(hullPoints(dim, X.data(), all));
+    EXPECT_LT(hull.size(), nc);
+    EXPECT_GT(hull.size(), std::size_t(1 << dim));
+
+    const int nRanks = 3;
+    std::vector<int> gathered;
+    for (int r = 0; r < nRanks; ++r)
+    {
+        std::vector<int> block;
+        for (std::size_t i = r*nc/nRanks; i < (r + 1)*nc/nRanks; ++i)
+        {
+            block.push_back(int(i));
+        }
+        const std::vector<int> h(hullPoints(dim, X.data(), block));
+        gathered.insert(gathered.end(), h.begin(), h.end());
+    }
+    for (int r = 0; r < nRanks; ++r)
+    {
+        buildOptions options;
+        options.rank = r;
+        options.nRanks = nRanks;
+        options.gather = [&](std::vector<int>& v) { v = gathered; };
+        EXPECT_EQ(hullPoints(dim, X.data(), nc, options), hull);
+    }
+
+    // Control points that do not span dim dimensions (on a line): the
+    // error a graph of them gives
+    field line;
+    for (int i = 0; i < 20; ++i)
+    {
+        for (int k = 0; k < dim; ++k) line.push_back(0.1*i*(k == 0));
+    }
+    EXPECT_THROW(hullPoints(dim, line.data(), 20, buildOptions()), error);
+    EXPECT_THROW(graph(dim, line.data(), 20), error);
+}
+
+
 INSTANTIATE_TEST_SUITE_P
 (
     dimensions,

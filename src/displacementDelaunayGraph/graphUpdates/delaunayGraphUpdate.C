@@ -97,7 +97,7 @@ const Foam::locatedDelaunayGraph* Foam::delaunayGraphUpdate::rebuildWhole
 (
     const vectorField&,
     delaunayGraph::motionStats&,
-    const delaunayGraph::combineFunction&
+    const delaunayGraph::buildOptions&
 )
 {
     FatalErrorInFunction

@@ -40,7 +40,7 @@ Usage
         )
     );
     const locatedDelaunayGraph* from =
-        update->start(Y, oldDisp, stats, combine);
+        update->start(Y, oldDisp, stats, options);
     \endverbatim
 
 SourceFiles
@@ -184,13 +184,14 @@ public:
         //- The graph a step to the control positions Y starts from, from
         //  the current displacement oldDisp; null: nothing to map (the
         //  control points do not move). The times of what is built go to
-        //  stats, the occupancy is combined with combine.
+        //  stats; every graph is built with options (the hull its corners
+        //  follow, the processors of a decomposed run).
         virtual const locatedDelaunayGraph* start
         (
             const std::vector<double>& Y,
             const vectorField& oldDisp,
             delaunayGraph::motionStats& stats,
-            const delaunayGraph::combineFunction& combine
+            const delaunayGraph::buildOptions& options
         ) = 0;
 
         //- Allow or forbid repairs (with the rotation-aware map alone a
@@ -210,7 +211,7 @@ public:
         (
             const vectorField& oldDisp,
             delaunayGraph::motionStats& stats,
-            const delaunayGraph::combineFunction& combine
+            const delaunayGraph::buildOptions& options
         );
 
         //- Whether g was rebuilt for a later time than the policy's own

@@ -54,7 +54,7 @@ Foam::delaunayGraphUpdates::everyStep::start
     const std::vector<double>& Y,
     const vectorField& oldDisp,
     delaunayGraph::motionStats& stats,
-    const delaunayGraph::combineFunction& combine
+    const delaunayGraph::buildOptions& options
 )
 {
     graph_.reset();
@@ -74,7 +74,7 @@ Foam::delaunayGraphUpdates::everyStep::start
             &oldDisp,
             foamCompat::timeName(time_),
             stats,
-            combine
+            options
         )
     );
     if (writeGraph_ && time_.writeTime())

@@ -92,7 +92,7 @@ public:
             const std::vector<double>& Y,
             const vectorField& oldDisp,
             delaunayGraph::motionStats& stats,
-            const delaunayGraph::combineFunction& combine
+            const delaunayGraph::buildOptions& options
         );
 };
 

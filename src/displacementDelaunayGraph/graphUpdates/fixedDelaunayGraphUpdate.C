@@ -53,7 +53,7 @@ const Foam::locatedDelaunayGraph* Foam::delaunayGraphUpdates::fixed::start
     const std::vector<double>& Y,
     const vectorField& oldDisp,
     delaunayGraph::motionStats& stats,
-    const delaunayGraph::combineFunction& combine
+    const delaunayGraph::buildOptions& options
 )
 {
     if (!graph0_)
@@ -64,7 +64,7 @@ const Foam::locatedDelaunayGraph* Foam::delaunayGraphUpdates::fixed::start
             new locatedDelaunayGraph
             (
                 space_, controls_.points0(), points0_, nullptr, start,
-                stats, combine
+                stats, options
             )
         );
         if (writeGraph_)
@@ -90,7 +90,7 @@ const Foam::locatedDelaunayGraph* Foam::delaunayGraphUpdates::fixed::start
     // configuration
     if (!repairs_ && (!rebuilt_ || !rebuilt_->valid(Y)))
     {
-        return rebuildWhole(oldDisp, stats, combine);
+        return rebuildWhole(oldDisp, stats, options);
     }
     if (!rebuilt_ || !rebuilt_->valid(Y))
     {
@@ -104,12 +104,12 @@ const Foam::locatedDelaunayGraph* Foam::delaunayGraphUpdates::fixed::start
         (
             new locatedDelaunayGraph
             (
-                *graph0_, X, points0_, oldDisp, Y, current, stats, combine
+                *graph0_, X, points0_, oldDisp, Y, current, stats, options
             )
         );
         if (!rebuilt_->valid(Y))
         {
-            return rebuildWhole(oldDisp, stats, combine);
+            return rebuildWhole(oldDisp, stats, options);
         }
     }
     return rebuilt_.get();
@@ -121,7 +121,7 @@ Foam::delaunayGraphUpdates::fixed::rebuildWhole
 (
     const vectorField& oldDisp,
     delaunayGraph::motionStats& stats,
-    const delaunayGraph::combineFunction& combine
+    const delaunayGraph::buildOptions& options
 )
 {
     rebuilt_.reset();
@@ -131,7 +131,7 @@ Foam::delaunayGraphUpdates::fixed::rebuildWhole
         (
             space_, controls_.positions(oldDisp), points0_, &oldDisp,
             time_.timeName(time_.value() - time_.deltaTValue()),
-            stats, combine
+            stats, options
         )
     );
     return rebuilt_.get();

@@ -108,7 +108,7 @@ public:
             const std::vector<double>& Y,
             const vectorField& oldDisp,
             delaunayGraph::motionStats& stats,
-            const delaunayGraph::combineFunction& combine
+            const delaunayGraph::buildOptions& options
         );
 
         //- The graph rebuilt whole on the current configuration (kept as
@@ -117,7 +117,7 @@ public:
         (
             const vectorField& oldDisp,
             delaunayGraph::motionStats& stats,
-            const delaunayGraph::combineFunction& combine
+            const delaunayGraph::buildOptions& options
         );
 
         //- Whether g is the graph rebuilt since points0
