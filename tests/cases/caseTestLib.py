@@ -274,6 +274,8 @@ VARIANT_COEFFS = {
     'graphScaleRotationAware': [('graphScale', GRAPH_SCALE),
                                 ('mapping', 'rotationAware')],
     'rotationAware': [('mapping', 'rotationAware')],
+    # Each processor its share of the graph (serial runs ignore it)
+    'distributedGraph': [('distributedGraph', 'true')],
 }
 
 

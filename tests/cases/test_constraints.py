@@ -206,6 +206,16 @@ def movingCone_mirroredTopEveryStepParallelMatchesSerial(runDir):
     return says
 
 
+@test
+def movingCone_distributedEveryStepParallelMatchesSerial(runDir):
+    """The same, each processor building only its share of the 200 graphs
+    (distributedGraph) with the top's images: the serial points."""
+    return movingConeParallel(
+        runDir, 'distributedEveryStep',
+        'graphUpdate everyStep; mirrorSlipPatches true; '
+        'distributedGraph true;')[1]
+
+
 def periodicPairs(case):
     """Point pairs of the cyclic patches left (x = -2) and right (x = 4),
     matched by their points0 coordinates."""

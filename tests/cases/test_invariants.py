@@ -16,7 +16,8 @@ import numpy as np
 
 from caseTestLib import (Case, check, checkMesh, checkMeshAllTimes,
                          decompose, newCase, readPatchPointLabels,
-                         rotationMatrix, stepLines, test, variants)
+                         rotationMatrix, stepLines, test, variants,
+                         VARIANT)
 
 
 ANGULAR = """
@@ -141,6 +142,12 @@ def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
     decompose(par, nProcs, coeffs, method)
     log = par.run('moveDynamicMesh', np_=nProcs)
     check(len(stepLines(log)) == 2, 'expected 2 step lines in parallel')
+    distributed = VARIANT.get('suffix') == 'distributedGraph'
+    shares = [int(v) for v in
+              re.findall(r'distributed, largest share (\d+) vertices', log)]
+    check(bool(shares) == distributed,
+          'distributed graph %s, but the log says %s'
+          % (distributed, shares or 'a replicated one'))
     if mustLog:
         check(re.search(mustLog, log), 'parallel log: no ' + mustLog)
     check(re.findall(r'(\d+) sub-step', log) == re.findall(r'(\d+) sub-step',
@@ -155,18 +162,22 @@ def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
         worst = max(worst, np.abs(ps - pp).max()/np.abs(ps).max())
     check(worst < 1e-12, 'parallel differs from serial by %.3g' % worst)
     checkMesh(par, '0.5')
-    return '%d processors (%s%s) match serial to %.2g (%d sub-steps)' \
-        % (nProcs, method, ', corners only' if corners else '', worst, nSub)
+    whole = max(int(v) for v in re.findall(r'graph (?:.*, )?(\d+) vertices',
+                                           slog))
+    return '%d processors (%s%s) match serial to %.2g (%d sub-steps)%s' \
+        % (nProcs, method, ', corners only' if corners else '', worst, nSub,
+           '; largest share %d of %d graph vertices' % (max(shares), whole)
+           if shares else '')
 
 
 @test
-@variants('graphScale', 'rotationAware')
+@variants('graphScale', 'rotationAware', 'distributedGraph')
 def box2D_parallelMatchesSerial(runDir):
     return parallelMatchesSerial(runDir, 'box2D', 'simple', 'n (2 1 1);')
 
 
 @test
-@variants('rotationAware')
+@variants('rotationAware', 'distributedGraph')
 def sphere3D_parallelMatchesSerial(runDir):
     return parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
                                  'n (1 2 1); order xyz;')
@@ -187,6 +198,7 @@ BENT = """
 
 
 @test
+@variants('distributedGraph')
 def sphere3D_bentSphereParallelMatchesSerial(runDir):
     """A sphere bent and twisted (not affine), the default nearWall 2: the
     near-wall blend acts (the points differ from nearWall 0's), and
@@ -197,7 +209,9 @@ def sphere3D_bentSphereParallelMatchesSerial(runDir):
                                    mustLog=r'near-wall blend of [1-9]\d* '
                                            r'\(point, wall\) pairs')
     # The blend acted: without it the points differ
-    blended = Case(os.path.join(runDir, 'sphere3D-serial-hierarchical2-body'))
+    blended = Case(os.path.join(
+        runDir, 'sphere3D-serial-hierarchical2-body'
+        + ('-' + VARIANT['suffix'] if VARIANT else '')))
     plain = newCase('sphere3D', runDir, 'bent-noBlend')
     plain.set('system/controlDict', 'endTime', '0.5')
     plain.setConditions(['sphere'], BENT)
@@ -248,7 +262,7 @@ def sphere3D_generalAffineMotionIsExactInside(runDir):
 
 
 @test
-@variants('rotationAware')
+@variants('rotationAware', 'distributedGraph')
 def sphere3D_subSteppedParallelMatchesSerial(runDir):
     """A large turn of the body in one step: sub-steps and rebuilt graphs,
     decided alike on every processor."""
@@ -270,13 +284,14 @@ def sphere3D_threeProcessorsMatchSerial(runDir):
 
 
 @test
-@variants('graphScale', 'rotationAware')
+@variants('graphScale', 'rotationAware', 'distributedGraph')
 def sphere3D_fourProcessorsMatchSerial(runDir):
     return parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
                                  'n (2 2 1); order xyz;', nProcs=4)
 
 
 @test
+@variants('distributedGraph')
 def box2D_fourProcessorsWithoutControlPointsMatchSerial(runDir):
     return parallelMatchesSerial(runDir, 'box2D', 'simple', 'n (4 1 1);',
                                  nProcs=4, corners=True)

@@ -19,7 +19,7 @@ import numpy as np
 from caseTestLib import (AEROFOIL_GEO, BASE, Case, HERE, check, checkMesh,
                          checkMeshAllTimes, decompose, newCase,
                          readPatchPointLabels,
-                         rotationMatrix, stepLines, test)
+                         rotationMatrix, stepLines, test, variants)
 
 
 def pitchCase(runDir, label, degrees, steps, mapping='rotationAware',
@@ -421,6 +421,7 @@ def wing3D_rotationAwarePitch30In15Steps(runDir):
 
 
 @test
+@variants('distributedGraph')
 def wing3D_repairedGraphParallelMatchesSerial(runDir):
     """The wing pitched 30 degrees in 15 steps with the default map: the
     graph on points0 inverts at some elements, and is repaired there (the
