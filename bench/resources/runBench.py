@@ -467,6 +467,90 @@ def parallelRuns(out, results, np):
             'Decomposed with hierarchical (%d 1 1); the spring analogy '
             'reference is serial only.\n\n' % (np, np)
             + '\n'.join(rows) + '\n')
+    more, badShares = distributedRuns(results)
+    return text + more, bad + badShares
+
+
+def distributedRuns(results):
+    """The Table 1 case, graphUpdate fixed, on 2, 4 and 8 processors
+    (oversubscribed beyond the cores: memory and graph sizes, not
+    speed-ups), the graph replicated and distributed (distributedGraph)"""
+    serial = results.get('delaunayGraph fixed', {})
+    if 'case' not in serial:
+        return '', []
+    rows = ['| processors | graph | largest graph (vertices) | of nc/P | '
+            'builds | build, all steps (s) | solver per step (s) | largest '
+            'processor\'s peak memory (MB) | largest difference from serial '
+            'points |', '|---|---|---|---|---|---|---|---|---|']
+    bad = []
+    nControl = None
+    for np_, n in ((2, '(2 1 1)'), (4, '(2 2 1)'), (8, '(2 2 2)')):
+        for distributed in (False, True):
+            case = serial['case'] + '_np%d%s' % (
+                np_, '_distributed' if distributed else '_replicated')
+            if os.path.exists(case):
+                shutil.rmtree(case)
+            shutil.copytree(serial['case'], case, symlinks=True,
+                            ignore=shutil.ignore_patterns('log.*',
+                                                          str(STEPS)))
+            dmd = os.path.join(case, 'constant', 'dynamicMeshDict')
+            text = open(dmd).read().replace(
+                'graphUpdate fixed;', 'graphUpdate fixed; distributedGraph '
+                '%s;' % ('true' if distributed else 'false'))
+            write(dmd, text)
+            dpd = os.path.join(case, 'system', 'decomposeParDict')
+            write(dpd, re.sub(r'n \([^)]*\)', 'n %s' % n, re.sub(
+                r'numberOfSubdomains\s+\d+', 'numberOfSubdomains %d' % np_,
+                open(dpd).read())))
+            label = 'distributed' if distributed else 'replicated'
+            print('runBench: Table 1 fixed, %s graph, %d processors'
+                  % (label, np_), flush=True)
+            run(['decomposePar', '-force', '-case', case],
+                os.path.join(case, 'log.decomposePar'))
+            log = os.path.join(case, 'log.benchMotionSolver')
+            out = run(['mpirun', '--allow-run-as-root', '--oversubscribe',
+                       '-np', str(np_), 'benchMotionSolver', '-parallel',
+                       '-case', case], log, check=False)
+            if out is None:
+                why = failure(open(log).read())
+                rows.append('| %d | %s | %s | | | | | | |'
+                            % (np_, label, why))
+                bad.append('Table 1 fixed, %s, %d processors %s'
+                           % (label, np_, why))
+                continue
+            r = parseBench(out)
+            run(['reconstructPar', '-time', str(STEPS), '-case', case],
+                os.path.join(case, 'log.reconstructPar'))
+            diff = pointsDifference(serial['case'], case)
+            if not diff < 1e-9:
+                bad.append('Table 1 fixed, %s, %d processors differs from '
+                           'serial by %g' % (label, np_, diff))
+            m = re.search(r'\(of (\d+) control points\)', out)
+            if distributed and m:
+                nControl = int(m.group(1))
+            sizes = [int(v) for v in re.findall(
+                r'largest share (\d+) vertices' if distributed else
+                r'graph (?:.*?, )?(\d+) vertices', out)]
+            largest = max(sizes) if sizes else 0
+            nc = nControl or largest
+            builds = sum(int(v) for v in re.findall(r'\((\d+) build\(s\)',
+                                                    out))
+            rows.append('| %d | %s | %d | %.2f | %d | %s | %s | %.0f | %s |'
+                        % (np_, label, largest,
+                           largest/(nc/np_) if nc else 0, builds,
+                           fmt(r['split']['build']),
+                           fmt(r['solverTotal']/r['steps']),
+                           r.get('peakRSSLargest', 0), fmt(diff)))
+    text = ('\n### The graph replicated and distributed, 2 to 8 '
+            'processors\n\n'
+            'The Table 1 case with `graphUpdate fixed`, decomposed '
+            'hierarchically; 4 and 8 processors oversubscribe the %s cores '
+            '(the memory and the graph sizes count, not the times). '
+            'Replicated: every processor builds the whole graph; '
+            'distributed (`distributedGraph true`): each its share, the '
+            'elements of the whole graph that hold its points (issue #24, '
+            'item 2). Build: the largest processor\'s, summed over the '
+            'steps.\n\n' % os.cpu_count() + '\n'.join(rows) + '\n')
     return text, bad
 
 
@@ -558,6 +642,34 @@ def scaling(out, small, bandwidthOut):
                    '|\n' % (nc, nc, nc, ne, fmt(build), build/nc*1e6,
                              locate*1e6, withT, kept, peak,
                              kept*1024*1024/nc))
+
+    # The same control points distributed (distributedGraph): each
+    # processor's share, in a process of its own (issue #24, item 2)
+    text = run([exe, '-shares', nControl],
+               os.path.join(out, 'log.benchScaling.shares'))
+    rows = []
+    for line in text.splitlines():
+        f = line.split(',')
+        if f[:2] == ['csv', 'shares']:
+            nc, np_, nPts, nVert = (int(x) for x in f[2:6])
+            build, hull, peak, kept = (float(x) for x in f[6:10])
+            rows.append('| %d | %d | %d | %.2f | %s | %s | %.0f | %.0f |'
+                        % (np_, nPts, nVert, nVert/(nc/np_), fmt(build),
+                           fmt(hull), peak, kept))
+    md += ('\n### The same control points, the graph distributed\n\n'
+           'Mesh points in 8 graded layers between the sphere and the far '
+           'field, the space cut into halves, quadrants and octants about '
+           'the centre; each processor builds its share (`distributedGraph`:'
+           ' the elements of the whole graph that hold its points, exact) '
+           'in a process of its own, one at a time. The largest share of '
+           'each: its vertices, against its share of the control points '
+           '(nc/P), its build, the hull of points0 found once for the '
+           'control set (its block and the union), the memory at the '
+           'build\'s peak and kept. Every point on one of the two spheres '
+           'is cospherical with many (the worst case of the exact test).'
+           '\n\n| processors | mesh points | share vertices | of nc/P | '
+           'build (s) | hull, once (s) | peak (MB) | kept (MB) |\n'
+           '|---|---|---|---|---|---|---|---|\n' + '\n'.join(rows) + '\n')
 
     try:
         import matplotlib

@@ -54,10 +54,20 @@ Description
     build less before) and at the build's peak (high-water mark less the
     size before). CSV line "csv,controlPoints,...".
 
+    -shares N: the same N control points with the mesh points filling
+    the space between (8 graded layers), the graph distributed over 1, 2,
+    4 and 8 processors (delaunayGraph::share; the space cut into halves,
+    quadrants and octants about the body's centre, as a hierarchical
+    decomposition would): each processor in a process of its own, one at a
+    time, its share's vertices, build time, memory at its peak and kept,
+    beside the whole graph's; the hull's blocks (hullPoints) timed apart.
+    CSV lines "csv,shares,...".
+
 Usage
     \verbatim
     benchScaling [-max N] [-min N] [-streamMB M] [-numbering layers|spatial]
     benchScaling -controlPoints N
+    benchScaling -shares N
     \endverbatim
     Sizes from -min (1e4) in steps of about sqrt(10), and -max (2e6);
     triad arrays of -streamMB (256) MB each.
@@ -70,6 +80,8 @@ Usage
 #include <algorithm>
 #include <fstream>
 #include <malloc.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -355,21 +367,31 @@ double statusMB(const char* key)
 }
 
 
-//- The graph's upkeep at nc control points (3D): build, locate, memory
-int controlPointsRun(const double nc)
+//- Control points: ns on a sphere of radius 0.5, ns on one of radius 20
+std::vector<double> twoSpheres(const std::size_t ns)
 {
-    const int dim = 3;
-    const std::size_t ns = std::size_t(nc/2);
-    std::vector<double> control, points;
+    std::vector<double> control;
     double d[3];
     for (const double r : {0.5, 20.0})
     {
         for (std::size_t k = 0; k < ns; ++k)
         {
-            direction(dim, k, ns, d);
-            for (int c = 0; c < dim; ++c) control.push_back(r*d[c]);
+            direction(3, k, ns, d);
+            for (int c = 0; c < 3; ++c) control.push_back(r*d[c]);
         }
     }
+    return control;
+}
+
+
+//- The graph's upkeep at nc control points (3D): build, locate, memory
+int controlPointsRun(const double nc)
+{
+    const int dim = 3;
+    const std::size_t ns = std::size_t(nc/2);
+    const std::vector<double> control(twoSpheres(ns));
+    std::vector<double> points;
+    double d[3];
     // One layer of mesh points between, turned against the body's
     for (std::size_t k = 0; k < ns; ++k)
     {
@@ -414,6 +436,161 @@ int controlPointsRun(const double nc)
     return 0;
 }
 
+//- The graph of nc control points distributed over 1, 2, 4 and 8
+//  processors: each share built in a child process, one at a time
+int sharesRun(const double nc)
+{
+    const int dim = 3;
+    const std::size_t ns = std::size_t(nc/2);
+    const std::vector<double> control(twoSpheres(ns));
+    std::vector<double> points;
+    double d[3];
+    // 8 layers of mesh points graded between, each of ns/8 points
+    const int nLayers = 8;
+    const std::size_t perLayer = std::max<std::size_t>(ns/nLayers, 1);
+    for (int l = 0; l < nLayers; ++l)
+    {
+        const double r = 0.5*std::pow(40.0, (l + 0.5)/nLayers);
+        for (std::size_t k = 0; k < perLayer; ++k)
+        {
+            direction(dim, k, perLayer, d);
+            for (int c = 0; c < dim; ++c) points.push_back(r*d[c]);
+        }
+    }
+    const std::size_t nControl = 2*ns, n = points.size()/dim;
+
+    std::printf(
+        "processors | mesh points (largest) | share vertices (largest) | "
+        "of its share nc/P | build (s, largest) | hull's block and union "
+        "(s) | peak (MB, largest) | kept (MB, largest) | elements tested | "
+        "growths\n---|---|---|---|---|---|---|---|---|---\n");
+    std::fflush(stdout);
+
+    for (const int nRanks : {1, 2, 4, 8})
+    {
+        // Processor of a point: halves in x, quadrants in x and y,
+        // octants
+        auto rankOf = [nRanks](const double* x)
+        {
+            int r = 0;
+            for (int k = 0, bit = 1; bit < nRanks; ++k, bit <<= 1)
+            {
+                r += (x[k] >= 0)*bit;
+            }
+            return r;
+        };
+
+        // The hull as the processors make it: each its block's, the
+        // union's on every one (timed: the largest block and the union)
+        buildOptions options;
+        options.nRanks = nRanks;
+        std::vector<int> gathered;
+        double hullTime = 0;
+        for (int r = 0; r < nRanks; ++r)
+        {
+            std::vector<int> block;
+            for (std::size_t i = r*nControl/nRanks;
+                 i < (r + 1)*nControl/nRanks; ++i)
+            {
+                block.push_back(int(i));
+            }
+            const stopwatch watch;
+            const std::vector<int> h(hullPoints(dim, control.data(), block));
+            hullTime = std::max(hullTime, watch.seconds());
+            gathered.insert(gathered.end(), h.begin(), h.end());
+        }
+        stopwatch watchUnion;
+        const std::vector<int> hull
+        (
+            hullPoints(dim, control.data(), gathered)
+        );
+        hullTime += watchUnion.seconds();
+
+        struct result
+        {
+            double build, peak, kept;
+            std::size_t nPoints, nVertices, nCertified;
+            int nGrowths;
+        };
+        result largest = {0, 0, 0, 0, 0, 0, 0};
+        for (int r = 0; r < nRanks; ++r)
+        {
+            int fd[2];
+            if (pipe(fd)) return 1;
+            std::fflush(stdout);
+            const pid_t pid = fork();
+            if (pid == 0)
+            {
+                close(fd[0]);
+                std::vector<double> mine;
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    if (rankOf(&points[dim*i]) == r)
+                    {
+                        mine.insert
+                        (
+                            mine.end(), &points[dim*i], &points[dim*i] + dim
+                        );
+                    }
+                }
+                result res;
+                // The high-water mark from here (a child starts with its
+                // parent's): 5 to clear_refs resets it to the resident size
+                malloc_trim(0);
+                std::ofstream("/proc/self/clear_refs") << "5";
+                const double before = statusMB("VmRSS:");
+                share sh;
+                sh.points = mine.data();
+                sh.nPoints = mine.size()/dim;
+                sh.hull = &hull;
+                const stopwatch watch;
+                graph g(dim, control.data(), nControl, nullptr, sh);
+                res.build = watch.seconds();
+                res.peak = statusMB("VmHWM:") - before;
+                g.releaseTriangulation();
+                malloc_trim(0);
+                res.kept = statusMB("VmRSS:") - before;
+                res.nPoints = sh.nPoints;
+                res.nVertices = g.nVertices();
+                res.nCertified = sh.nCertified;
+                res.nGrowths = sh.nGrowths;
+                if (write(fd[1], &res, sizeof res) != sizeof res) _exit(1);
+                _exit(0);
+            }
+            close(fd[1]);
+            result res;
+            const bool got = read(fd[0], &res, sizeof res) == sizeof res;
+            close(fd[0]);
+            int status = 0;
+            waitpid(pid, &status, 0);
+            if (!got || status)
+            {
+                std::fprintf(stderr, "benchScaling: share %d of %d failed\n",
+                    r, nRanks);
+                return 1;
+            }
+            largest.nVertices = std::max(largest.nVertices, res.nVertices);
+            largest.nPoints = std::max(largest.nPoints, res.nPoints);
+            largest.build = std::max(largest.build, res.build);
+            largest.peak = std::max(largest.peak, res.peak);
+            largest.kept = std::max(largest.kept, res.kept);
+            largest.nCertified = std::max(largest.nCertified, res.nCertified);
+            largest.nGrowths = std::max(largest.nGrowths, res.nGrowths);
+        }
+        std::printf("%d | %zu | %zu | %.2f | %.2f | %.2f | %.0f | %.0f | %zu "
+            "| %d\n", nRanks, largest.nPoints, largest.nVertices,
+            largest.nVertices/(double(nControl)/nRanks), largest.build,
+            hullTime, largest.peak, largest.kept, largest.nCertified,
+            largest.nGrowths);
+        std::printf("csv,shares,%zu,%d,%zu,%zu,%.6g,%.6g,%.6g,%.6g,%zu,%d\n",
+            nControl, nRanks, largest.nPoints, largest.nVertices,
+            largest.build, hullTime, largest.peak, largest.kept,
+            largest.nCertified, largest.nGrowths);
+        std::fflush(stdout);
+    }
+    return 0;
+}
+
 } // End anonymous namespace
 
 
@@ -428,6 +605,10 @@ int main(int argc, char* argv[])
         else if (!std::strcmp(argv[i], "-controlPoints"))
         {
             return controlPointsRun(std::atof(argv[i + 1]));
+        }
+        else if (!std::strcmp(argv[i], "-shares"))
+        {
+            return sharesRun(std::atof(argv[i + 1]));
         }
         else if (!std::strcmp(argv[i], "-streamMB"))
             streamMB = std::atof(argv[i + 1]);

@@ -31,6 +31,8 @@ Description
         meshRSS, peakRSS                      MB: resident after reading the
                                               mesh, and the high-water mark
                                               (summed over processors)
+        peakRSSLargest                        MB: the largest processor's
+                                              high-water mark
 
     Times are the largest over the processors.
 
@@ -147,6 +149,10 @@ int main(int argc, char *argv[])
     report("movePointsTotal", movePointsTotal, "s");
     report("meshRSS", meshRSS, "MB");
     report("peakRSS", returnReduce(statusMB("VmHWM"), sumOp<scalar>()), "MB");
+    report
+    (
+        "peakRSSLargest", returnReduce(statusMB("VmHWM"), maxOp<scalar>()), "MB"
+    );
 
     Info<< "End\n" << endl;
 
