@@ -1861,15 +1861,20 @@ std::vector<int> hullPoints
     {
         block.push_back(int(i));
     }
-    std::vector<int> candidates(hullPoints(dim, x, block));
-    if (options.gather && nRanks > 1)
+    if (nRanks == 1)
     {
-        options.gather(candidates);
+        // The block is all: its hull, with no second triangulation
+        return
+            dim == 2
+          ? hullPointsDim<cgal2, 2>(x, block, nc)
+          : hullPointsDim<cgal3, 3>(x, block, nc);
     }
-    else if (nRanks > 1)
+    std::vector<int> candidates(hullPoints(dim, x, block));
+    if (!options.gather)
     {
         throw error("hullPoints: the processors' gather is not given");
     }
+    options.gather(candidates);
     return
         dim == 2
       ? hullPointsDim<cgal2, 2>(x, candidates, nc)
