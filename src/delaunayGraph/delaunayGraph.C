@@ -485,12 +485,15 @@ std::unique_ptr<graph> patchGraph
         }
         if (growth == maxGrowths)
         {
-            // No local graph of so few: the whole rebuild's locations
+            // No local graph of so few: the whole rebuild's locations,
+            // its corners following the hull a whole rebuild's follow
             subset.clear();
             wOther = pointWeights();
+            buildOptions whole(local);
+            whole.hull = options.hull;
             other = buildAndLocate
             (
-                dim, X, nc, Pw.data(), nw, wOther, stats, nullptr, local
+                dim, X, nc, Pw.data(), nw, wOther, stats, nullptr, whole
             );
             break;
         }
