@@ -233,7 +233,7 @@ def parseBench(text):
         r'^benchMotionSolver: step \d+ solver (\S+) s', text, re.M))
     out['median'] = median(steps)
     split = {'build': 0.0, 'locate': 0.0, 'map': 0.0, 'near-wall blend': 0.0,
-             'mesh check': 0.0}
+             'mesh check': 0.0, 'control gather': 0.0}
     for line in re.findall(r'^displacementDelaunayGraph: graph .*$', text,
                            re.M):
         for key in split:
@@ -418,6 +418,30 @@ def table1(out, mesh, np, small):
     return text, results, bad
 
 
+def runDecomposed(serialCase, case, np_, edit=None):
+    """A copy of a serial bench case, edited (edit(case)) if given,
+    decomposed, run on np_ processors and reconstructed: (parsed results,
+    the log's text, the largest difference from the serial points), or
+    (None, why it failed, None)"""
+    if os.path.exists(case):
+        shutil.rmtree(case)
+    shutil.copytree(serialCase, case, symlinks=True,
+                    ignore=shutil.ignore_patterns('log.*', str(STEPS)))
+    if edit:
+        edit(case)
+    run(['decomposePar', '-force', '-case', case],
+        os.path.join(case, 'log.decomposePar'))
+    log = os.path.join(case, 'log.benchMotionSolver')
+    text = run(['mpirun', '--allow-run-as-root', '--oversubscribe',
+                '-np', str(np_), 'benchMotionSolver', '-parallel',
+                '-case', case], log, check=False)
+    if text is None:
+        return None, failure(open(log).read()), None
+    run(['reconstructPar', '-time', str(STEPS), '-case', case],
+        os.path.join(case, 'log.reconstructPar'))
+    return parseBench(text), text, pointsDifference(serialCase, case)
+
+
 def parallelRuns(out, results, np):
     rows = ['| motion solver | processors | solver per step (s) | speed-up | '
             'movePoints per step (s) | peak memory, all processors (MB) | '
@@ -428,28 +452,14 @@ def parallelRuns(out, results, np):
         serial = results[label]
         if not parallel or 'failed' in serial:
             continue
-        case = serial['case'] + '_np%d' % np
-        if os.path.exists(case):
-            shutil.rmtree(case)
-        shutil.copytree(serial['case'], case, symlinks=True,
-                        ignore=shutil.ignore_patterns('log.*', str(STEPS)))
         print('runBench: %s (%d processors)' % (label, np), flush=True)
-        run(['decomposePar', '-force', '-case', case],
-            os.path.join(case, 'log.decomposePar'))
-        log = os.path.join(case, 'log.benchMotionSolver')
-        text = run(['mpirun', '--allow-run-as-root', '--oversubscribe',
-                    '-np', str(np), 'benchMotionSolver', '-parallel',
-                    '-case', case], log, check=False)
-        if text is None:
-            why = failure(open(log).read())
+        r, why, diff = runDecomposed(serial['case'],
+                                     serial['case'] + '_np%d' % np, np)
+        if r is None:
             rows.append('| %s | %d | %s | | | | |' % (label, np, why))
             if label.startswith('delaunayGraph'):
                 bad.append('%s on %d processors %s' % (label, np, why))
             continue
-        r = parseBench(text)
-        run(['reconstructPar', '-time', str(STEPS), '-case', case],
-            os.path.join(case, 'log.reconstructPar'))
-        diff = pointsDifference(serial['case'], case)
         if label.startswith('delaunayGraph') and not diff < 1e-9:
             bad.append('%s on %d processors differs from serial by %g'
                        % (label, np, diff))
@@ -479,49 +489,36 @@ def distributedRuns(results):
     if 'case' not in serial:
         return '', []
     rows = ['| processors | graph | largest graph (vertices) | of nc/P | '
-            'builds | build, all steps (s) | solver per step (s) | largest '
-            'processor\'s peak memory (MB) | largest difference from serial '
-            'points |', '|---|---|---|---|---|---|---|---|---|']
+            'builds | build, all steps (s) | control gather per step (s) | '
+            'solver per step (s) | largest processor\'s peak memory (MB) | '
+            'largest difference from serial points |',
+            '|---|---|---|---|---|---|---|---|---|---|']
     bad = []
     nControl = None
     for np_, n in ((2, '(2 1 1)'), (4, '(2 2 1)'), (8, '(2 2 2)')):
         for distributed in (False, True):
-            case = serial['case'] + '_np%d%s' % (
-                np_, '_distributed' if distributed else '_replicated')
-            if os.path.exists(case):
-                shutil.rmtree(case)
-            shutil.copytree(serial['case'], case, symlinks=True,
-                            ignore=shutil.ignore_patterns('log.*',
-                                                          str(STEPS)))
-            dmd = os.path.join(case, 'constant', 'dynamicMeshDict')
-            text = open(dmd).read().replace(
-                'graphUpdate fixed;', 'graphUpdate fixed; distributedGraph '
-                '%s;' % ('true' if distributed else 'false'))
-            write(dmd, text)
-            dpd = os.path.join(case, 'system', 'decomposeParDict')
-            write(dpd, re.sub(r'n \([^)]*\)', 'n %s' % n, re.sub(
-                r'numberOfSubdomains\s+\d+', 'numberOfSubdomains %d' % np_,
-                open(dpd).read())))
+            def edit(case, np_=np_, n=n, distributed=distributed):
+                dmd = os.path.join(case, 'constant', 'dynamicMeshDict')
+                write(dmd, open(dmd).read().replace(
+                    'graphUpdate fixed;', 'graphUpdate fixed; '
+                    'distributedGraph %s;'
+                    % ('true' if distributed else 'false')))
+                dpd = os.path.join(case, 'system', 'decomposeParDict')
+                write(dpd, re.sub(r'n \([^)]*\)', 'n %s' % n, re.sub(
+                    r'numberOfSubdomains\s+\d+',
+                    'numberOfSubdomains %d' % np_, open(dpd).read())))
             label = 'distributed' if distributed else 'replicated'
             print('runBench: Table 1 fixed, %s graph, %d processors'
                   % (label, np_), flush=True)
-            run(['decomposePar', '-force', '-case', case],
-                os.path.join(case, 'log.decomposePar'))
-            log = os.path.join(case, 'log.benchMotionSolver')
-            out = run(['mpirun', '--allow-run-as-root', '--oversubscribe',
-                       '-np', str(np_), 'benchMotionSolver', '-parallel',
-                       '-case', case], log, check=False)
-            if out is None:
-                why = failure(open(log).read())
-                rows.append('| %d | %s | %s | | | | | | |'
-                            % (np_, label, why))
+            r, out, diff = runDecomposed(
+                serial['case'], serial['case'] + '_np%d_%s' % (np_, label),
+                np_, edit)
+            if r is None:
+                rows.append('| %d | %s | %s | | | | | | | |'
+                            % (np_, label, out))
                 bad.append('Table 1 fixed, %s, %d processors %s'
-                           % (label, np_, why))
+                           % (label, np_, out))
                 continue
-            r = parseBench(out)
-            run(['reconstructPar', '-time', str(STEPS), '-case', case],
-                os.path.join(case, 'log.reconstructPar'))
-            diff = pointsDifference(serial['case'], case)
             if not diff < 1e-9:
                 bad.append('Table 1 fixed, %s, %d processors differs from '
                            'serial by %g' % (label, np_, diff))
@@ -535,10 +532,12 @@ def distributedRuns(results):
             nc = nControl or largest
             builds = sum(int(v) for v in re.findall(r'\((\d+) build\(s\)',
                                                     out))
-            rows.append('| %d | %s | %d | %.2f | %d | %s | %s | %.0f | %s |'
+            rows.append('| %d | %s | %d | %.2f | %d | %s | %s | %s | %.0f '
+                        '| %s |'
                         % (np_, label, largest,
                            largest/(nc/np_) if nc else 0, builds,
                            fmt(r['split']['build']),
+                           fmt(r['split']['control gather']/r['steps']),
                            fmt(r['solverTotal']/r['steps']),
                            r.get('peakRSSLargest', 0), fmt(diff)))
     text = ('\n### The graph replicated and distributed, 2 to 8 '
@@ -550,7 +549,8 @@ def distributedRuns(results):
             'distributed (`distributedGraph true`): each its share, the '
             'elements of the whole graph that hold its points (issue #24, '
             'item 2). Build: the largest processor\'s, summed over the '
-            'steps.\n\n' % os.cpu_count() + '\n'.join(rows) + '\n')
+            'steps; control gather: every processor gets all control '
+            'points\' positions each step (the slowest processor\'s).\n\n' % os.cpu_count() + '\n'.join(rows) + '\n')
     return text, bad
 
 

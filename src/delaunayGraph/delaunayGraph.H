@@ -432,6 +432,10 @@ struct motionStats
     double mapTime = 0;
     double checkTime = 0;
     double blendTime = 0;
+
+    //- Seconds spent gathering the control points' positions over the
+    //  processors of a decomposed run (every processor all of them)
+    double gatherTime = 0;
 };
 
 

@@ -1082,9 +1082,11 @@ void Foam::delaunayGraphMotion::solve()
     vectorField prescribed(oldDisp);
     displacementConstraints::prescribe(pointDisplacement(), prescribed);
     holdAtRest(prescribed);
-    const std::vector<double> Y(controls_->positions(prescribed));
-
     delaunayGraph::motionStats stats;
+    delaunayGraph::stopwatch gatherWatch;
+    const std::vector<double> Y(controls_->positions(prescribed));
+    stats.gatherTime = gatherWatch.seconds();
+
     const delaunayGraph::mapping map(motionMapping());
     delaunayGraph::buildOptions options;
     if (Pstream::parRun())

@@ -567,6 +567,7 @@ void Foam::delaunayGraphMotion::writeLog
     const scalar tMap = returnReduce(stats.mapTime, maxOp<scalar>());
     const scalar tCheck = returnReduce(stats.checkTime, maxOp<scalar>());
     const scalar tBlend = returnReduce(stats.blendTime, maxOp<scalar>());
+    const scalar tGather = returnReduce(stats.gatherTime, maxOp<scalar>());
 
     Info<< typeName << regionTag() << ": graph ";
     if (graphUpdate_.valid() && graphUpdate_->rebuilt(g))
@@ -619,6 +620,10 @@ void Foam::delaunayGraphMotion::writeLog
     if (nearWall_)
     {
         Info<< ", near-wall blend " << formatSeconds(tBlend).c_str();
+    }
+    if (Pstream::parRun())
+    {
+        Info<< ", control gather " << formatSeconds(tGather).c_str();
     }
     if (checkMeshMotion_)
     {
