@@ -380,16 +380,32 @@ std::unique_ptr<graph> patchGraph
     // its circumsphere) with no virtual corner: those points are then
     // located as in a graph rebuilt whole at X. The additions are combined
     // over the processors, so that every one grows the same subset
-    const std::vector<int>& nbrStart = g.neighbourStart();
-    const std::vector<int>& nbrs = g.neighbours();
+    // A ring: the control points that share an element of g with those
+    // given, by one pass over its elements (the graph's neighbour lists
+    // cost some 30 times more, made for the few a repair needs)
+    const std::vector<int>& gElements = g.elements();
     std::vector<char> inSubset(nc, 0);
+    std::vector<char> ringOf(g.points().size()/dim, 0);
     auto addRing = [&](const std::vector<int>& of)
     {
+        std::fill(ringOf.begin(), ringOf.end(), 0);
         for (const int v : of)
         {
-            for (int k = nbrStart[v]; k < nbrStart[v + 1]; ++k)
+            ringOf[v] = 1;
+        }
+        for (std::size_t e = 0; e < gElements.size(); e += nv)
+        {
+            bool near = false;
+            for (int j = 0; j < nv; ++j)
             {
-                if (std::size_t(nbrs[k]) < nc) inSubset[nbrs[k]] = 1;
+                near = near || ringOf[gElements[e + j]];
+            }
+            for (int j = 0; near && j < nv; ++j)
+            {
+                if (std::size_t(gElements[e + j]) < nc)
+                {
+                    inSubset[gElements[e + j]] = 1;
+                }
             }
         }
     };
