@@ -42,6 +42,7 @@ Description
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -115,32 +116,59 @@ public:
     std::size_t nBasePoints_ = 0;
     std::size_t nBaseElements_ = 0;
 
-    //- Make the graph neighbours from the elements
+    //- Make the graph neighbours from the elements: each element's other
+    //  vertices in flat rows (counted, then filled), each row's repeats
+    //  dropped (a vector a point and a sort of the repeats took 0.25 s on
+    //  the Table 1 graph, most of its first repair)
     void makeNeighbours(int dim) const
     {
         const int nv = dim + 1;
         const std::size_t nPoints = points_.size()/dim;
-        std::vector<std::vector<int>> nbrs(nPoints);
+        std::vector<int> start(nPoints + 1, 0);
+        for (const int v : elements_)
+        {
+            start[v + 1] += nv - 1;
+        }
+        for (std::size_t i = 0; i < nPoints; ++i)
+        {
+            start[i + 1] += start[i];
+        }
+        std::vector<int> all(start[nPoints]);
+        std::vector<int> fill(start.begin(), start.end() - 1);
         for (std::size_t e = 0; e < elements_.size(); e += nv)
         {
             for (int a = 0; a < nv; ++a)
             {
+                int& at = fill[elements_[e + a]];
                 for (int b = 0; b < nv; ++b)
                 {
-                    if (a != b)
-                    {
-                        nbrs[elements_[e + a]].push_back(elements_[e + b]);
-                    }
+                    if (a != b) all[at++] = elements_[e + b];
                 }
             }
         }
+        // Each row's repeats dropped by a stamp per point, then sorted
+        std::vector<int> stamp(nPoints, -1);
         neighbourStart_.assign(1, 0);
+        neighbourStart_.reserve(nPoints + 1);
         neighbours_.clear();
-        for (std::vector<int>& nb : nbrs)
+        neighbours_.reserve(all.size()/3);
+        for (std::size_t i = 0; i < nPoints; ++i)
         {
-            std::sort(nb.begin(), nb.end());
-            nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
-            neighbours_.insert(neighbours_.end(), nb.begin(), nb.end());
+            for (int k = start[i]; k < start[i + 1]; ++k)
+            {
+                if (stamp[all[k]] != int(i))
+                {
+                    stamp[all[k]] = int(i);
+                    neighbours_.push_back(all[k]);
+                }
+            }
+            // Sorted: the same rows whatever the elements' order (a share's
+            // are the whole graph's, and so are its gradient fits' sums)
+            std::sort
+            (
+                neighbours_.begin() + neighbourStart_.back(),
+                neighbours_.end()
+            );
             neighbourStart_.push_back(int(neighbours_.size()));
         }
     }
@@ -341,9 +369,13 @@ struct cgal2
 
     static bool positive(const double* const v[3])
     {
-        return
-            CGAL::orientation(point(v[0]), point(v[1]), point(v[2]))
-         == CGAL::POSITIVE;
+        return sign(v) == CGAL::POSITIVE;
+    }
+
+    //- The orientation of a triangle (exact)
+    static CGAL::Orientation sign(const double* const v[3])
+    {
+        return CGAL::orientation(point(v[0]), point(v[1]), point(v[2]));
     }
 
     //- Whether p is inside the circumcircle of f (exact, with CGAL's
@@ -442,12 +474,16 @@ struct cgal3
 
     static bool positive(const double* const v[4])
     {
-        return
-            CGAL::orientation
-            (
-                point(v[0]), point(v[1]), point(v[2]), point(v[3])
-            )
-         == CGAL::POSITIVE;
+        return sign(v) == CGAL::POSITIVE;
+    }
+
+    //- The orientation of a tetrahedron (exact)
+    static CGAL::Orientation sign(const double* const v[4])
+    {
+        return CGAL::orientation
+        (
+            point(v[0]), point(v[1]), point(v[2]), point(v[3])
+        );
     }
 
     static bool inSphere(const Triangulation& dt, Cell c, const Point& p)
@@ -1791,14 +1827,120 @@ bool positivelyOriented(int dim, const double* x)
 namespace
 {
 
+//- The points of ids not strictly inside the convex hull of their extreme
+//  points along a few directions (the axes and the diagonals): those
+//  strictly inside it are strictly inside the hull of all, on none of its
+//  facets, and the hull of the others is the hull of all. Exact (CGAL's
+//  orientation); all of ids where the extreme points span no volume
+template<class Cgal, int Dim>
+std::vector<int> hullCandidates(const double* x, const std::vector<int>& ids)
+{
+    constexpr int nv = Dim + 1;
+    constexpr int nDir = Dim == 2 ? 4 : 7;
+    static const double dirs[7][3] =
+    {
+        {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
+        {1, 1, 1}, {1, 1, -1}, {1, -1, 1}, {-1, 1, 1}
+    };
+    static const double dirs2[4][3] =
+    {
+        {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, -1, 0}
+    };
+    if (ids.size() < 64)
+    {
+        // Too few to gain from it
+        return ids;
+    }
+    std::vector<int> extreme;
+    for (int d = 0; d < nDir; ++d)
+    {
+        const double* u = Dim == 2 ? dirs2[d] : dirs[d];
+        int lo = ids[0], hi = ids[0];
+        double sLo = std::numeric_limits<double>::max(), sHi = -sLo;
+        for (const int i : ids)
+        {
+            double s = 0;
+            for (int k = 0; k < Dim; ++k) s += u[k]*x[Dim*i + k];
+            if (s < sLo)
+            {
+                sLo = s;
+                lo = i;
+            }
+            if (s > sHi)
+            {
+                sHi = s;
+                hi = i;
+            }
+        }
+        extreme.push_back(lo);
+        extreme.push_back(hi);
+    }
+    std::sort(extreme.begin(), extreme.end());
+    extreme.erase(std::unique(extreme.begin(), extreme.end()), extreme.end());
+    const int ne = int(extreme.size());
+
+    // The facets: every Dim of them with all the others on one side (none
+    // strictly outside), ordered so that the inside is negative
+    std::vector<std::array<int, Dim>> facets;
+    const double* v[nv];
+    int f[Dim];
+    for (int k = 0; k < Dim; ++k) f[k] = k;
+    while (ne >= nv)
+    {
+        for (int k = 0; k < Dim; ++k) v[k] = x + Dim*extreme[f[k]];
+        bool neg = false, pos = false;
+        for (int e = 0; e < ne && !(neg && pos); ++e)
+        {
+            v[Dim] = x + Dim*extreme[e];
+            const CGAL::Orientation o = Cgal::sign(v);
+            neg = neg || o == CGAL::NEGATIVE;
+            pos = pos || o == CGAL::POSITIVE;
+        }
+        if (neg != pos)
+        {
+            std::array<int, Dim> t;
+            for (int k = 0; k < Dim; ++k) t[k] = extreme[f[k]];
+            if (pos) std::swap(t[0], t[1]);
+            facets.push_back(t);
+        }
+        // The next combination of Dim of the ne extreme points
+        int k = Dim - 1;
+        while (k >= 0 && f[k] == ne - Dim + k) --k;
+        if (k < 0) break;
+        ++f[k];
+        for (int j = k + 1; j < Dim; ++j) f[j] = f[j - 1] + 1;
+    }
+    if (facets.empty())
+    {
+        return ids;
+    }
+
+    std::vector<int> candidates;
+    for (const int i : ids)
+    {
+        v[Dim] = x + Dim*i;
+        bool inside = true;
+        for (std::size_t t = 0; t < facets.size() && inside; ++t)
+        {
+            for (int k = 0; k < Dim; ++k) v[k] = x + Dim*facets[t][k];
+            inside = Cgal::sign(v) == CGAL::NEGATIVE;
+        }
+        if (!inside) candidates.push_back(i);
+    }
+    return candidates;
+}
+
+
 template<class Cgal, int Dim>
 std::vector<int> hullPointsDim
 (
     const double* x,
-    const std::vector<int>& ids,
+    const std::vector<int>& all,
     const std::size_t nAll = 0
 )
 {
+    // The triangulation of those that may be on the hull alone
+    const std::vector<int> ids(hullCandidates<Cgal, Dim>(x, all));
     std::vector<std::pair<typename Cgal::Point, int>> input;
     input.reserve(ids.size());
     for (const int i : ids)

@@ -28,6 +28,7 @@ Description
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <random>
 #include <set>
 #include <vector>
@@ -2430,6 +2431,55 @@ TEST_P(coreTest, hullOfTheProcessorsBlocksIsTheHullOfAll)
     }
     EXPECT_THROW(hullPoints(dim, line.data(), 20, buildOptions()), error);
     EXPECT_THROW(graph(dim, line.data(), 20), error);
+}
+
+
+TEST_P(coreTest, hullPointsAreThoseOnTheHullsBoundary)
+{
+    // Every point on the boundary of the convex hull and no other, where
+    // that is known without a hull: an integer grid sheared by integers
+    // (exact in doubles: its faces' points coplanar to the bit) and points
+    // on a sphere with others inside it; the filter of points inside the
+    // extreme points' hull must drop none of the boundary's
+    const int dim = GetParam();
+    const int m = dim == 3 ? 9 : 25;
+    field X;
+    std::vector<int> boundary;
+    for (int i = 0; i < (dim == 3 ? m*m*m : m*m); ++i)
+    {
+        const int c[3] = {i % m, (i/m) % m, dim == 3 ? i/(m*m) : 0};
+        bool onFace = false;
+        for (int k = 0; k < dim; ++k)
+        {
+            onFace = onFace || c[k] == 0 || c[k] == m - 1;
+        }
+        if (onFace) boundary.push_back(i);
+        // Sheared: x + 2y - z, y + z, z
+        X.push_back(c[0] + 2*c[1] - c[2]);
+        X.push_back(c[1] + c[2]);
+        if (dim == 3) X.push_back(c[2]);
+    }
+    std::size_t nc = X.size()/dim;
+    std::vector<int> all(nc);
+    std::iota(all.begin(), all.end(), 0);
+    EXPECT_EQ(hullPoints(dim, X.data(), all), boundary);
+    EXPECT_EQ(hullPoints(dim, X.data(), nc, buildOptions()), boundary);
+
+    std::normal_distribution<double> normal;
+    std::uniform_real_distribution<double> u(0, 0.9);
+    field S;
+    std::vector<int> shell;
+    for (int i = 0; i < 2000; ++i)
+    {
+        double v[3] = {normal(rng), normal(rng), dim == 3 ? normal(rng) : 0};
+        const double r = std::sqrt(v[0]*v[0] + v[1]*v[1] + v[2]*v[2]);
+        const double scale = i % 3 ? u(rng)/r : 1/r;
+        if (i % 3 == 0) shell.push_back(i);
+        for (int k = 0; k < dim; ++k) S.push_back(scale*v[k]);
+    }
+    all.resize(2000);
+    std::iota(all.begin(), all.end(), 0);
+    EXPECT_EQ(hullPoints(dim, S.data(), all), shell);
 }
 
 
