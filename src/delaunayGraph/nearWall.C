@@ -1015,6 +1015,11 @@ nearWall::nearWall
     }
     members_.swap(members);
     memberStart_.swap(memberStart);
+    for (const int an : summed_)
+    {
+        const double* o = &X_[dim*anchorWall_[an]];
+        summedOrigin_.insert(summedOrigin_.end(), o, o + dim);
+    }
 }
 
 
@@ -1100,19 +1105,25 @@ bool nearWall::applyDim
     // dim), the weighted centroid relative to the anchor, the mean
     // displacement
     const std::size_t nf = fitted_.size(), ns = summed_.size();
-    const int np = dim*dim + 2*dim;
+    // Rotation, centroids, and the anchor's origin (read with its fit by
+    // each foot that takes it)
+    const int np = dim*dim + 3*dim;
     std::vector<double> fits(np*nf, 0.0);
     auto deformingAnchor = [&](const int an)
     {
         return bool(deforming[groups_[walls_[anchorWall_[an]]]]);
     };
 
-    // The summed anchors' displacement moments about their origins
-    std::vector<double> Sr(dim*ns, 0.0), Sar(dim*dim*ns, 0.0);
+    // The summed anchors' displacement moments about their origins, each
+    // slot's together (Sr, then Sar: one place a neighbour reads)
+    constexpr int nS = dim + dim*dim;
+    std::vector<double> S(nS*ns, 0.0);
     for (std::size_t sl = 0; sl < ns; ++sl)
     {
         if (!deformingAnchor(summed_[sl])) continue;
-        const double* o = &X_[dim*anchorWall_[summed_[sl]]];
+        const double* o = &summedOrigin_[dim*sl];
+        double* Sr = &S[nS*sl];
+        double* Sar = Sr + dim;
         for (int s = memberStart_[sl]; s < memberStart_[sl + 1]; ++s)
         {
             const int j = members_[s];
@@ -1120,10 +1131,10 @@ bool nearWall::applyDim
             for (int b = 0; b < dim; ++b)
             {
                 const double a = X_[dim*j + b] - o[b];
-                Sr[dim*sl + b] += Dj[b];
+                Sr[b] += Dj[b];
                 for (int e = 0; e < dim; ++e)
                 {
-                    Sar[dim*dim*sl + dim*b + e] += a*Dj[e];
+                    Sar[dim*b + e] += a*Dj[e];
                 }
             }
         }
@@ -1151,9 +1162,9 @@ bool nearWall::applyDim
         {
             const int sl = nbr_[s];
             const double om = nbrWeight_[s];
-            const double* Srb = &Sr[dim*sl];
-            const double* Sarb = &Sar[dim*dim*sl];
-            const double* xb = &X_[dim*anchorWall_[summed_[sl]]];
+            const double* Srb = &S[nS*sl];
+            const double* Sarb = Srb + dim;
+            const double* xb = &summedOrigin_[dim*sl];
             double dl[3];
             for (int b = 0; b < dim; ++b)
             {
@@ -1190,6 +1201,7 @@ bool nearWall::applyDim
             for (int e = 0; e < dim; ++e) fit[dim*b + e] = Rot[b][e];
             fit[dim*dim + b] = ca[b];
             fit[dim*dim + dim + b] = cr[b];
+            fit[dim*dim + 2*dim + b] = o[b];
         }
     }
 
@@ -1210,11 +1222,11 @@ bool nearWall::applyDim
             const int fs = footLevelAnchor_[s];
             const double w = footLevelWeight_[s];
             const double* fit = &fits[np*fs];
-            const int ja = anchorWall_[fitted_[fs]];
+            const double* xa = fit + dim*dim + 2*dim;
             double y[3];
             for (int b = 0; b < dim; ++b)
             {
-                y[b] = X_[dim*f + b] - X_[dim*ja + b] - fit[dim*dim + b];
+                y[b] = X_[dim*f + b] - xa[b] - fit[dim*dim + b];
             }
             for (int b = 0; b < dim; ++b)
             {

@@ -198,6 +198,10 @@ class nearWall
         std::vector<int> fitted_;
         std::vector<int> summed_;
 
+        //- The summed anchors' origins (dim each, in slots): read beside
+        //  their moments, not through anchorWall_ into X_
+        std::vector<double> summedOrigin_;
+
         //- Each summed anchor's members (wall indices), CSR
         std::vector<int> memberStart_;
         std::vector<int> members_;
