@@ -940,6 +940,7 @@ public:
                 break;
             }
             std::vector<int> add;
+            std::vector<std::pair<double, int>> band;
             for (std::size_t e = 0; e < needed.size(); ++e)
             {
                 if (nExact > exactBudget)
@@ -1038,11 +1039,46 @@ public:
                     // Those well inside first, with no exact test: an
                     // element with one is not the whole graph's, and the
                     // points on its sphere (a spherical far field's, by
-                    // the million) need no test
-                    tree.within(centre, r2*(1 - 1e-6), test);
+                    // the million) need no test. One search, nearest
+                    // first, narrowed to the fourth deepest found (a large
+                    // sphere's points are not all visited) or to the
+                    // sphere well inside once one is; the points of the
+                    // band about the sphere kept for the exact test if
+                    // none is
+                    const double inner = r2*(1 - 1e-6);
+                    double bound = r2*(1 + 1e-6);
+                    band.clear();
+                    tree.withinNarrowing
+                    (
+                        centre, bound,
+                        [&](const int i, const double e2)
+                        {
+                            if (inShare[i]) return bound;
+                            if (e2 >= inner)
+                            {
+                                band.emplace_back(e2, i);
+                                return bound;
+                            }
+                            int k = nDeep < maxAdds ? nDeep++ : maxAdds - 1;
+                            for (; k > 0 && deepest[k - 1].first > e2; --k)
+                            {
+                                deepest[k] = deepest[k - 1];
+                            }
+                            deepest[k] = {e2, i};
+                            bound =
+                                nDeep == maxAdds
+                              ? deepest[maxAdds - 1].first
+                              : inner;
+                            return bound;
+                        }
+                    );
                     if (nDeep == 0)
                     {
-                        tree.within(centre, r2*(1 + 1e-6), test);
+                        std::sort(band.begin(), band.end());
+                        for (const auto& b : band)
+                        {
+                            test(b.second, b.first);
+                        }
                     }
                 }
                 else

@@ -136,6 +136,61 @@ public:
         }
     }
 
+    //- Visit (index, squared distance) the points nearer x than the
+    //  bound, nearer nodes first; visit returns the bound from then on
+    //  (starting from max2, never larger): a search that narrows as it
+    //  finds what it wants
+    template<class Visit>
+    void withinNarrowing
+    (
+        const double* x,
+        double max2,
+        const Visit& visit
+    ) const
+    {
+        if (nodes_.empty()) return;
+        struct pending
+        {
+            int node;
+            double bound;
+        };
+        pending stack[128];
+        int top = 0;
+        stack[top++] = {0, boxDistance2(x, 0)};
+        while (top)
+        {
+            const pending q = stack[--top];
+            if (q.bound >= max2) continue;
+            const node& nd = nodes_[q.node];
+            if (nd.left >= 0)
+            {
+                const double bl = boxDistance2(x, nd.left);
+                const double br = boxDistance2(x, nd.right);
+                if (bl <= br)
+                {
+                    stack[top++] = {nd.right, br};
+                    stack[top++] = {nd.left, bl};
+                }
+                else
+                {
+                    stack[top++] = {nd.left, bl};
+                    stack[top++] = {nd.right, br};
+                }
+                continue;
+            }
+            for (int i = nd.begin; i < nd.end; ++i)
+            {
+                double e2 = 0;
+                for (int a = 0; a < dim_; ++a)
+                {
+                    const double e = x[a] - P_[dim_*i + a];
+                    e2 += e*e;
+                }
+                if (e2 < max2) max2 = visit(ids_[i], e2);
+            }
+        }
+    }
+
     //- The k (at most 3) nearest points to x other than exclude, out to
     //  the distance sqrt(max2): their squared distances (ascending) and
     //  indices; how many there are
