@@ -40,7 +40,13 @@ struct addVelocityDelaunayGraphToMotionSolverTable
     addVelocityDelaunayGraphToMotionSolverTable()
     {
         using namespace Foam;
+        // The table made before it is filled by hand (ESI's helper was
+        // renamed in v2112)
+        #if defined(OPENFOAM) && OPENFOAM >= 2112
+        motionSolver::dictionaryConstructorTablePtr_construct(true);
+        #else
         motionSolver::constructdictionaryConstructorTables();
+        #endif
         if
         (
             !motionSolver::dictionaryConstructorTablePtr_->insert
