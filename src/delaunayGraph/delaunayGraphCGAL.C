@@ -118,8 +118,8 @@ public:
 
     //- Make the graph neighbours from the elements: each element's other
     //  vertices in flat rows (counted, then filled), each row's repeats
-    //  dropped (a vector a point and a sort of the repeats took 0.25 s on
-    //  the Table 1 graph, most of its first repair)
+    //  dropped (a vector a point, sorted with its repeats, took 0.25 s on
+    //  the Table 1 graph; this about 0.08)
     void makeNeighbours(int dim) const
     {
         const int nv = dim + 1;
