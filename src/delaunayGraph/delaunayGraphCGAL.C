@@ -879,6 +879,13 @@ public:
             indexTriangulation();
             locateAll(q, nq, sh.located, &walked);
 
+            // Every control point in the share: the whole graph, nothing
+            // to test
+            if (nShare == n)
+            {
+                break;
+            }
+
             std::vector<Cell> cells(flat_.size());
             for (auto c : Cgal::cells(dt_))
             {
@@ -934,11 +941,6 @@ public:
             // (grown a little) finds the candidates, the exact predicate
             // decides; a sphere not known well to round-off (an element
             // flat to it) takes every control point as a candidate
-            // Every control point in the share: nothing to test
-            if (std::size_t(nShare) == n)
-            {
-                break;
-            }
             std::vector<int> add;
             std::vector<std::pair<double, int>> band;
             for (std::size_t e = 0; e < needed.size(); ++e)
