@@ -1050,13 +1050,14 @@ bool nearWall::apply
 (
     const double* Y,
     double* target,
-    double* share
+    double* share,
+    const int threads
 ) const
 {
     return
         dim_ == 2
-      ? applyDim<2>(Y, target, share)
-      : applyDim<3>(Y, target, share);
+      ? applyDim<2>(Y, target, share, threads)
+      : applyDim<3>(Y, target, share, threads);
 }
 
 
@@ -1065,7 +1066,8 @@ bool nearWall::applyDim
 (
     const double* Y,
     double* target,
-    double* share
+    double* share,
+    const int threads
 ) const
 {
     // The dimension known to the compiler: the sums' loops unrolled and
@@ -1108,7 +1110,8 @@ bool nearWall::applyDim
     // Rotation, centroids, and the anchor's origin (read with its fit by
     // each foot that takes it)
     const int np = dim*dim + 3*dim;
-    std::vector<double> fits(np*nf, 0.0);
+    std::vector<double>& fits = fitsWork_;
+    fits.assign(np*nf, 0.0);
     auto deformingAnchor = [&](const int an)
     {
         return bool(deforming[groups_[walls_[anchorWall_[an]]]]);
@@ -1117,7 +1120,12 @@ bool nearWall::applyDim
     // The summed anchors' displacement moments about their origins, each
     // slot's together (Sr, then Sar: one place a neighbour reads)
     constexpr int nS = dim + dim*dim;
-    std::vector<double> S(nS*ns, 0.0);
+    std::vector<double>& S = slotWork_;
+    S.assign(nS*ns, 0.0);
+    // Each slot's, fit's and foot's result is one thread's, made in the
+    // serial order; chunks handed out as threads finish (the anchors of
+    // walls that do not deform are skipped)
+    #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
     for (std::size_t sl = 0; sl < ns; ++sl)
     {
         if (!deformingAnchor(summed_[sl])) continue;
@@ -1140,6 +1148,7 @@ bool nearWall::applyDim
         }
     }
 
+    #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
     for (std::size_t fs = 0; fs < nf; ++fs)
     {
         if (!deformingAnchor(fitted_[fs])) continue;
@@ -1210,7 +1219,9 @@ bool nearWall::applyDim
     // the anchor ja's fit  cr + (Rot - I)(xRel + X_f - X_ja - ca)
     const std::size_t nfl = footLevelFoot_.size();
     const int nm = dim*dim + dim;
-    std::vector<double> footMaps(nm*nfl, 0.0);
+    std::vector<double>& footMaps = footMapWork_;
+    footMaps.assign(nm*nfl, 0.0);
+    #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
     for (std::size_t fl = 0; fl < nfl; ++fl)
     {
         const int f = footLevelFoot_[fl];
@@ -1241,6 +1252,7 @@ bool nearWall::applyDim
         }
     }
 
+    // A point of two walls adds both: one thread
     for (std::size_t q = 0; q < points_.size(); ++q)
     {
         const int f = foot_[q];

@@ -296,6 +296,12 @@ class nearWall
 
         double scale_;
 
+        //- Each step's work space (the slots' moments, the fits, the feet's
+        //  maps: megabytes on a large case), kept from step to step
+        mutable std::vector<double> slotWork_;
+        mutable std::vector<double> fitsWork_;
+        mutable std::vector<double> footMapWork_;
+
 
     // Private Member Functions
 
@@ -305,7 +311,8 @@ class nearWall
         (
             const double* Y,
             double* target,
-            double* share
+            double* share,
+            int threads
         ) const;
 
 
@@ -362,11 +369,15 @@ public:
         //  the same control points, whatever graph maps them. The blended
         //  displacement is (1 - share) times the graph's plus target.
         //  False (nothing added) where no wall's motion has a residual.
+        //  The anchors' sums and fits and the feet's maps run on threads
+        //  OpenMP threads (each result is one thread's, summed in the
+        //  same order: the same to the bit whatever their number)
         bool apply
         (
             const double* Y,
             double* target,
-            double* share
+            double* share,
+            int threads = 1
         ) const;
 };
 

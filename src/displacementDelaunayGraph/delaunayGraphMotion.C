@@ -778,7 +778,16 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
     // Displacements from points0, as the graph's map
     std::vector<double> target(from.disp().size(), 0.0);
     nearWallShare_.assign(from.weights().size(), 0.0);
-    if (!nearWall_->apply(Y.data(), target.data(), nearWallShare_.data()))
+    // Threads where the loops are long enough to pay for waking them
+    const int threads =
+        nearWall_->size() > 20000 ? meshMotionCheck::threads() : 1;
+    if
+    (
+        !nearWall_->apply
+        (
+            Y.data(), target.data(), nearWallShare_.data(), threads
+        )
+    )
     {
         target.clear();
         nearWallShare_.clear();

@@ -282,9 +282,6 @@ class meshMotionCheck
 
     // Private Member Functions
 
-        //- The threads to use
-        static int threads();
-
         //- The threads of a loop over n items
         int threadsFor(const label n) const;
 
@@ -457,6 +454,11 @@ public:
 
 
     // Member Functions
+
+        //- The OpenMP threads of the solver's long loops (the check's and
+        //  the near-wall blend's): OMP_NUM_THREADS or all cores in a serial
+        //  run, 1 a processor in a decomposed one unless it is set
+        static int threads();
 
         //- Whether newPoints make the mesh invalid by checkMeshMotion's
         //  criteria (the decision of mesh.checkMeshMotion(newPoints)), over

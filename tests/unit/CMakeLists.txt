@@ -12,6 +12,8 @@ endif()
 
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
+# The near-wall blend's loops on OpenMP threads, as the library builds it
+find_package(OpenMP REQUIRED)
 
 set(coreDir ${CMAKE_CURRENT_SOURCE_DIR}/../../src/delaunayGraph)
 
@@ -32,7 +34,7 @@ target_compile_options(testDelaunayGraph PRIVATE -frounding-math -Wall -Wextra
     ${DGM_SANITIZE_FLAGS})
 target_link_options(testDelaunayGraph PRIVATE ${DGM_SANITIZE_FLAGS})
 target_link_libraries(testDelaunayGraph GTest::gtest GTest::gtest_main gmp
-    Threads::Threads)
+    Threads::Threads OpenMP::OpenMP_CXX)
 
 include(GoogleTest)
 enable_testing()

@@ -2089,6 +2089,48 @@ TEST_P(coreTest, nearWallTellsARigidWallByItsMotionNotItsNoise)
 }
 
 
+TEST_P(coreTest, nearWallIsTheSameOnAnyNumberOfThreads)
+{
+    // The floor's bump under points all over the box: the blend on 2 and
+    // 3 threads equals the blend on one to the bit (each anchor's sums,
+    // fit and foot map one thread's, in the serial order). A fine floor,
+    // so that the loops have many chunks to hand out
+    const int dim = GetParam();
+    std::vector<int> groups;
+    const field X = floorAndTop(dim, dim == 3 ? 41 : 1601, groups);
+    const std::size_t nc = X.size()/dim;
+    const field Y = raisedFloor(dim, X, groups);
+    std::uniform_real_distribution<double> u(0.001, 0.999);
+    field P;
+    for (int i = 0; i < dim*4000; ++i) P.push_back(u(rng));
+    const std::size_t n = P.size()/dim;
+    const graph g(dim, X.data(), nc);
+    pointWeights w;
+    g.locate(P.data(), n, w);
+    const nearWall blend
+    (
+        dim, X.data(), nc, nc, groups.data(), nullptr, w, P.data(), n
+    );
+    ASSERT_GT(blend.size(), 1000u);
+
+    field target1(P.size(), 0.0), share1(n, 0.0);
+    ASSERT_TRUE(blend.apply(Y.data(), target1.data(), share1.data(), 1));
+    double moved = 0;
+    for (const double t : target1) moved = std::max(moved, std::abs(t));
+    EXPECT_GT(moved, 1e-3);
+    for (const int threads : {2, 3})
+    {
+        field target(P.size(), 0.0), share(n, 0.0);
+        ASSERT_TRUE
+        (
+            blend.apply(Y.data(), target.data(), share.data(), threads)
+        );
+        EXPECT_TRUE(target == target1) << threads << " threads";
+        EXPECT_TRUE(share == share1) << threads << " threads";
+    }
+}
+
+
 TEST_P(coreTest, nearWallFadesOutBesideAWallOfAnotherMotion)
 {
     // The floor's bump as above, the fixed top now a wall of another
