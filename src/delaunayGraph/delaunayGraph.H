@@ -376,12 +376,14 @@ public:
 
         //- An element nInverted would count, nElements() if none: element
         //  first is tried first (the one found last time: an inverted
-        //  graph is then known to be inverted at the cost of one element)
+        //  graph is then known to be inverted at the cost of one element);
+        //  the others on threads OpenMP threads (the same element)
         std::size_t firstInverted
         (
             const double* controlPoints,
             const pointWeights* located,
-            std::size_t first
+            std::size_t first,
+            int threads = 1
         ) const;
 
 

@@ -1421,18 +1421,31 @@ public:
     }
 
     //- The first element nInverted counts, element first tried first;
-    //  nElements() if none
+    //  nElements() if none. On threads: the lowest such element of all
+    //  the threads' blocks, as on one
     std::size_t firstInverted
     (
         const std::vector<double>& y,
         const std::vector<char>* occupied,
-        const std::size_t first
+        const std::size_t first,
+        const int threads
     ) const
     {
         const std::size_t nElem = flat_.size();
         if (first < nElem && inverted(y, occupied, first))
         {
             return first;
+        }
+        if (threads > 1)
+        {
+            std::size_t found = nElem;
+            #pragma omp parallel for num_threads(threads) schedule(static) \
+                reduction(min: found)
+            for (std::size_t ei = 0; ei < nElem; ++ei)
+            {
+                if (ei < found && inverted(y, occupied, ei)) found = ei;
+            }
+            return found;
         }
         for (std::size_t ei = 0; ei < nElem; ++ei)
         {
@@ -1815,7 +1828,8 @@ std::size_t graph::firstInverted
 (
     const double* controlPoints,
     const pointWeights* located,
-    const std::size_t first
+    const std::size_t first,
+    const int threads
 ) const
 {
     const std::vector<double> y(allPoints(controlPoints));
@@ -1823,10 +1837,10 @@ std::size_t graph::firstInverted
     if (impl_->dim() == 2)
     {
         return static_cast<const graphDim<2, cgal2>&>(*impl_)
-            .firstInverted(y, occupied, first);
+            .firstInverted(y, occupied, first, threads);
     }
     return static_cast<const graphDim<3, cgal3>&>(*impl_)
-        .firstInverted(y, occupied, first);
+        .firstInverted(y, occupied, first, threads);
 }
 
 

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "locatedDelaunayGraph.H"
+#include "meshMotionCheck.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -109,7 +110,11 @@ bool Foam::locatedDelaunayGraph::valid(const std::vector<double>& Y) const
     {
         return true;
     }
-    const std::size_t e = graph_->firstInverted(Y.data(), &weights_, witness_);
+    // Threads where the graph is large enough to pay for waking them
+    const int threads =
+        graph_->nElements() > 20000 ? meshMotionCheck::threads() : 1;
+    const std::size_t e =
+        graph_->firstInverted(Y.data(), &weights_, witness_, threads);
     const bool inverts = e < graph_->nElements();
     if (inverts)
     {

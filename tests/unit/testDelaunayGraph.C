@@ -346,6 +346,16 @@ TEST_P(coreTest, firstInvertedFindsAnElementNInvertedCounts)
     // else the first in order that it counts
     const std::size_t first = g.firstInverted(Y.data(), &L.w, nElem);
     ASSERT_LT(first, nElem);
+
+    // On threads, each a block of the elements: the same first element
+    // (the lowest of all the blocks'), valid where it is valid
+    for (const int threads : {2, 3})
+    {
+        EXPECT_EQ(g.firstInverted(Y.data(), &L.w, nElem, threads), first)
+            << threads << " threads";
+        EXPECT_EQ(g.firstInverted(L.X.data(), &L.w, nElem, threads), nElem)
+            << threads << " threads, valid";
+    }
     pointWeights one(L.w);
     std::size_t nCounted = 0;
     for (std::size_t e = 0; e < nElem; ++e)
