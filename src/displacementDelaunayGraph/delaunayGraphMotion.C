@@ -27,6 +27,7 @@ Description
 #include "valuePointPatchFields.H"
 #include "syncTools.H"
 #include "regionSplit.H"
+#include "processorPolyPatch.H"
 
 #include <algorithm>
 #include <utility>
@@ -72,6 +73,84 @@ void gatherOverProcessors(std::vector<int>& values)
     {
         values.insert(values.end(), l.begin(), l.end());
     }
+}
+
+//- Whether the mesh is one region by its internal faces and the faces
+//  between processors alone: each processor's cells joined by a union-find
+//  over its internal faces, the processors by their processor patches. A
+//  few milliseconds where regionSplit, which also joins across cyclics and
+//  tells the regions apart, costs 0.1 s on 350,000 cells; false means only
+//  that regionSplit must tell
+bool connectedByFaces(const Foam::polyMesh& m)
+{
+    using namespace Foam;
+
+    const labelList& own = m.faceOwner();
+    const labelList& nbr = m.faceNeighbour();
+    labelList root(foamCompat::identity(m.nCells()));
+    auto find = [&root](label c)
+    {
+        while (root[c] != c)
+        {
+            c = root[c] = root[root[c]];
+        }
+        return c;
+    };
+    label nComponents = m.nCells();
+    forAll(nbr, facei)
+    {
+        const label a = find(own[facei]);
+        const label b = find(nbr[facei]);
+        if (a != b)
+        {
+            root[max(a, b)] = min(a, b);
+            --nComponents;
+        }
+    }
+    if (!returnReduce(nComponents == 1, andOp<bool>()))
+    {
+        return false;
+    }
+    if (!Pstream::parRun())
+    {
+        return true;
+    }
+
+    List<labelList> neighbours(Pstream::nProcs());
+    DynamicList<label> mine;
+    for (const polyPatch& pp : foamCompat::boundary(m))
+    {
+        if (isA<processorPolyPatch>(pp) && pp.size())
+        {
+            mine.append(refCast<const processorPolyPatch>(pp).neighbProcNo());
+        }
+    }
+    neighbours[Pstream::myProcNo()] = mine;
+    foamCompat::allGatherList(neighbours);
+    labelList procRoot(foamCompat::identity(Pstream::nProcs()));
+    auto findProc = [&procRoot](label p)
+    {
+        while (procRoot[p] != p)
+        {
+            p = procRoot[p] = procRoot[procRoot[p]];
+        }
+        return p;
+    };
+    label nJoined = Pstream::nProcs();
+    forAll(neighbours, proci)
+    {
+        for (const label nbrProci : neighbours[proci])
+        {
+            const label a = findProc(proci);
+            const label b = findProc(nbrProci);
+            if (a != b)
+            {
+                procRoot[max(a, b)] = min(a, b);
+                --nJoined;
+            }
+        }
+    }
+    return nJoined == 1;
 }
 
 } // End anonymous namespace
@@ -292,6 +371,10 @@ bool Foam::delaunayGraphMotion::makeRegions()
     }
 
     const polyMesh& m = mesh();
+    if (connectedByFaces(m))
+    {
+        return false;
+    }
     const regionSplit cellRegion(m);
     const label nRegions = cellRegion.nRegions();
     if (nRegions < 2)
