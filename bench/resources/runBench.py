@@ -66,6 +66,10 @@ SOLVERS = [
     ('delaunayGraph everyStep, no mesh check', 'displacementDelaunayGraph',
      'graphUpdate everyStep; checkMeshMotion false;',
      ['delaunayGraphMotion'], False),
+    # A serial run's loops (the check, the blend's fits, the validity test)
+    # take every core (OpenMP): here on one, as OpenFOAM's solvers run
+    ('delaunayGraph fixed, one thread', 'displacementDelaunayGraph',
+     'graphUpdate fixed;', ['delaunayGraphMotion'], False),
     ('displacementLaplacian', 'displacementLaplacian',
      'diffusivity quadratic inverseDistance (wing);', ['fvMotionSolvers'],
      True),
@@ -76,6 +80,8 @@ SOLVERS = [
      'maxIter 50; tolerance 1e-6;', ['springAnalogyMotion'], False),
 ]
 REFERENCE = 'displacementLaplacian'
+# The environment of a row's run beyond the bench's own
+ENVIRONMENT = {'delaunayGraph fixed, one thread': {'OMP_NUM_THREADS': '1'}}
 
 HEADER = '''FoamFile
 {
@@ -91,12 +97,14 @@ def caseName(label):
     return re.sub(r'[^A-Za-z0-9]+', '_', label).strip('_')
 
 
-def run(cmd, log, cwd=None, check=True):
-    """Run cmd (a list) with output to log; return the output"""
+def run(cmd, log, cwd=None, check=True, env=None):
+    """Run cmd (a list) with output to log, env added to the environment;
+    return the output"""
     with open(log, 'w') as out:
         rc = subprocess.call(cmd, cwd=cwd, stdout=out,
                              stderr=subprocess.STDOUT,
-                             stdin=subprocess.DEVNULL)
+                             stdin=subprocess.DEVNULL,
+                             env=dict(os.environ, **env) if env else None)
     text = open(log).read()
     if check and rc != 0:
         sys.stderr.write(text[-3000:])
@@ -263,11 +271,12 @@ def failure(text):
     return 'failed at step %d: %s' % (at, stopReason(text))
 
 
-def benchCase(case, steps):
-    """benchMotionSolver on case: its figures, and the quality of the last
-    step's mesh or why it failed"""
+def benchCase(case, steps, env=None):
+    """benchMotionSolver on case (env added to the environment): its
+    figures, and the quality of the last step's mesh or why it failed"""
     log = os.path.join(case, 'log.benchMotionSolver')
-    text = run(['benchMotionSolver', '-case', case], log, check=False)
+    text = run(['benchMotionSolver', '-case', case], log, check=False,
+               env=env)
     if text is None:
         # A solver that fails (a tangled mesh: floating-point exception or
         # a FatalError) is a result, not the benchmark's failure
@@ -335,7 +344,7 @@ def table1(out, mesh, np, small):
         case = os.path.join(out, 'cases', caseName(label))
         makeCase(mesh, case, solver, coeffs, libs, np)
         print('runBench: %s (serial)' % label, flush=True)
-        r = benchCase(case, STEPS)
+        r = benchCase(case, STEPS, ENVIRONMENT.get(label))
         if 'failed' in r:
             print('runBench: %s failed: %s' % (label, r['failed']))
         r['case'] = case

@@ -455,9 +455,10 @@ public:
 
     // Member Functions
 
-        //- The OpenMP threads of the solver's long loops (the check's and
-        //  the near-wall blend's): OMP_NUM_THREADS or all cores in a serial
-        //  run, 1 a processor in a decomposed one unless it is set
+        //- The OpenMP threads of the solver's long loops (the check's, the
+        //  near-wall blend's, the graph's validity test): OMP_NUM_THREADS
+        //  or all cores in a serial run, 1 a processor in a decomposed one
+        //  unless it is set
         static int threads();
 
         //- Whether newPoints make the mesh invalid by checkMeshMotion's
