@@ -24,6 +24,10 @@ License
 #include <limits>
 #include <unordered_map>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace delaunayGraph
 {
 
@@ -580,7 +584,8 @@ nearWall::nearWall
     const double* P,
     std::size_t n,
     double scale,
-    const double* disp0
+    const double* disp0,
+    const int threads
 )
 :
     dim_(dim),
@@ -649,78 +654,102 @@ nearWall::nearWall
     // point (by the group's tree). A point between two walls follows
     // both, each by its weight, so that its motion is continuous where
     // the nearest wall changes. Each pair's distance from its wall sets
-    // its fit's radius below
-    std::vector<double> dist;
-    const int nv = w.nVerts;
-    for (std::size_t p = 0; p < n; ++p)
+    // its fit's radius below. On threads, each a block of the points (a
+    // static schedule) listing its pairs, the blocks then listed in the
+    // threads' order: the serial lists whatever the threads
+    struct pair
     {
-        int pointGroups[4] = {-1, -1, -1, -1};
-        int nGroups = 0;
-        for (int k = 0; k < nv; ++k)
+        int point, foot;
+        double dist, share;
+    };
+    std::vector<std::vector<pair>> threadPairs(std::max(threads, 1));
+    const int nv = w.nVerts;
+    #pragma omp parallel num_threads(threads)
+    {
+        #ifdef _OPENMP
+        std::vector<pair>& pairs = threadPairs[omp_get_thread_num()];
+        #else
+        std::vector<pair>& pairs = threadPairs[0];
+        #endif
+        #pragma omp for schedule(static)
+        for (std::size_t p = 0; p < n; ++p)
         {
-            const int v = w.vertices[nv*p + k];
-            if (v >= int(nc) || groups[v] < 0 || w.weights[nv*p + k] <= 0)
-            {
-                continue;
-            }
-            if
-            (
-                std::find(pointGroups, pointGroups + nGroups, groups[v])
-             == pointGroups + nGroups
-            )
-            {
-                pointGroups[nGroups++] = groups[v];
-            }
-        }
-
-        const double* x = P + dim*p;
-
-        // The nearest wall of another motion: a wall no nearer than it
-        // adds nothing, and is searched no farther
-        double o2 = std::numeric_limits<double>::infinity();
-        if (nGroups && nObstacles)
-        {
-            int oJ = -1;
-            obstacleTree.nearest(x, 1, -1, &o2, &oJ);
-        }
-        for (int gi = 0; gi < nGroups && o2 > 0; ++gi)
-        {
-            const int g = pointGroups[gi];
-            double best2 = 0;
-            int bestJ = -1;
-            if (!trees_[g].nearest(x, 1, -1, &best2, &bestJ, o2)) continue;
-            if (bestJ < 0 || best2 == 0 || best2 >= o2) continue;
-
-            double lambda = 0;
+            int pointGroups[4] = {-1, -1, -1, -1};
+            int nGroups = 0;
             for (int k = 0; k < nv; ++k)
             {
                 const int v = w.vertices[nv*p + k];
-                if (v < int(nc) && groups[v] == g)
+                if (v >= int(nc) || groups[v] < 0 || w.weights[nv*p + k] <= 0)
                 {
-                    lambda += w.weights[nv*p + k];
+                    continue;
+                }
+                if
+                (
+                    std::find(pointGroups, pointGroups + nGroups, groups[v])
+                 == pointGroups + nGroups
+                )
+                {
+                    pointGroups[nGroups++] = groups[v];
                 }
             }
 
-            // The blend's share: the weight squared (SnakeRiverCanyon's
-            // lowest determinant 0.0230 with the weight, 0.0276 squared),
-            // faded out where another wall is as near as this one (from
-            // 3 times this distance down to it): there the wall's local
-            // motion is not the motion beside it (a wing's root on a
-            // fixed body)
-            const double d = std::sqrt(best2);
-            const double t =
-                std::min(1.0, std::max(0.0, (std::sqrt(o2)/d - 1)/2));
-            const double share = lambda*lambda*t*t*(3 - 2*t);
-            if (share <= 0) continue;
+            const double* x = P + dim*p;
 
-            points_.push_back(int(p));
-            foot_.push_back(bestJ);
-            dist.push_back(d);
-            share_.push_back(share);
+            // The nearest wall of another motion: a wall no nearer than it
+            // adds nothing, and is searched no farther
+            double o2 = std::numeric_limits<double>::infinity();
+            if (nGroups && nObstacles)
+            {
+                int oJ = -1;
+                obstacleTree.nearest(x, 1, -1, &o2, &oJ);
+            }
+            for (int gi = 0; gi < nGroups && o2 > 0; ++gi)
+            {
+                const int g = pointGroups[gi];
+                double best2 = 0;
+                int bestJ = -1;
+                if (!trees_[g].nearest(x, 1, -1, &best2, &bestJ, o2)) continue;
+                if (bestJ < 0 || best2 == 0 || best2 >= o2) continue;
+
+                double lambda = 0;
+                for (int k = 0; k < nv; ++k)
+                {
+                    const int v = w.vertices[nv*p + k];
+                    if (v < int(nc) && groups[v] == g)
+                    {
+                        lambda += w.weights[nv*p + k];
+                    }
+                }
+
+                // The blend's share: the weight squared (SnakeRiverCanyon's
+                // lowest determinant 0.0230 with the weight, 0.0276 squared),
+                // faded out where another wall is as near as this one (from
+                // 3 times this distance down to it): there the wall's local
+                // motion is not the motion beside it (a wing's root on a
+                // fixed body)
+                const double d = std::sqrt(best2);
+                const double t =
+                    std::min(1.0, std::max(0.0, (std::sqrt(o2)/d - 1)/2));
+                const double share = lambda*lambda*t*t*(3 - 2*t);
+                if (share <= 0) continue;
+
+                pairs.push_back({int(p), bestJ, d, share});
+            }
+        }
+    }
+    std::vector<double> dist;
+    for (const std::vector<pair>& pairs : threadPairs)
+    {
+        for (const pair& pr : pairs)
+        {
+            points_.push_back(pr.point);
+            foot_.push_back(pr.foot);
+            dist.push_back(pr.dist);
+            share_.push_back(pr.share);
             for (int a = 0; a < dim; ++a)
             {
-                xRel_.push_back(x[a] - X_[dim*bestJ + a]);
-                disp0_.push_back(disp0 ? disp0[dim*p + a] : 0);
+                xRel_.push_back(P[dim*pr.point + a] - X_[dim*pr.foot + a]);
+                disp0_.push_back(disp0 ? disp0[dim*pr.point + a] : 0);
             }
         }
     }
@@ -736,29 +765,29 @@ nearWall::nearWall
     // least the wall's local spacing (twice the mean distance from a foot
     // to its 3 nearest points of the same wall), so that the points of a
     // thin layer turn with the wall patch beneath them
-    std::unordered_map<int, double> footSpacing;
-    auto spacing = [&](const int f)
+    // (each foot's once, on threads)
+    std::vector<double> footSpacing(nw, -1);
+    for (const int f : foot_) footSpacing[f] = 0;
+    #pragma omp parallel for num_threads(threads) schedule(dynamic, 1024)
+    for (std::size_t f = 0; f < nw; ++f)
     {
-        const auto it = footSpacing.find(f);
-        if (it != footSpacing.end()) return it->second;
+        if (footSpacing[f] < 0) continue;
         const int g = groups[walls_[f]];
         const double* xf = &X_[dim*f];
         double near[3];
         int nearJ[3];
-        const int nNearest = trees_[g].nearest(xf, 3, f, near, nearJ);
+        const int nNearest = trees_[g].nearest(xf, 3, int(f), near, nearJ);
         double mean = 0;
         for (int i = 0; i < nNearest; ++i) mean += std::sqrt(near[i]);
-        const double sp = nNearest ? 0.6*mean/nNearest : 0;
-        footSpacing.emplace(f, sp);
-        return sp;
-    };
+        footSpacing[f] = nNearest ? 0.6*mean/nNearest : 0;
+    }
 
     std::vector<double> levelPos(points_.size());
     std::vector<char> used(nLevels + 1, 0);
     for (std::size_t q = 0; q < points_.size(); ++q)
     {
         const double sigma =
-            std::max(scale_*dist[q], spacing(foot_[q]));
+            std::max(scale_*dist[q], footSpacing[foot_[q]]);
         levelPos[q] =
             std::max
             (

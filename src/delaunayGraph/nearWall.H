@@ -324,7 +324,9 @@ public:
         //  from nOwn on mirror images), their wall groups (-1: not
         //  blended), the control points of the walls of other motions (a
         //  flag each, or nullptr: none), the n mesh points P located in w
-        //  and their displacements disp0 (dim each, or nullptr: zero)
+        //  and their displacements disp0 (dim each, or nullptr: zero). The
+        //  points' feet are found on threads OpenMP threads (the same
+        //  blend whatever their number)
         nearWall
         (
             int dim,
@@ -337,7 +339,8 @@ public:
             const double* P,
             std::size_t n,
             double scale = 2,
-            const double* disp0 = nullptr
+            const double* disp0 = nullptr,
+            int threads = 1
         );
 
 

@@ -850,7 +850,8 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
                 from.graph().dim(), from.graph().points().data(), nc,
                 nOwn, groups.data(), obstacles.data(), from.weights(),
                 from.points().data(),
-                from.weights().size(), nearWallScale_, from.disp().data()
+                from.weights().size(), nearWallScale_, from.disp().data(),
+                from.weights().size() > 20000 ? meshMotionCheck::threads() : 1
             )
         );
         Info<< typeName << ": near-wall blend of "

@@ -2101,10 +2101,11 @@ TEST_P(coreTest, nearWallTellsARigidWallByItsMotionNotItsNoise)
 
 TEST_P(coreTest, nearWallIsTheSameOnAnyNumberOfThreads)
 {
-    // The floor's bump under points all over the box: the blend on 2 and
-    // 3 threads equals the blend on one to the bit (each anchor's sums,
-    // fit and foot map one thread's, in the serial order). A fine floor,
-    // so that the loops have many chunks to hand out
+    // The floor's bump under points all over the box: the blend set up
+    // and applied on 2 and 3 threads equals the blend on one to the bit
+    // (the feet's blocks listed in order; each anchor's sums, fit and foot
+    // map one thread's, in the serial order). A fine floor, so that the
+    // loops have many chunks to hand out
     const int dim = GetParam();
     std::vector<int> groups;
     const field X = floorAndTop(dim, dim == 3 ? 41 : 1601, groups);
@@ -2130,13 +2131,22 @@ TEST_P(coreTest, nearWallIsTheSameOnAnyNumberOfThreads)
     EXPECT_GT(moved, 1e-3);
     for (const int threads : {2, 3})
     {
-        field target(P.size(), 0.0), share(n, 0.0);
-        ASSERT_TRUE
+        const nearWall blendOn
         (
-            blend.apply(Y.data(), target.data(), share.data(), threads)
+            dim, X.data(), nc, nc, groups.data(), nullptr, w, P.data(), n,
+            2, nullptr, threads
         );
-        EXPECT_TRUE(target == target1) << threads << " threads";
-        EXPECT_TRUE(share == share1) << threads << " threads";
+        EXPECT_EQ(blendOn.size(), blend.size()) << threads << " threads";
+        for (const nearWall* b : {&blend, &blendOn})
+        {
+            field target(P.size(), 0.0), share(n, 0.0);
+            ASSERT_TRUE
+            (
+                b->apply(Y.data(), target.data(), share.data(), threads)
+            );
+            EXPECT_TRUE(target == target1) << threads << " threads";
+            EXPECT_TRUE(share == share1) << threads << " threads";
+        }
     }
 }
 
