@@ -77,16 +77,19 @@ void mapRotationAwareDim
     const double* inc,
     const double* grad,
     const double* P,
-    double* disp
+    double* disp,
+    const int threads
 )
 {
     constexpr int nv = Dim + 1;
     const std::size_t n = w.size();
-    const int* __restrict__ v = w.vertices.data();
-    const double* __restrict__ e = w.weights.data();
 
-    for (std::size_t i = 0; i < n; ++i, v += nv, e += nv)
+    // Each point's one thread's
+    #pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
     {
+        const int* __restrict__ v = w.vertices.data() + nv*i;
+        const double* __restrict__ e = w.weights.data() + nv*i;
         const double* p = P + Dim*i;
         double sum[Dim] = {};
         for (int j = 0; j < nv; ++j)
@@ -621,7 +624,10 @@ void mapIncrement
 
     const std::vector<double> grad
     (
-        fitGradients(g, Y, m.groups.empty() ? nullptr : m.groups.data())
+        fitGradients
+        (
+            g, Y, m.groups.empty() ? nullptr : m.groups.data(), m.threads
+        )
     );
     std::vector<double> inc(g.allPoints(Y));
     const std::vector<double>& x = g.points();
@@ -634,7 +640,7 @@ void mapIncrement
     {
         mapRotationAwareDim<decltype(d)::value>
         (
-            w, x.data(), inc.data(), grad.data(), P, disp
+            w, x.data(), inc.data(), grad.data(), P, disp, m.threads
         );
     });
 }

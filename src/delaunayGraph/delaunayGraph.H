@@ -573,6 +573,11 @@ struct mapping
     //  one group
     std::vector<int> groups;
 
+    //- OpenMP threads of the rotation-aware map's loops (the gradient
+    //  fits, the points): each result one thread's, the same bits on any
+    //  number
+    int threads = 1;
+
     //- Whether points are mapped with fitted gradients
     bool rotationAware() const
     {
@@ -589,12 +594,13 @@ struct mapping
 //  neighbours. Virtual corners take the hull fit's gradient. Exact for an
 //  affine motion, exactly zero for zero motion (fitted from displacement
 //  differences), R - I on a body moving rigidly whose same-group
-//  neighbours span the space
+//  neighbours span the space. On threads OpenMP threads (the same bits)
 std::vector<double> fitGradients
 (
     const graph& g,
     const double* Y,
-    const int* groups = nullptr
+    const int* groups = nullptr,
+    int threads = 1
 );
 
 //- The map of m: disp[p] += d(P_p) for every point located in w, P the

@@ -191,7 +191,8 @@ void fitGradientsDim
     const std::vector<double>& y,
     const int* groups,
     const double* hullGradient,
-    double* grad
+    double* grad,
+    const int threads
 )
 {
     const std::vector<double>& x = g.points();
@@ -200,6 +201,10 @@ void fitGradientsDim
     const std::vector<double>& F = g.fitMoments(groups);
     constexpr std::size_t S = fitStride<Dim>;
 
+    // The neighbour lists made (lazily) before the threads read them;
+    // each point's gradient is one thread's
+    g.neighbourStart();
+    #pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
     for (std::size_t i = 0; i < nPoints; ++i)
     {
         double* Gi = grad + Dim*Dim*i;
@@ -296,7 +301,8 @@ std::vector<double> fitGradients
 (
     const graph& g,
     const double* Y,
-    const int* groups
+    const int* groups,
+    const int threads
 )
 {
     const int dim = g.dim();
@@ -307,7 +313,7 @@ std::vector<double> fitGradients
     {
         fitGradientsDim<decltype(d)::value>
         (
-            g, y, groups, hullGradient, grad.data()
+            g, y, groups, hullGradient, grad.data(), threads
         );
     });
     return grad;

@@ -676,6 +676,8 @@ Foam::delaunayGraphMotion::motionMapping() const
         (
             controls_->groups().begin(), controls_->groups().end()
         );
+        map.threads =
+            mesh().nPoints() > 20000 ? meshMotionCheck::threads() : 1;
     }
     return map;
 }

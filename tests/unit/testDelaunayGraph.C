@@ -330,6 +330,41 @@ TEST_P(coreTest, zeroDisplacementReturnsEveryPointBitForBit)
 }
 
 
+TEST_P(coreTest, rotationAwareMapIsTheSameOnAnyNumberOfThreads)
+{
+    // The body turned: the rotation-aware map (its gradient fits and its
+    // points on threads) on 2 and 3 threads equals the map on one to the
+    // bit, and moves the points. Enough control points for the fits to
+    // hand out several chunks
+    const int dim = GetParam();
+    const field X = controlPoints(dim, 600, rng);
+    const field P = meshPoints(dim, 3000, rng);
+    const graph g(dim, X.data(), X.size()/dim);
+    pointWeights w;
+    g.locate(P.data(), P.size()/dim, w);
+    const field Y = bodyTurned(dim, X, 10*M_PI/180);
+    mapping m;
+    m.kind = mapping::type::rotationAware;
+    field one(P.size(), 0.0);
+    mapIncrement(g, w, Y.data(), P.data(), one.data(), m);
+    double moved = 0;
+    for (const double d : one) moved = std::max(moved, std::abs(d));
+    EXPECT_GT(moved, 1e-3);
+    for (const int threads : {2, 3})
+    {
+        m.threads = threads;
+        field disp(P.size(), 0.0);
+        mapIncrement(g, w, Y.data(), P.data(), disp.data(), m);
+        EXPECT_TRUE(disp == one) << threads << " threads";
+        EXPECT_TRUE
+        (
+            fitGradients(g, Y.data(), nullptr, threads)
+         == fitGradients(g, Y.data())
+        ) << threads << " threads";
+    }
+}
+
+
 TEST_P(coreTest, firstInvertedFindsAnElementNInvertedCounts)
 {
     const int dim = GetParam();
