@@ -75,6 +75,27 @@ void gatherOverProcessors(std::vector<int>& values)
     }
 }
 
+//- Join the sets of a and b in the union-find root; whether they were two
+bool joinSets(Foam::labelList& root, Foam::label a, Foam::label b)
+{
+    auto find = [&root](Foam::label c)
+    {
+        while (root[c] != c)
+        {
+            c = root[c] = root[root[c]];
+        }
+        return c;
+    };
+    a = find(a);
+    b = find(b);
+    if (a == b)
+    {
+        return false;
+    }
+    root[Foam::max(a, b)] = Foam::min(a, b);
+    return true;
+}
+
 //- Whether the mesh is one region by its internal faces and the faces
 //  between processors alone: each processor's cells joined by a union-find
 //  over its internal faces, the processors by their processor patches. A
@@ -88,24 +109,10 @@ bool connectedByFaces(const Foam::polyMesh& m)
     const labelList& own = m.faceOwner();
     const labelList& nbr = m.faceNeighbour();
     labelList root(foamCompat::identity(m.nCells()));
-    auto find = [&root](label c)
-    {
-        while (root[c] != c)
-        {
-            c = root[c] = root[root[c]];
-        }
-        return c;
-    };
     label nComponents = m.nCells();
     forAll(nbr, facei)
     {
-        const label a = find(own[facei]);
-        const label b = find(nbr[facei]);
-        if (a != b)
-        {
-            root[max(a, b)] = min(a, b);
-            --nComponents;
-        }
+        nComponents -= joinSets(root, own[facei], nbr[facei]);
     }
     if (!returnReduce(nComponents == 1, andOp<bool>()))
     {
@@ -128,26 +135,12 @@ bool connectedByFaces(const Foam::polyMesh& m)
     neighbours[Pstream::myProcNo()] = mine;
     foamCompat::allGatherList(neighbours);
     labelList procRoot(foamCompat::identity(Pstream::nProcs()));
-    auto findProc = [&procRoot](label p)
-    {
-        while (procRoot[p] != p)
-        {
-            p = procRoot[p] = procRoot[procRoot[p]];
-        }
-        return p;
-    };
     label nJoined = Pstream::nProcs();
     forAll(neighbours, proci)
     {
         for (const label nbrProci : neighbours[proci])
         {
-            const label a = findProc(proci);
-            const label b = findProc(nbrProci);
-            if (a != b)
-            {
-                procRoot[max(a, b)] = min(a, b);
-                --nJoined;
-            }
+            nJoined -= joinSets(procRoot, proci, nbrProci);
         }
     }
     return nJoined == 1;
@@ -676,8 +669,7 @@ Foam::delaunayGraphMotion::motionMapping() const
         (
             controls_->groups().begin(), controls_->groups().end()
         );
-        map.threads =
-            mesh().nPoints() > 20000 ? meshMotionCheck::threads() : 1;
+        map.threads = meshMotionCheck::threadsFor(mesh().nPoints());
     }
     return map;
 }
@@ -853,7 +845,7 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
                 nOwn, groups.data(), obstacles.data(), from.weights(),
                 from.points().data(),
                 from.weights().size(), nearWallScale_, from.disp().data(),
-                from.weights().size() > 20000 ? meshMotionCheck::threads() : 1
+                meshMotionCheck::threadsFor(label(from.weights().size()))
             )
         );
         Info<< typeName << ": near-wall blend of "
@@ -864,14 +856,12 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
     // Displacements from points0, as the graph's map
     std::vector<double> target(from.disp().size(), 0.0);
     nearWallShare_.assign(from.weights().size(), 0.0);
-    // Threads where the loops are long enough to pay for waking them
-    const int threads =
-        nearWall_->size() > 20000 ? meshMotionCheck::threads() : 1;
     if
     (
         !nearWall_->apply
         (
-            Y.data(), target.data(), nearWallShare_.data(), threads
+            Y.data(), target.data(), nearWallShare_.data(),
+            meshMotionCheck::threadsFor(label(nearWall_->size()))
         )
     )
     {

@@ -110,11 +110,11 @@ bool Foam::locatedDelaunayGraph::valid(const std::vector<double>& Y) const
     {
         return true;
     }
-    // Threads where the graph is large enough to pay for waking them
-    const int threads =
-        graph_->nElements() > 20000 ? meshMotionCheck::threads() : 1;
-    const std::size_t e =
-        graph_->firstInverted(Y.data(), &weights_, witness_, threads);
+    const std::size_t e = graph_->firstInverted
+    (
+        Y.data(), &weights_, witness_,
+        meshMotionCheck::threadsFor(label(graph_->nElements()))
+    );
     const bool inverts = e < graph_->nElements();
     if (inverts)
     {

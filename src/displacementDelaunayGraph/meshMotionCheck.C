@@ -49,10 +49,10 @@ int Foam::meshMotionCheck::threads()
 }
 
 
-int Foam::meshMotionCheck::threadsFor(const label n) const
+int Foam::meshMotionCheck::threadsFor(const label n)
 {
     // Waking the threads costs more than a loop over a few thousand cells
-    return n > 20000 ? nThreads_ : 1;
+    return n > 20000 ? threads() : 1;
 }
 
 
@@ -206,7 +206,6 @@ void Foam::meshMotionCheck::accepted
 Foam::meshMotionCheck::meshMotionCheck(const polyMesh& mesh)
 :
     mesh_(mesh),
-    nThreads_(threads()),
     built_(false),
     anyCoupled_(false),
     marginPref_(0),

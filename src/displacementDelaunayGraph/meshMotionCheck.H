@@ -147,10 +147,6 @@ class meshMotionCheck
         //- The mesh
         const polyMesh& mesh_;
 
-        //- OpenMP threads of the loops (1 in a decomposed run unless
-        //  OMP_NUM_THREADS is set)
-        const int nThreads_;
-
         //- Whether the flat topology is built (at the first check)
         mutable bool built_;
 
@@ -281,9 +277,6 @@ class meshMotionCheck
 
 
     // Private Member Functions
-
-        //- The threads of a loop over n items
-        int threadsFor(const label n) const;
 
         //- Build the flat topology
         void build() const;
@@ -456,10 +449,14 @@ public:
     // Member Functions
 
         //- The OpenMP threads of the solver's long loops (the check's, the
-        //  near-wall blend's, the graph's validity test): OMP_NUM_THREADS
-        //  or all cores in a serial run, 1 a processor in a decomposed one
-        //  unless it is set
+        //  near-wall blend's, the rotation-aware map's, the graph's
+        //  validity test): OMP_NUM_THREADS or all cores in a serial run, 1
+        //  a processor in a decomposed one unless it is set
         static int threads();
+
+        //- The threads of a loop over n items: threads() for more than
+        //  20,000, else 1 (waking them costs more)
+        static int threadsFor(const label n);
 
         //- Whether newPoints make the mesh invalid by checkMeshMotion's
         //  criteria (the decision of mesh.checkMeshMotion(newPoints)), over
