@@ -19,7 +19,7 @@ import numpy as np
 from caseTestLib import (AEROFOIL_GEO, BASE, Case, HERE, check, checkMesh,
                          checkMeshAllTimes, decompose, newCase,
                          readPatchPointLabels,
-                         rotationMatrix, stepLines, test, variants)
+                         rotationMatrix, stepLines, test, variants, VARIANT)
 
 
 def pitchCase(runDir, label, degrees, steps, mapping='rotationAware',
@@ -344,7 +344,10 @@ def pitchedWing(runDir, name, writeEvery, entries):
     """A copy of the wing (wingBase) as runDir/name, the wing pitched
     rigidly 30 degrees about its quarter-chord line in 15 steps (an
     affineMotionDisplacement), written every writeEvery steps, the
-    controlDict's entries set, no graph written"""
+    controlDict's entries set, no graph written; a variant's coefficients
+    set and its suffix on the name"""
+    if VARIANT:
+        name += '-' + VARIANT['suffix']
     dst = os.path.join(runDir, name)
     shutil.rmtree(dst, ignore_errors=True)
     shutil.copytree(wingBase(runDir), dst)
@@ -366,6 +369,9 @@ def pitchedWing(runDir, name, writeEvery, entries):
         case.set('system/controlDict', entry, value)
     case.set('constant/dynamicMeshDict',
              'displacementDelaunayGraphCoeffs/writeGraph', 'false')
+    for entry, value in VARIANT.get('coeffs', []):
+        case.set('constant/dynamicMeshDict',
+                 'displacementDelaunayGraphCoeffs/' + entry, value)
     return case
 
 
@@ -440,9 +446,21 @@ def wing3D_repairedGraphParallelMatchesSerial(runDir):
             log = case.run('moveDynamicMesh')
         repairs = re.findall(r'repaired at time (\S+) \((\d+) points', log)
         check(repairs, '%s: no repair:\n%s' % (label, log[-2000:]))
-        cases[label] = (case, repairs)
+        cases[label] = (case, repairs, log)
+    log = cases['parallel'][2]
+    distributed = VARIANT.get('suffix') == 'distributedGraph'
+    shares = re.findall(r'distributed, largest share (\d+) vertices', log)
+    check(bool(shares) == distributed,
+          'distributed graph %s, but the log says %s'
+          % (distributed, shares or 'a replicated one'))
+
     serial, parallel = cases['serial'][0], cases['parallel'][0]
-    check(cases['serial'][1] == cases['parallel'][1],
+    # A distributed graph's processors locate their points in their shares
+    # and may choose another of the elements around a vertex for a point
+    # on it (a wall point, on its control point): its weights the same, the
+    # count of points located anew may differ (1 against 2 here)
+    same = (lambda r: [t for t, n in r]) if distributed else (lambda r: r)
+    check(same(cases['serial'][1]) == same(cases['parallel'][1]),
           'repairs differ: serial %s, parallel %s'
           % (cases['serial'][1], cases['parallel'][1]))
     times = [t for t in serial.times() if float(t) > 0]
@@ -455,9 +473,11 @@ def wing3D_repairedGraphParallelMatchesSerial(runDir):
     check(apart < 1e-15, 'parallel differs from serial by %.3g' % apart)
     made = sorted(set(cases['serial'][1]), key=lambda r: float(r[0]))
     return ('%d repair(s) (%s), each kept while valid; valid at %d written '
-            'times; 2 processors to %.2g'
+            'times; 2 processors to %.2g%s'
             % (len(made), ', '.join('at t = %s, %s points' % r for r in made),
-               len(times), apart))
+               len(times), apart,
+               '; largest share %s vertices' % max(shares, key=int)
+               if shares else ''))
 
 
 @test
