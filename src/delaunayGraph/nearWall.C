@@ -51,6 +51,63 @@ constexpr double motionTolerance = 1e-4;
 //  28.6, 4 28.2)
 constexpr int voxelsPerRadius = 4;
 
+//- The gradient G (G[b][a] = d D_b/d x_a) of the affine least-squares fit
+//  from its moments about the centroid, S = sum (x - c)(x - c)^T and
+//  Sd = sum (x - c)(D - t)^T: a flat wall leaves its normal direction out
+//  (S's pseudo-inverse)
+void affineGradient
+(
+    int dim,
+    const double S[3][3],
+    const double Sd[3][3],
+    double G[3][3]
+)
+{
+    double V[3][3], l[3];
+    double Sinv[3][3] = {{0}};
+    if (dim == 3)
+    {
+        double S3[3][3];
+        for (int a = 0; a < 3; ++a)
+        {
+            for (int b = 0; b < 3; ++b) S3[a][b] = S[a][b];
+        }
+        symmetricEigen<3>(S3, V, l);
+    }
+    else
+    {
+        double S2[2][2] = {{S[0][0], S[0][1]}, {S[1][0], S[1][1]}};
+        double V2[2][2], l2[2];
+        symmetricEigen<2>(S2, V2, l2);
+        for (int a = 0; a < 2; ++a)
+        {
+            l[a] = l2[a];
+            for (int b = 0; b < 2; ++b) V[a][b] = V2[a][b];
+        }
+    }
+    double lMax = 0;
+    for (int a = 0; a < dim; ++a) lMax = std::max(lMax, l[a]);
+    for (int k = 0; k < dim; ++k)
+    {
+        if (l[k] <= 1e-10*lMax) continue;
+        for (int a = 0; a < dim; ++a)
+        {
+            for (int b = 0; b < dim; ++b) Sinv[a][b] += V[a][k]*V[b][k]/l[k];
+        }
+    }
+
+    // G[b][a] = (Sinv Sd)[a][b]
+    for (int a = 0; a < dim; ++a)
+    {
+        for (int b = 0; b < dim; ++b)
+        {
+            G[b][a] = 0;
+            for (int k = 0; k < dim; ++k) G[b][a] += Sinv[a][k]*Sd[k][b];
+        }
+    }
+}
+
+
 //- Affine least-squares fit of the displacements D of the points X (dim
 //  each) listed in idx, and the residual written to r (same indexing as X)
 void affineResidual
@@ -86,44 +143,8 @@ void affineResidual
         }
     }
 
-    // Pseudo-inverse of S: a flat wall leaves its normal direction out
-    double V[3][3], l[3];
-    double Sinv[3][3] = {{0}};
-    if (dim == 3)
-    {
-        symmetricEigen<3>(S, V, l);
-    }
-    else
-    {
-        double S2[2][2] = {{S[0][0], S[0][1]}, {S[1][0], S[1][1]}};
-        double V2[2][2], l2[2];
-        symmetricEigen<2>(S2, V2, l2);
-        for (int a = 0; a < 2; ++a)
-        {
-            l[a] = l2[a];
-            for (int b = 0; b < 2; ++b) V[a][b] = V2[a][b];
-        }
-    }
-    double lMax = 0;
-    for (int a = 0; a < dim; ++a) lMax = std::max(lMax, l[a]);
-    for (int k = 0; k < dim; ++k)
-    {
-        if (l[k] <= 1e-10*lMax) continue;
-        for (int a = 0; a < dim; ++a)
-        {
-            for (int b = 0; b < dim; ++b) Sinv[a][b] += V[a][k]*V[b][k]/l[k];
-        }
-    }
-
-    // G[b][a] = d D_b/d x_a = (Sinv Sd)[a][b]
     double G[3][3] = {{0}};
-    for (int a = 0; a < dim; ++a)
-    {
-        for (int b = 0; b < dim; ++b)
-        {
-            for (int k = 0; k < dim; ++k) G[b][a] += Sinv[a][k]*Sd[k][b];
-        }
-    }
+    affineGradient(dim, S, Sd, G);
     for (const int i : idx)
     {
         for (int b = 0; b < dim; ++b)
@@ -136,6 +157,14 @@ void affineResidual
             r[dim*i + b] = D[dim*i + b] - fit;
         }
     }
+}
+
+
+//- Whether a group's residual rMax counts (is not round-off or noise) for
+//  a wall of that extent and largest displacement dMax
+inline bool hasResidual(double rMax, double extent, double dMax)
+{
+    return !(rMax <= affineTolerance*extent || rMax <= motionTolerance*dMax);
 }
 
 
@@ -188,11 +217,7 @@ bool groupResiduals
         }
         double extent = 0;
         for (int a = 0; a < dim; ++a) extent = std::max(extent, hi[a] - lo[a]);
-        if
-        (
-            rMax <= affineTolerance*extent
-         || rMax <= motionTolerance*dMax
-        )
+        if (!hasResidual(rMax, extent, dMax))
         {
             for (const int j : idx)
             {
@@ -1071,6 +1096,142 @@ std::vector<char> nearWall::moving
         dim, X, D.data(), std::vector<int>(groups, groups + nc), r.data(),
         &flags
     );
+    return flags;
+}
+
+
+std::vector<char> nearWall::moving
+(
+    int dim,
+    const double* X,
+    std::size_t nc,
+    const int* groups,
+    const double* Y,
+    const std::vector<int>& own,
+    const combineList& sum,
+    const combineList& max
+)
+{
+    // The groups: the same on every processor (the control set is)
+    int nGroups = 0;
+    for (std::size_t j = 0; j < nc; ++j)
+    {
+        nGroups = std::max(nGroups, groups[j] + 1);
+    }
+    std::vector<int> mine;
+    for (const int j : own)
+    {
+        if (std::size_t(j) < nc && groups[j] >= 0) mine.push_back(j);
+    }
+
+    // The counts and the sums of x and D: the centroids
+    const int n1 = 1 + 2*dim;
+    std::vector<double> sums(n1*nGroups, 0.0);
+    for (const int j : mine)
+    {
+        double* s = &sums[n1*groups[j]];
+        s[0] += 1;
+        for (int a = 0; a < dim; ++a)
+        {
+            s[1 + a] += X[dim*j + a];
+            s[1 + dim + a] += Y[dim*j + a] - X[dim*j + a];
+        }
+    }
+    sum(sums);
+    std::vector<double> c(dim*nGroups, 0.0), t(dim*nGroups, 0.0);
+    for (int g = 0; g < nGroups; ++g)
+    {
+        const double* s = &sums[n1*g];
+        for (int a = 0; s[0] > 0 && a < dim; ++a)
+        {
+            c[dim*g + a] = s[1 + a]/s[0];
+            t[dim*g + a] = s[1 + dim + a]/s[0];
+        }
+    }
+
+    // The moments about them, the extents and the largest displacements
+    const int n2 = 2*dim*dim, n3 = 2*dim + 1;
+    std::vector<double> moments(n2*nGroups, 0.0);
+    std::vector<double> extremes
+    (
+        n3*nGroups, -std::numeric_limits<double>::max()
+    );
+    for (const int j : mine)
+    {
+        const int g = groups[j];
+        double* m = &moments[n2*g];
+        double* e = &extremes[n3*g];
+        for (int a = 0; a < dim; ++a)
+        {
+            const double xa = X[dim*j + a] - c[dim*g + a];
+            for (int b = 0; b < dim; ++b)
+            {
+                const double db = Y[dim*j + b] - X[dim*j + b];
+                m[dim*a + b] += xa*(X[dim*j + b] - c[dim*g + b]);
+                m[dim*dim + dim*a + b] += xa*(db - t[dim*g + b]);
+            }
+            e[a] = std::max(e[a], -X[dim*j + a]);
+            e[dim + a] = std::max(e[dim + a], X[dim*j + a]);
+            e[2*dim] =
+                std::max(e[2*dim], std::abs(Y[dim*j + a] - X[dim*j + a]));
+        }
+    }
+    sum(moments);
+    max(extremes);
+
+    // Each group's fit, and its largest residual
+    std::vector<double> G(9*nGroups, 0.0);
+    for (int g = 0; g < nGroups; ++g)
+    {
+        double S[3][3] = {{0}}, Sd[3][3] = {{0}}, Gg[3][3] = {{0}};
+        for (int a = 0; a < dim; ++a)
+        {
+            for (int b = 0; b < dim; ++b)
+            {
+                S[a][b] = moments[n2*g + dim*a + b];
+                Sd[a][b] = moments[n2*g + dim*dim + dim*a + b];
+            }
+        }
+        if (sums[n1*g] >= 2) affineGradient(dim, S, Sd, Gg);
+        for (int a = 0; a < 3; ++a)
+        {
+            for (int b = 0; b < 3; ++b) G[9*g + 3*a + b] = Gg[a][b];
+        }
+    }
+    std::vector<double> rMax(nGroups, 0.0);
+    for (const int j : mine)
+    {
+        const int g = groups[j];
+        for (int b = 0; b < dim; ++b)
+        {
+            double fit = t[dim*g + b];
+            for (int a = 0; a < dim; ++a)
+            {
+                fit += G[9*g + 3*b + a]*(X[dim*j + a] - c[dim*g + a]);
+            }
+            rMax[g] = std::max
+            (
+                rMax[g], std::abs(Y[dim*j + b] - X[dim*j + b] - fit)
+            );
+        }
+    }
+    max(rMax);
+
+    std::vector<char> flags(nGroups, 0);
+    for (int g = 0; g < nGroups; ++g)
+    {
+        if (sums[n1*g] < 2) continue;
+        double extent = 0;
+        for (int a = 0; a < dim; ++a)
+        {
+            extent = std::max
+            (
+                extent,
+                extremes[n3*g + dim + a] + extremes[n3*g + a]
+            );
+        }
+        flags[g] = hasResidual(rMax[g], extent, extremes[n3*g + 2*dim]);
+    }
     return flags;
 }
 

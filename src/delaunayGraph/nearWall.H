@@ -64,6 +64,7 @@ SourceFiles
 
 #include "delaunayGraph.H"
 
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -356,6 +357,28 @@ public:
             std::size_t nc,
             const int* groups,
             const double* Y
+        );
+
+        //- A list combined over the processors of a decomposed run,
+        //  element by element, on every one
+        typedef std::function<void(std::vector<double>&)> combineList;
+
+        //- As moving, over the control points of all processors, each
+        //  holding Y only at its own (own, sorted: every control point
+        //  one processor's) and combining the fits' sums (sum) and
+        //  extremes (max) with the others': the same fits from sums in
+        //  another order, so the same flags but where a residual is within
+        //  round-off of moving's tolerances. A reduction (sum and max are)
+        static std::vector<char> moving
+        (
+            int dim,
+            const double* X,
+            std::size_t nc,
+            const int* groups,
+            const double* Y,
+            const std::vector<int>& own,
+            const combineList& sum,
+            const combineList& max
         );
 
         //- Number of (point, wall) pairs blended

@@ -27,10 +27,13 @@ Description
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
 #include <numeric>
 #include <random>
 #include <set>
+#include <thread>
 #include <vector>
 
 using namespace delaunayGraph;
@@ -2130,6 +2133,154 @@ TEST_P(coreTest, nearWallTellsARigidWallByItsMotionNotItsNoise)
             nearWall::moving(dim, X.data(), nc, groups.data(), Y.data());
         ASSERT_FALSE(moving.empty());
         EXPECT_EQ(moving[0], noise > 1e-4) << "noise " << noise;
+    }
+}
+
+
+//- Two "processors" (threads) that combine lists as a decomposed run's
+//  reductions do: each's list, then every one the elementwise sum or max
+class twoParts
+{
+    std::mutex mutex_;
+    std::condition_variable turn_;
+    int arrived_ = 0, generation_ = 0;
+    std::vector<double> lists_[2];
+
+    void wait(std::unique_lock<std::mutex>& lock)
+    {
+        const int g = generation_;
+        if (++arrived_ == 2)
+        {
+            arrived_ = 0;
+            ++generation_;
+            turn_.notify_all();
+        }
+        else
+        {
+            turn_.wait(lock, [&]{ return generation_ != g; });
+        }
+    }
+
+public:
+
+    nearWall::combineList combine(int part, bool sum)
+    {
+        return [this, part, sum](std::vector<double>& values)
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            lists_[part] = values;
+            wait(lock);
+            for (std::size_t i = 0; i < values.size(); ++i)
+            {
+                values[i] =
+                    sum
+                  ? lists_[0][i] + lists_[1][i]
+                  : std::max(lists_[0][i], lists_[1][i]);
+            }
+            wait(lock);
+        };
+    }
+};
+
+
+TEST_P(coreTest, nearWallTellsDeformingWallsOverProcessorsAsAlone)
+{
+    // The walls' affinity test of a decomposed run from the sums of each
+    // processor's own control points (holding no value of the others':
+    // NaN there) flags the walls the test of all does: a floor turned and
+    // moved (rigid), moved with noise of 1e-6 of it (rigid), of 1e-2, raised
+    // by a bump and moved rigidly apart where each processor's points are
+    // (deforming); alone (one processor) and on two
+    const int dim = GetParam();
+    std::vector<int> groups;
+    const field X = floorAndTop(dim, 11, groups);
+    const std::size_t nc = X.size()/dim;
+    std::vector<field> motions;
+    for (const double noise : {0.0, 1e-6, 1e-2})
+    {
+        field Y(X);
+        for (std::size_t i = 0; i < nc; ++i)
+        {
+            if (groups[i] != 0) continue;
+            // A turn by 0.1 rad in the (0, dim - 1) plane, a translation
+            const double c = std::cos(0.1), s = std::sin(0.1);
+            const double x = X[dim*i], z = X[dim*i + dim - 1];
+            Y[dim*i] = c*x - s*z + 0.01;
+            Y[dim*i + dim - 1] = s*x + c*z - 0.02;
+            for (int a = 0; a < dim; ++a)
+            {
+                Y[dim*i + a] += 0.01*noise*std::sin(7.0*double(i) + a);
+            }
+        }
+        motions.push_back(Y);
+    }
+    motions.push_back(raisedFloor(dim, X, groups));
+    {
+        // Each processor's points translated alike, the two apart: rigid
+        // on each, not together
+        field Y(X);
+        for (std::size_t i = 0; i < nc; ++i)
+        {
+            if (groups[i] == 0) Y[dim*i + dim - 1] += i % 3 ? -0.01 : 0.01;
+        }
+        motions.push_back(Y);
+    }
+
+    for (std::size_t m = 0; m < motions.size(); ++m)
+    {
+        const field& Y = motions[m];
+        const std::vector<char> alone =
+            nearWall::moving(dim, X.data(), nc, groups.data(), Y.data());
+        ASSERT_EQ(alone.size(), 2u);
+        EXPECT_EQ(alone[0], m >= 2) << "motion " << m;
+        EXPECT_EQ(alone[1], 0) << "motion " << m;
+
+        std::vector<int> all(nc);
+        std::iota(all.begin(), all.end(), 0);
+        const nearWall::combineList same = [](std::vector<double>&) {};
+        EXPECT_EQ
+        (
+            nearWall::moving
+            (
+                dim, X.data(), nc, groups.data(), Y.data(), all, same, same
+            ),
+            alone
+        ) << "one processor, motion " << m;
+
+        // Every third point the first's, the others the second's
+        twoParts parts;
+        std::vector<char> flags[2];
+        std::vector<std::thread> processors;
+        for (int part = 0; part < 2; ++part)
+        {
+            processors.emplace_back
+            (
+                [&, part]()
+                {
+                    std::vector<int> own;
+                    field mine(Y.size(), std::nan(""));
+                    for (std::size_t i = 0; i < nc; ++i)
+                    {
+                        if ((i % 3 == 0) == (part == 0))
+                        {
+                            own.push_back(int(i));
+                            for (int a = 0; a < dim; ++a)
+                            {
+                                mine[dim*i + a] = Y[dim*i + a];
+                            }
+                        }
+                    }
+                    flags[part] = nearWall::moving
+                    (
+                        dim, X.data(), nc, groups.data(), mine.data(), own,
+                        parts.combine(part, true), parts.combine(part, false)
+                    );
+                }
+            );
+        }
+        for (std::thread& t : processors) t.join();
+        EXPECT_EQ(flags[0], alone) << "two processors, motion " << m;
+        EXPECT_EQ(flags[1], alone) << "two processors, motion " << m;
     }
 }
 
