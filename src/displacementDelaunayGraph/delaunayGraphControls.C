@@ -19,6 +19,7 @@ License
 #include "foamCompat.H"
 
 #include <algorithm>
+#include <limits>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -302,6 +303,55 @@ Foam::delaunayGraphControls::delaunayGraphControls
     imageSources_.transfer(imageSources);
     imagePlanes_.transfer(imagePlanes);
     groups_.append(imageGroups);
+
+    // This processor's own: those whose candidate is, the candidates
+    // numbered processor by processor (gatherAll)
+    const globalIndex candidates(sources_.size());
+    DynamicList<label> own;
+    forAll(gathered_, k)
+    {
+        if (candidates.isLocal(gathered_[k]))
+        {
+            own.append(k);
+        }
+    }
+    ownControls_.transfer(own);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::List<Foam::vector> Foam::delaunayGraphControls::localValues
+(
+    const UList<vector>& pf
+) const
+{
+    const label nd = space_.nDim();
+    List<vector> local(sources_.size(), Zero);
+    forAll(sources_, i)
+    {
+        double x[3] = {0, 0, 0};
+        space_.project(pf[sources_[i]], x);
+        for (label k = 0; k < nd; ++k) local[i][k] = x[k];
+    }
+    return local;
+}
+
+
+void Foam::delaunayGraphControls::mirror(std::vector<double>& result) const
+{
+    // An image takes its original's value mirrored (a vector reflected)
+    const label nd = space_.nDim();
+    forAll(imageSources_, j)
+    {
+        const double* v = &result[nd*imageSources_[j]];
+        const double* n = &mirrorNormals_[nd*imagePlanes_[j]];
+        const double* a = &mirrorDirections_[nd*imagePlanes_[j]];
+        double* w = &result[nd*(gathered_.size() + j)];
+        double vn = 0;
+        for (label k = 0; k < nd; ++k) vn += v[k]*n[k];
+        for (label k = 0; k < nd; ++k) w[k] = v[k] - 2*vn*a[k];
+    }
 }
 
 
@@ -333,17 +383,7 @@ std::vector<double> Foam::delaunayGraphControls::values
         );
     }
 
-    // An image takes its original's value mirrored (a vector reflected)
-    forAll(imageSources_, j)
-    {
-        const double* v = &result[nd*imageSources_[j]];
-        const double* n = &mirrorNormals_[nd*imagePlanes_[j]];
-        const double* a = &mirrorDirections_[nd*imagePlanes_[j]];
-        double* w = &result[nd*(gathered_.size() + j)];
-        double vn = 0;
-        for (label k = 0; k < nd; ++k) vn += v[k]*n[k];
-        for (label k = 0; k < nd; ++k) w[k] = v[k] - 2*vn*a[k];
-    }
+    mirror(result);
     return result;
 }
 
@@ -354,6 +394,76 @@ std::vector<double> Foam::delaunayGraphControls::positions
 ) const
 {
     std::vector<double> x(values(disp));
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        x[i] += points0_[i];
+    }
+    return x;
+}
+
+
+void Foam::delaunayGraphControls::setHalo(const labelUList& needed)
+{
+    // The originals of the images listed, and the own control points
+    const label nControls = gathered_.size();
+    bitSet taken(nControls);
+    for (const label k : needed)
+    {
+        taken.set(k < nControls ? k : imageSources_[k - nControls]);
+    }
+    taken.set(ownControls_);
+    haloControls_ = taken.sortedToc();
+
+    // Their candidates in the numbering of all processors' (gatherAll's),
+    // in the exchange's compact numbering after the schedule is made
+    const globalIndex candidates(sources_.size());
+    haloSlots_.setSize(haloControls_.size());
+    forAll(haloControls_, i)
+    {
+        haloSlots_[i] = gathered_[haloControls_[i]];
+    }
+    List<Map<label>> compactMap;
+    haloMap_.reset(new mapDistribute(candidates, haloSlots_, compactMap));
+}
+
+
+std::vector<double> Foam::delaunayGraphControls::haloValues
+(
+    const UList<vector>& pf
+) const
+{
+    if (!haloMap_.valid())
+    {
+        FatalErrorInFunction
+            << "No halo set (setHalo)" << abort(FatalError);
+    }
+    const label nd = space_.nDim();
+    List<vector> exchanged(localValues(pf));
+    haloMap_->distribute(exchanged);
+
+    std::vector<double> result
+    (
+        nd*size(), std::numeric_limits<double>::quiet_NaN()
+    );
+    forAll(haloControls_, i)
+    {
+        const vector& v = exchanged[haloSlots_[i]];
+        for (label k = 0; k < nd; ++k)
+        {
+            result[nd*haloControls_[i] + k] = v[k];
+        }
+    }
+    mirror(result);
+    return result;
+}
+
+
+std::vector<double> Foam::delaunayGraphControls::haloPositions
+(
+    const UList<vector>& disp
+) const
+{
+    std::vector<double> x(haloValues(disp));
     for (std::size_t i = 0; i < x.size(); ++i)
     {
         x[i] += points0_[i];

@@ -67,6 +67,8 @@ SourceFiles
 #include "HashSet.H"
 #include "plane.H"
 #include "bitSet.H"
+#include "mapDistribute.H"
+#include "globalIndex.H"
 
 #include <vector>
 
@@ -113,8 +115,25 @@ class delaunayGraphControls
         std::vector<double> mirrorNormals_;
         std::vector<double> mirrorDirections_;
 
+        //- This processor's own control points (not images): those whose
+        //  values it sends
+        labelList ownControls_;
+
+        //- The halo (setHalo): the control points (not images) whose
+        //  values this processor takes, their slots in the exchanged list
+        //  and the exchange's schedule
+        labelList haloControls_;
+        labelList haloSlots_;
+        autoPtr<mapDistribute> haloMap_;
+
 
     // Private Member Functions
+
+        //- This processor's candidates' values (nDim each, in a vector)
+        List<vector> localValues(const UList<vector>& pf) const;
+
+        //- The images' values from their originals' (a vector reflected)
+        void mirror(std::vector<double>& result) const;
 
         //- No copy construct
         delaunayGraphControls(const delaunayGraphControls&) = delete;
@@ -183,6 +202,34 @@ public:
         //- Control-point positions for a displacement field: points0()
         //  plus its values. A reduction.
         std::vector<double> positions(const UList<vector>& disp) const;
+
+        //- This processor's own control points (not images): those whose
+        //  values it sends, each control point one processor's (all in a
+        //  serial run), sorted
+        const labelList& ownControls() const
+        {
+            return ownControls_;
+        }
+
+        //- Take only the values of the control points listed (an image's:
+        //  its original's) and of the own ones from now on, in haloValues:
+        //  the exchange's schedule, made once for a graph. A reduction
+        void setHalo(const labelUList& needed);
+
+        //- Number of control points (not images) in the halo, own
+        //  included
+        label haloSize() const
+        {
+            return haloControls_.size();
+        }
+
+        //- As values, for the halo's control points and their images
+        //  only, every other value NaN: each processor sends each other
+        //  the values it takes (no gather of all). A reduction
+        std::vector<double> haloValues(const UList<vector>& pf) const;
+
+        //- As positions, from haloValues
+        std::vector<double> haloPositions(const UList<vector>& disp) const;
 };
 
 

@@ -22,6 +22,7 @@ Description
 #include "delaunayGraphMotion.H"
 #include "delaunayGraph.H"
 #include "stopwatch.H"
+#include "nearWall.H"
 #include "foamCompat.H"
 #include "cyclicAMIPolyPatch.H"
 #include "valuePointPatchFields.H"
@@ -652,6 +653,7 @@ void Foam::delaunayGraphMotion::clearGraphs()
 {
     regions_.clear();
     graphUpdate_.clear();
+    haloGraphs_ = -1;
     nearWall_.reset();
     nearWallGroups_.clear();
     controlHull_.clear();
@@ -1138,6 +1140,132 @@ Foam::delaunayGraphMotion::curPoints() const
 }
 
 
+bool Foam::delaunayGraphMotion::haloStep
+(
+    const vectorField& prescribed,
+    std::vector<double>& Y,
+    std::vector<double>& disp,
+    const locatedDelaunayGraph*& from,
+    delaunayGraph::motionStats& stats,
+    const delaunayGraph::mapping& map,
+    const delaunayGraph::buildOptions& options
+)
+{
+    // Each processor's share of a kept graph reads its own vertices alone;
+    // not a blend (once set up it reads every wall's control points), nor
+    // a graph written whole
+    if
+    (
+        !Pstream::parRun() || !distributedGraph_ || !graphUpdate_.valid()
+     || nearWall_ || (writeGraph_ && time().writeTime())
+    )
+    {
+        return false;
+    }
+    const std::vector<const locatedDelaunayGraph*> kept
+    (
+        graphUpdate_->kept()
+    );
+    if (kept.empty())
+    {
+        return false;
+    }
+
+    // The halo, once for the kept graphs: their vertices, and the hull's
+    // control points (the virtual corners' fit)
+    delaunayGraph::stopwatch gatherWatch;
+    if (haloGraphs_ != graphUpdate_->nGraphs())
+    {
+        bitSet needed(controls_->size());
+        for (const locatedDelaunayGraph* g : kept)
+        {
+            const delaunayGraph::graph& dg = g->graph();
+            for (const int v : dg.elements())
+            {
+                const int k = dg.controlOf(v);
+                if (k >= 0) needed.set(k);
+            }
+        }
+        for (const int k : controlHull_)
+        {
+            needed.set(k);
+        }
+        controls_->setHalo(needed.sortedToc());
+        haloGraphs_ = graphUpdate_->nGraphs();
+    }
+    Y = controls_->haloPositions(prescribed);
+    stats.gatherTime += gatherWatch.seconds();
+
+    from = graphUpdate_->keptFor(Y);
+    if (!from)
+    {
+        return false;
+    }
+
+    // No wall deforms: nearWallDisplacement's test, over every processor's
+    // own control points
+    if (nearWallScale_ > 0)
+    {
+        const label nc = from->graph().nControlPoints();
+        const labelList& patchOf = controls_->groups();
+        std::vector<int> groups(patchOf.begin(), patchOf.end());
+        groups.resize(nc, -1);
+        const label nOwn =
+            min(label(nc), controls_->size() - controls_->nImages());
+        const labelList& own = controls_->ownControls();
+
+        const auto combine = [](const bool sum)
+        {
+            return [sum](std::vector<double>& values)
+            {
+                scalarList l(label(values.size()));
+                std::copy(values.begin(), values.end(), l.begin());
+                if (sum)
+                {
+                    foamCompat::listCombineAllGather(l, plusEqOp<scalar>());
+                }
+                else
+                {
+                    foamCompat::listCombineAllGather(l, maxEqOp<scalar>());
+                }
+                std::copy(l.begin(), l.end(), values.begin());
+            };
+        };
+        const std::vector<char> moving
+        (
+            delaunayGraph::nearWall::moving
+            (
+                from->graph().dim(), from->graph().points().data(), nOwn,
+                groups.data(), Y.data(),
+                std::vector<int>(own.begin(), own.end()),
+                combine(true), combine(false)
+            )
+        );
+        if (std::find(moving.begin(), moving.end(), 1) != moving.end())
+        {
+            return false;
+        }
+    }
+
+    // Mapped in one, else the step as it would be from all (the check's
+    // refusal sub-steps, with graphs built on all control points)
+    const delaunayGraph::motionStats before(stats);
+    try
+    {
+        disp = moveFrom(*from, Y, stats, map, options, true);
+    }
+    catch (const delaunayGraph::error&)
+    {
+        const scalar tMap = stats.mapTime, tCheck = stats.checkTime;
+        stats = before;
+        stats.mapTime = tMap;
+        stats.checkTime = tCheck;
+        return false;
+    }
+    return true;
+}
+
+
 void Foam::delaunayGraphMotion::solve()
 {
     if (!controls_ && regions_.empty())
@@ -1168,10 +1296,6 @@ void Foam::delaunayGraphMotion::solve()
     displacementConstraints::prescribe(pointDisplacement(), prescribed);
     holdAtRest(prescribed);
     delaunayGraph::motionStats stats;
-    delaunayGraph::stopwatch gatherWatch;
-    const std::vector<double> Y(controls_->positions(prescribed));
-    stats.gatherTime = gatherWatch.seconds();
-
     const delaunayGraph::mapping map(motionMapping());
     delaunayGraph::buildOptions options;
     if (Pstream::parRun())
@@ -1189,32 +1313,48 @@ void Foam::delaunayGraphMotion::solve()
     }
     acceptedDisp_.clear();
 
+    // A step of the kept graph from the halo's values, else from all
+    std::vector<double> Y, disp;
+    const locatedDelaunayGraph* from = nullptr;
+    haloStep_ = haloStep(prescribed, Y, disp, from, stats, map, options);
+    if (!haloStep_)
+    {
+        delaunayGraph::stopwatch gatherWatch;
+        Y = controls_->positions(prescribed);
+        stats.gatherTime += gatherWatch.seconds();
+        from = nullptr;
+        disp.clear();
+        acceptedDisp_.clear();
+    }
+
     // 1. The graph the step starts from (none: nothing moves), its corners
     //    following the hull of points0 (found once, by the processors
     //    together)
-    const locatedDelaunayGraph* from = nullptr;
-    try
+    if (!haloStep_)
     {
-        if (controlHull_.empty())
+        try
         {
-            const std::vector<double>& X0 = controls_->points0();
-            controlHull_ = delaunayGraph::hullPoints
-            (
-                space_->nDim(), X0.data(), X0.size()/space_->nDim(), options
-            );
+            if (controlHull_.empty())
+            {
+                const std::vector<double>& X0 = controls_->points0();
+                controlHull_ = delaunayGraph::hullPoints
+                (
+                    space_->nDim(), X0.data(), X0.size()/space_->nDim(),
+                    options
+                );
+            }
+            options.hull = &controlHull_;
+            from = graphUpdate_->start(Y, oldDisp, stats, options);
         }
-        options.hull = &controlHull_;
-        from = graphUpdate_->start(Y, oldDisp, stats, options);
-    }
-    catch (const delaunayGraph::error& err)
-    {
-        FatalErrorInFunction
-            << "Delaunay graph of mesh " << mesh().name() << ": "
-            << err.what() << exit(FatalError);
-    }
+        catch (const delaunayGraph::error& err)
+        {
+            FatalErrorInFunction
+                << "Delaunay graph of mesh " << mesh().name() << ": "
+                << err.what() << exit(FatalError);
+        }
 
-    // The near-wall blend of this step, once for every candidate
-    {
+        // The near-wall blend of this step, once for every candidate (none
+        // in a halo's step: no wall deforms)
         delaunayGraph::stopwatch watch;
         nearWallStep_ =
             from ? nearWallDisplacement(*from, Y) : std::vector<double>();
@@ -1227,8 +1367,11 @@ void Foam::delaunayGraphMotion::solve()
     //    step in one map, or the step starts from a graph rebuilt whole
     //    (its points at two configurations, a repair is not sub-stepped;
     //    none with the rotation-aware map alone: makeControls)
-    std::vector<double> disp;
-    if (!from)
+    if (haloStep_)
+    {
+        // Mapped in one
+    }
+    else if (!from)
     {
         disp = space_->projectMapped(oldDisp);
     }

@@ -186,6 +186,12 @@ private:
             //- The graph policy (graphUpdate), with the graphs it built
             autoPtr<delaunayGraphUpdate> graphUpdate_;
 
+            //- With distributedGraph: the policy's graphs the control
+            //  points' halo is set for (their count then; -1 none), and
+            //  whether this step took the halo's values alone
+            label haloGraphs_ = -1;
+            bool haloStep_ = false;
+
 
         // The accepted motion of the step (checkMeshMotion)
 
@@ -302,6 +308,23 @@ private:
                 const delaunayGraph::mapping& map,
                 const delaunayGraph::buildOptions& options,
                 const bool oneMap = false
+            );
+
+            //- A step of a decomposed run with distributedGraph from the
+            //  values of the control points the kept graphs read (the
+            //  halo; the own ones for the walls' affinity test) instead of
+            //  all: the kept graph valid at the halo's targets Y that no
+            //  deforming wall needs a blend for, mapped in one (disp,
+            //  from), else false (the step needs them all). A reduction
+            bool haloStep
+            (
+                const vectorField& prescribed,
+                std::vector<double>& Y,
+                std::vector<double>& disp,
+                const locatedDelaunayGraph*& from,
+                delaunayGraph::motionStats& stats,
+                const delaunayGraph::mapping& map,
+                const delaunayGraph::buildOptions& options
             );
 
             //- With a cell zone or as a region's motion: its cells, points

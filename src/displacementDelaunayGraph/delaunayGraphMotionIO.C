@@ -621,7 +621,14 @@ void Foam::delaunayGraphMotion::writeLog
     {
         Info<< ", near-wall blend " << formatSeconds(tBlend).c_str();
     }
-    if (Pstream::parRun())
+    if (Pstream::parRun() && haloStep_)
+    {
+        // The values a processor took (the most), of all it would gather
+        Info<< ", control halo " << formatSeconds(tGather).c_str() << " ("
+            << returnReduce(controls_->haloSize(), maxOp<label>()) << " of "
+            << controls_->size() - controls_->nImages() << " values)";
+    }
+    else if (Pstream::parRun())
     {
         Info<< ", control gather " << formatSeconds(tGather).c_str();
     }

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "locatedDelaunayGraph.H"
+#include <cstring>
 #include "meshMotionCheck.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -106,7 +107,13 @@ Foam::locatedDelaunayGraph::locatedDelaunayGraph
 
 bool Foam::locatedDelaunayGraph::valid(const std::vector<double>& Y) const
 {
-    if (Y == validAt_)
+    // The same bits (a halo's targets are NaN where not taken, which ==
+    // would tell apart from themselves)
+    if
+    (
+        Y.size() == validAt_.size()
+     && std::memcmp(Y.data(), validAt_.data(), Y.size()*sizeof(double)) == 0
+    )
     {
         return true;
     }

@@ -117,9 +117,13 @@ def sphere3D_affineMotionIsExactInside(runDir):
 
 
 def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
-                          corners=False, bodyCondition=None, mustLog=None):
+                          corners=False, bodyCondition=None, mustLog=None,
+                          halo=True):
     """Decomposed runs give the serial points (reconstructPar); mustLog:
-    a regular expression both logs must match"""
+    a regular expression both logs must match. A distributed graph's
+    processors take the values of their share's control points alone (the
+    halo) on a step of a kept graph where no wall deforms: halo, whether
+    the run has such a step"""
     label = '%s%d%s%s' % (method, nProcs, '-corners' if corners else '',
                           '-body' if bodyCondition else '')
     serial = newCase(name, runDir, 'serial-' + label)
@@ -150,6 +154,13 @@ def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
           % (distributed, shares or 'a replicated one'))
     if mustLog:
         check(re.search(mustLog, log), 'parallel log: no ' + mustLog)
+    halos = [(int(a), int(b)) for a, b in
+             re.findall(r'control halo .*? \((\d+) of (\d+) values\)', log)]
+    check(bool(halos) == (distributed and halo),
+          'halo steps %s with a %s graph (expected: %s)'
+          % (halos, 'distributed' if distributed else 'replicated', halo))
+    check(all(a <= b for a, b in halos),
+          'a halo of more than the control points: %s' % halos)
     check(re.findall(r'(\d+) sub-step', log) == re.findall(r'(\d+) sub-step',
                                                             slog),
           'parallel sub-stepped unlike serial')
@@ -164,10 +175,13 @@ def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
     checkMesh(par, '0.5')
     whole = max(int(v) for v in re.findall(r'graph (?:.*, )?(\d+) vertices',
                                            slog))
-    return '%d processors (%s%s) match serial to %.2g (%d sub-steps)%s' \
+    return '%d processors (%s%s) match serial to %.2g (%d sub-steps)%s%s' \
         % (nProcs, method, ', corners only' if corners else '', worst, nSub,
            '; largest share %d of %d graph vertices' % (max(shares), whole)
-           if shares else '')
+           if shares else '',
+           '; %d halo step(s), at most %d of %d values' %
+           (len(halos), max(a for a, b in halos), halos[0][1])
+           if halos else '')
 
 
 @test
@@ -207,7 +221,8 @@ def sphere3D_bentSphereParallelMatchesSerial(runDir):
                                    'n (1 2 1); order xyz;',
                                    bodyCondition=BENT,
                                    mustLog=r'near-wall blend of [1-9]\d* '
-                                           r'\(point, wall\) pairs')
+                                           r'\(point, wall\) pairs',
+                                   halo=False)
     # The blend acted: without it the points differ
     blended = Case(os.path.join(
         runDir, 'sphere3D-serial-hierarchical2-body'
@@ -265,9 +280,10 @@ def sphere3D_generalAffineMotionIsExactInside(runDir):
 @variants('rotationAware', 'distributedGraph')
 def sphere3D_subSteppedParallelMatchesSerial(runDir):
     """A large turn of the body in one step: sub-steps and rebuilt graphs,
-    decided alike on every processor."""
+    decided alike on every processor (no kept graph serves a step: no
+    halo)."""
     return parallelMatchesSerial(runDir, 'sphere3D', 'simple', 'n (2 2 1);',
-                                 nProcs=4, bodyCondition="""    {
+                                 nProcs=4, halo=False, bodyCondition="""    {
         type            affineMotionDisplacement;
         origin          (0 0 0);
         axis            (0 0 1);

@@ -453,7 +453,10 @@ def wing3D_repairedGraphParallelMatchesSerial(runDir):
     check(bool(shares) == distributed,
           'distributed graph %s, but the log says %s'
           % (distributed, shares or 'a replicated one'))
-
+    # The rigid pitch blends nothing: a distributed graph's steps of a kept
+    # graph take the halo's values alone
+    halos = re.findall(r'control halo .*? \((\d+) of (\d+) values\)', log)
+    check(bool(halos) == distributed, 'halo steps %s' % halos)
     serial, parallel = cases['serial'][0], cases['parallel'][0]
     # A distributed graph's processors locate their points in their shares
     # and may choose another of the elements around a vertex for a point
@@ -476,8 +479,10 @@ def wing3D_repairedGraphParallelMatchesSerial(runDir):
             'times; 2 processors to %.2g%s'
             % (len(made), ', '.join('at t = %s, %s points' % r for r in made),
                len(times), apart,
-               '; largest share %s vertices' % max(shares, key=int)
-               if shares else ''))
+               '; largest share %s vertices, %d halo step(s) of at most %d '
+               'of %s values' % (max(shares, key=int), len(halos),
+                                 max(int(a) for a, b in halos), halos[0][1])
+               if halos else ''))
 
 
 @test

@@ -111,6 +111,9 @@ protected:
         //  may (repairs)
         bool repairs_ = true;
 
+        //- Number of graphs made: the kept ones change with it
+        label nGraphs_ = 0;
+
 
     // Protected Member Functions
 
@@ -219,6 +222,30 @@ public:
         virtual bool rebuilt(const locatedDelaunayGraph*) const
         {
             return false;
+        }
+
+        //- The graphs kept between steps, which start may return without
+        //  building one (none for a policy that builds every step)
+        virtual std::vector<const locatedDelaunayGraph*> kept() const
+        {
+            return std::vector<const locatedDelaunayGraph*>();
+        }
+
+        //- The kept graph start would return for Y without building one
+        //  (valid at Y), else null: Y need hold only the kept graphs'
+        //  vertices. A reduction where the graph is distributed
+        virtual const locatedDelaunayGraph* keptFor
+        (
+            const std::vector<double>& Y
+        ) const
+        {
+            return nullptr;
+        }
+
+        //- Number of graphs made so far: kept changes with it
+        label nGraphs() const
+        {
+            return nGraphs_;
         }
 };
 

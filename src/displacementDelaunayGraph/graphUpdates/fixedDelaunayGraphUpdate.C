@@ -59,6 +59,7 @@ const Foam::locatedDelaunayGraph* Foam::delaunayGraphUpdates::fixed::start
     if (!graph0_)
     {
         const word start(time_.timeName(time_.startTime().value()));
+        ++nGraphs_;
         graph0_.reset
         (
             new locatedDelaunayGraph
@@ -99,6 +100,7 @@ const Foam::locatedDelaunayGraph* Foam::delaunayGraphUpdates::fixed::start
             time_.timeName(time_.value() - time_.deltaTValue())
         );
         const std::vector<double> X(controls_.positions(oldDisp));
+        ++nGraphs_;
         rebuilt_.reset();
         rebuilt_.reset
         (
@@ -124,6 +126,7 @@ Foam::delaunayGraphUpdates::fixed::rebuildWhole
     const delaunayGraph::buildOptions& options
 )
 {
+    ++nGraphs_;
     rebuilt_.reset();
     rebuilt_.reset
     (
@@ -135,6 +138,35 @@ Foam::delaunayGraphUpdates::fixed::rebuildWhole
         )
     );
     return rebuilt_.get();
+}
+
+
+std::vector<const Foam::locatedDelaunayGraph*>
+Foam::delaunayGraphUpdates::fixed::kept() const
+{
+    std::vector<const locatedDelaunayGraph*> graphs;
+    if (graph0_) graphs.push_back(graph0_.get());
+    if (rebuilt_) graphs.push_back(rebuilt_.get());
+    return graphs;
+}
+
+
+const Foam::locatedDelaunayGraph*
+Foam::delaunayGraphUpdates::fixed::keptFor
+(
+    const std::vector<double>& Y
+) const
+{
+    // start's choice where it builds nothing
+    if (graph0_ && graph0_->valid(Y))
+    {
+        return graph0_.get();
+    }
+    if (graph0_ && rebuilt_ && rebuilt_->valid(Y))
+    {
+        return rebuilt_.get();
+    }
+    return nullptr;
 }
 
 

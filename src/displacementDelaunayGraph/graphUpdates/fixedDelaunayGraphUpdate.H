@@ -125,6 +125,16 @@ public:
         {
             return g && g == rebuilt_.get();
         }
+
+        //- The graph on points0 and the one rebuilt since, if any
+        virtual std::vector<const locatedDelaunayGraph*> kept() const;
+
+        //- The graph on points0 if valid at Y, else the one rebuilt if
+        //  valid, else null
+        virtual const locatedDelaunayGraph* keptFor
+        (
+            const std::vector<double>& Y
+        ) const;
 };
 
 
