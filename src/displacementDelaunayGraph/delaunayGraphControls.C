@@ -306,11 +306,11 @@ Foam::delaunayGraphControls::delaunayGraphControls
 
     // This processor's own: those whose candidate is, the candidates
     // numbered processor by processor (gatherAll)
-    const globalIndex candidates(sources_.size());
+    candidates_ = globalIndex(sources_.size());
     DynamicList<label> own;
     forAll(gathered_, k)
     {
-        if (candidates.isLocal(gathered_[k]))
+        if (candidates_.isLocal(gathered_[k]))
         {
             own.append(k);
         }
@@ -416,14 +416,13 @@ void Foam::delaunayGraphControls::setHalo(const labelUList& needed)
 
     // Their candidates in the numbering of all processors' (gatherAll's),
     // in the exchange's compact numbering after the schedule is made
-    const globalIndex candidates(sources_.size());
     haloSlots_.setSize(haloControls_.size());
     forAll(haloControls_, i)
     {
         haloSlots_[i] = gathered_[haloControls_[i]];
     }
     List<Map<label>> compactMap;
-    haloMap_.reset(new mapDistribute(candidates, haloSlots_, compactMap));
+    haloMap_.reset(new mapDistribute(candidates_, haloSlots_, compactMap));
 }
 
 
@@ -469,6 +468,36 @@ std::vector<double> Foam::delaunayGraphControls::haloPositions
         x[i] += points0_[i];
     }
     return x;
+}
+
+
+bool Foam::delaunayGraphControls::atRest
+(
+    const UList<vector>& pf,
+    const labelUList& controlPoints
+) const
+{
+    // Each control point's value is its candidate's (gathered_), tested
+    // by the processor that holds that candidate
+    const label nControls = gathered_.size();
+    bitSet listed(nControls);
+    for (const label k : controlPoints)
+    {
+        listed.set(k < nControls ? k : imageSources_[k - nControls]);
+    }
+    const label nd = space_.nDim();
+    bool moves = false;
+    for (const label k : ownControls_)
+    {
+        if (!listed.test(k)) continue;
+        double x[3] = {0, 0, 0};
+        space_.project(pf[sources_[candidates_.toLocal(gathered_[k])]], x);
+        for (label a = 0; a < nd; ++a)
+        {
+            moves = moves || x[a] != 0;
+        }
+    }
+    return !returnReduce(moves, orOp<bool>());
 }
 
 

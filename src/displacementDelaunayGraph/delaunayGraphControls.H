@@ -33,6 +33,12 @@ Description
     Each control point carries the index of its patch (the lowest of the
     patches it is on), its group.
 
+    Each step's values are gathered from every processor to every one
+    (values), or, for a processor that reads only some (its share of a
+    distributed graph), exchanged as a halo: each processor sends each
+    other the values of its own control points that the other listed
+    (setHalo, haloValues), the others NaN.
+
     Given planes that bound the mesh (flat slip and symmetry patches), the
     control set also holds the mirror images of the control points across
     each (all but those on the plane), moving with the mirrored
@@ -53,6 +59,10 @@ Usage
     // Control points at points0 and at points0 + D, nDim per point
     const std::vector<double>& X0 = controls.points0();
     const std::vector<double> Y(controls.positions(D));
+
+    // Only those listed (and the own ones), the others NaN
+    controls.setHalo(needed);
+    const std::vector<double> Yhalo(controls.haloPositions(D));
     \endverbatim
 
 SourceFiles
@@ -114,6 +124,10 @@ class delaunayGraphControls
         //  (graphScale), and n.a = 1.
         std::vector<double> mirrorNormals_;
         std::vector<double> mirrorDirections_;
+
+        //- The candidates of all processors, numbered processor by
+        //  processor (the gathered list's order)
+        globalIndex candidates_;
 
         //- This processor's own control points (not images): those whose
         //  values it sends
@@ -230,6 +244,16 @@ public:
 
         //- As positions, from haloValues
         std::vector<double> haloPositions(const UList<vector>& disp) const;
+
+        //- Whether the listed control points (an image's: its original)
+        //  all have a zero value of pf (+0 or -0), over the processors,
+        //  each testing its own: their positions are then points0's to
+        //  the bit. A reduction
+        bool atRest
+        (
+            const UList<vector>& pf,
+            const labelUList& controlPoints
+        ) const;
 };
 
 

@@ -1171,9 +1171,18 @@ bool Foam::delaunayGraphMotion::haloStep
         return false;
     }
 
-    // The halo, once for the kept graphs: their vertices, and the hull's
-    // control points (the virtual corners' fit)
+    // The virtual corners' fit reads every control point on the hull of
+    // points0: at rest (a fixed far field) they are at points0 to the bit,
+    // else the step needs them all
     delaunayGraph::stopwatch gatherWatch;
+    const labelList hull(controlHull_.begin(), controlHull_.end());
+    if (!controls_->atRest(prescribed, hull))
+    {
+        stats.gatherTime += gatherWatch.seconds();
+        return false;
+    }
+
+    // The halo, once for the kept graphs: their vertices
     if (haloGraphs_ != graphUpdate_->nGraphs())
     {
         bitSet needed(controls_->size());
@@ -1186,14 +1195,16 @@ bool Foam::delaunayGraphMotion::haloStep
                 if (k >= 0) needed.set(k);
             }
         }
-        for (const int k : controlHull_)
-        {
-            needed.set(k);
-        }
         controls_->setHalo(needed.sortedToc());
         haloGraphs_ = graphUpdate_->nGraphs();
     }
     Y = controls_->haloPositions(prescribed);
+    const label nd = space_->nDim();
+    const std::vector<double>& X0 = controls_->points0();
+    for (const int k : controlHull_)
+    {
+        std::copy(&X0[nd*k], &X0[nd*k] + nd, &Y[nd*k]);
+    }
     stats.gatherTime += gatherWatch.seconds();
 
     from = graphUpdate_->keptFor(Y);

@@ -103,7 +103,9 @@ const option options[] =
         "in a decomposed run each processor builds only the elements of the "
         "graph of all control points that hold its own points (the same "
         "elements, from its control points and those near them), not the "
-        "whole graph; the control points' positions are still gathered",
+        "whole graph; a step of a kept graph where no wall deforms takes "
+        "only the control points' values its share reads (the halo), any "
+        "other step gathers all",
         true
     },
     {

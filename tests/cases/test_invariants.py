@@ -118,12 +118,13 @@ def sphere3D_affineMotionIsExactInside(runDir):
 
 def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
                           corners=False, bodyCondition=None, mustLog=None,
-                          halo=True):
+                          halo=True, bodyPatches=('body', 'sphere')):
     """Decomposed runs give the serial points (reconstructPar); mustLog:
     a regular expression both logs must match. A distributed graph's
     processors take the values of their share's control points alone (the
-    halo) on a step of a kept graph where no wall deforms: halo, whether
-    the run has such a step"""
+    halo) on a step of a kept graph where no wall deforms and the hull's
+    control points are at rest: halo, whether the run has such a step;
+    bodyCondition is set on the bodyPatches"""
     label = '%s%d%s%s' % (method, nProcs, '-corners' if corners else '',
                           '-body' if bodyCondition else '')
     serial = newCase(name, runDir, 'serial-' + label)
@@ -131,7 +132,7 @@ def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
     for case in (serial, par):
         case.set('system/controlDict', 'endTime', '0.5')
         if bodyCondition:
-            case.setConditions(['body', 'sphere'], bodyCondition)
+            case.setConditions(list(bodyPatches), bodyCondition)
         if corners:
             # Only the body and the far field's corners: most processors
             # hold no control point
@@ -291,6 +292,19 @@ def sphere3D_subSteppedParallelMatchesSerial(runDir):
         value           uniform (0 0 0);
     }
 """)
+
+
+@test
+@variants('distributedGraph')
+def sphere3D_wholeBoundaryMovedParallelMatchesSerial(runDir):
+    """The body and the far field moved by one affine motion: the hull of
+    the control points moves, so the virtual corners' fit needs every
+    point on it and no step takes the halo alone; decomposed runs gather
+    all and equal serial."""
+    return parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
+                                 'n (2 2 1); order xyz;', nProcs=4,
+                                 halo=False, bodyCondition=AFFINE[1:],
+                                 bodyPatches=('sphere', 'farField'))
 
 
 @test
