@@ -411,8 +411,11 @@ void Foam::delaunayGraphControls::setHalo(const labelUList& needed)
     {
         taken.set(k < nControls ? k : imageSources_[k - nControls]);
     }
-    taken.set(ownControls_);
-    haloControls_ = taken.sortedToc();
+    for (const label k : ownControls_)
+    {
+        taken.set(k);
+    }
+    haloControls_ = taken.toc();
 
     // Their candidates in the numbering of all processors' (gatherAll's),
     // in the exchange's compact numbering after the schedule is made
@@ -474,7 +477,7 @@ std::vector<double> Foam::delaunayGraphControls::haloPositions
 bool Foam::delaunayGraphControls::atRest
 (
     const UList<vector>& pf,
-    const labelUList& controlPoints
+    const std::vector<int>& controlPoints
 ) const
 {
     // Each control point's value is its candidate's (gathered_), tested

@@ -252,7 +252,7 @@ public:
         bool atRest
         (
             const UList<vector>& pf,
-            const labelUList& controlPoints
+            const std::vector<int>& controlPoints
         ) const;
 };
 

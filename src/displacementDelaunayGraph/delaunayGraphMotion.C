@@ -1175,8 +1175,7 @@ bool Foam::delaunayGraphMotion::haloStep
     // points0: at rest (a fixed far field) they are at points0 to the bit,
     // else the step needs them all
     delaunayGraph::stopwatch gatherWatch;
-    const labelList hull(controlHull_.begin(), controlHull_.end());
-    if (!controls_->atRest(prescribed, hull))
+    if (!controls_->atRest(prescribed, controlHull_))
     {
         stats.gatherTime += gatherWatch.seconds();
         return false;
@@ -1195,7 +1194,7 @@ bool Foam::delaunayGraphMotion::haloStep
                 if (k >= 0) needed.set(k);
             }
         }
-        controls_->setHalo(needed.sortedToc());
+        controls_->setHalo(needed.toc());
         haloGraphs_ = graphUpdate_->nGraphs();
     }
     Y = controls_->haloPositions(prescribed);
