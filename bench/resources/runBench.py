@@ -563,6 +563,106 @@ def distributedRuns(results):
     return text, bad
 
 
+PITCH = """
+    {
+        // The model pitched rigidly about the wing root's quarter chord,
+        // 0.25 deg a step
+        type            affineMotionDisplacement;
+        origin          (0.75 0 0);
+        axis            (0 0 1);
+        angle           table ((0 0) (%d %g));
+        value           uniform (0 0 0);
+    }""" % (STEPS, 0.25*STEPS)
+
+
+def haloRuns(out, mesh, small):
+    """The Table 1 mesh with the wing and the body pitched rigidly together
+    (no wall deforms: no blend), graphUpdate fixed, serial and on 2, 4 and
+    8 processors with the graph distributed (on 2 also replicated): the
+    values of control points a processor takes each step, all (gathered)
+    or its share's (the halo) (issue #24, item 2)"""
+    case = os.path.join(out, 'cases', 'halo_serial')
+    label, solver, coeffs, libs, parallel = SOLVERS[0]
+    makeCase(mesh, case, solver, coeffs, libs, 2)
+    pd = os.path.join(case, '0', 'pointDisplacement')
+    text = open(pd).read()
+    for patch in ('wing', 'body'):
+        text = re.sub(r'\n    %s\n    \{.*?\n    \}' % patch,
+                      '\n    %s' % patch + PITCH, text, count=1, flags=re.S)
+    write(pd, text)
+    print('runBench: the model pitched (serial)', flush=True)
+    serial = benchCase(case, STEPS)
+    rows = ['| processors | graph | steps from the halo | values a '
+            'processor takes a step (the most) | of all | control '
+            'exchange per step (s) | solver per step (s) | largest '
+            'difference from serial points |',
+            '|---|---|---|---|---|---|---|---|']
+    bad = []
+    if 'failed' in serial:
+        bad.append('the model pitched, serial: ' + serial['failed'])
+        rows.append('| 1 | | | | | | %s | |' % serial['failed'])
+    else:
+        rows.append('| 1 | whole | | | | | %s | |'
+                    % fmt(serial['solverTotal']/serial['steps']))
+    runs = [(2, '(2 1 1)', False)] + [
+        (np_, n, True) for np_, n in ((2, '(2 1 1)'), (4, '(2 2 1)'),
+                                      (8, '(2 2 2)'))]
+    for np_, n, distributed in runs if 'failed' not in serial else []:
+        def edit(c, np_=np_, n=n, distributed=distributed):
+            dmd = os.path.join(c, 'constant', 'dynamicMeshDict')
+            write(dmd, open(dmd).read().replace(
+                'graphUpdate fixed;', 'graphUpdate fixed; '
+                'distributedGraph %s;' % ('true' if distributed else 'false')))
+            dpd = os.path.join(c, 'system', 'decomposeParDict')
+            write(dpd, re.sub(r'n \([^)]*\)', 'n %s' % n, re.sub(
+                r'numberOfSubdomains\s+\d+',
+                'numberOfSubdomains %d' % np_, open(dpd).read())))
+        graph = 'distributed' if distributed else 'replicated'
+        print('runBench: the model pitched, %s graph, %d processors'
+              % (graph, np_), flush=True)
+        r, log, diff = runDecomposed(case, case.replace(
+            '_serial', '_np%d_%s' % (np_, graph)), np_, edit)
+        if r is None:
+            rows.append('| %d | %s | | | | | %s | |' % (np_, graph, log))
+            bad.append('the model pitched, %s, %d processors %s'
+                       % (graph, np_, log))
+            continue
+        if not diff < 1e-9:
+            bad.append('the model pitched, %s, %d processors differs from '
+                       'serial by %g' % (graph, np_, diff))
+        halos = re.findall(r'control halo (\S+) s \((\d+) of (\d+) '
+                           r'values\)', log)
+        gathers = re.findall(r'control gather (\S+) s', log)
+        if distributed and not halos:
+            bad.append('the model pitched, %d processors: no step from the '
+                       'halo' % np_)
+        nAll = int(halos[0][2]) if halos else 0
+        taken = max((int(h[1]) for h in halos), default=0)
+        exchange = (sum(float(h[0]) for h in halos)
+                    + sum(float(g) for g in gathers))/r['steps']
+        rows.append('| %d | %s | %d of %d | %s | %s | %s | %s | %s |'
+                    % (np_, graph, len(halos), r['steps'],
+                       taken if halos else 'all', nAll or '',
+                       fmt(exchange), fmt(r['solverTotal']/r['steps']),
+                       fmt(diff)))
+    text = ('## The halo: a rigid motion, the graph distributed\n\n'
+            'The Table 1 mesh, the wing and the body pitched together '
+            'rigidly by %g degrees in %d steps (the far field fixed), '
+            '`graphUpdate fixed`, decomposed hierarchically; 4 and 8 '
+            'processors oversubscribe the %s cores. With the graph '
+            'distributed, a step of a kept graph where no wall deforms and '
+            'the hull\'s control points are at rest takes only the values '
+            'of the control points the processor\'s share of the graph '
+            'reads and its own (the halo), sent by the processors that hold '
+            'them; any other step, and every step of a replicated graph, '
+            'gathers all (issue #24, item 2). Values: control points, not '
+            'their mirror images. Control exchange: the slowest '
+            'processor\'s, halo or gather.'
+            '\n\n' % (0.25*STEPS, STEPS, os.cpu_count())
+            + '\n'.join(rows) + '\n')
+    return text, bad
+
+
 def pointsDifference(serialCase, parallelCase):
     """Largest coordinate difference of the final points"""
     import numpy
@@ -662,9 +762,11 @@ def scaling(out, small, bandwidthOut):
         if f[:2] == ['csv', 'shares']:
             nc, np_, nPts, nVert = (int(x) for x in f[2:6])
             build, hull, peak, kept = (float(x) for x in f[6:10])
-            rows.append('| %d | %d | %d | %.2f | %s | %s | %.0f | %.0f |'
+            nHalo, nHull = int(f[12]), int(f[13])
+            rows.append('| %d | %d | %d | %.2f | %s | %s | %.0f | %.0f | %d '
+                        '| %.2f | %d |'
                         % (np_, nPts, nVert, nVert/(nc/np_), fmt(build),
-                           fmt(hull), peak, kept))
+                           fmt(hull), peak, kept, nHalo, nHalo/nc, nHull))
     md += ('\n### The same control points, the graph distributed\n\n'
            'Mesh points in 8 graded layers between the sphere and the far '
            'field, the space cut into halves, quadrants and octants about '
@@ -674,11 +776,19 @@ def scaling(out, small, bandwidthOut):
            'each: its vertices, against its share of the control points '
            '(nc/P), its build, the hull of points0 found once for the '
            'control set (its block and the union), the memory at the '
-           'build\'s peak and kept. Every point on one of the two spheres '
+           'build\'s peak and kept; the halo a step of the largest share '
+           'takes with `distributedGraph` where the far field is at rest '
+           '(the values of its elements\' control points and of its own, '
+           'those in its part of the space), of all nc; a far field that '
+           'moves puts the hull\'s points (here all the far field\'s) in '
+           'the virtual corners\' fit, and its steps gather all. Every '
+           'point on one of the two spheres '
            'is cospherical with many (the worst case of the exact test).'
            '\n\n| processors | mesh points | share vertices | of nc/P | '
-           'build (s) | hull, once (s) | peak (MB) | kept (MB) |\n'
-           '|---|---|---|---|---|---|---|---|\n' + '\n'.join(rows) + '\n')
+           'build (s) | hull, once (s) | peak (MB) | kept (MB) | halo '
+           'values | of nc | on the hull |\n'
+           '|---|---|---|---|---|---|---|---|---|---|---|\n'
+           + '\n'.join(rows) + '\n')
 
     try:
         import matplotlib
@@ -1131,6 +1241,11 @@ def main():
     write(os.path.join(out, 'parallel.md'), par)
     text += par + '\n'
     bad += badPar
+
+    halo, badHalo = haloRuns(out, mesh, args.small)
+    write(os.path.join(out, 'halo.md'), halo)
+    text += halo + '\n'
+    bad += badHalo
 
     snake, badSnake = snakeRiverCanyon(out, args.small)
     write(os.path.join(out, 'snakeRiverCanyon.md'), snake)

@@ -60,8 +60,10 @@ Description
     quadrants and octants about the body's centre, as a hierarchical
     decomposition would): each processor in a process of its own, one at a
     time, its share's vertices, build time, memory at its peak and kept,
-    beside the whole graph's; the hull's blocks (hullPoints) timed apart.
-    CSV lines "csv,shares,...".
+    beside the whole graph's; the hull's blocks (hullPoints) timed apart;
+    the halo a step of the largest share takes where the far field is at
+    rest (the control points of its elements and its own, those in its
+    part of the space) and the hull's size. CSV lines "csv,shares,...".
 
 Usage
     \verbatim
@@ -463,7 +465,8 @@ int sharesRun(const double nc)
         "processors | mesh points (largest) | share vertices (largest) | "
         "of its share nc/P | build (s, largest) | hull's block and union "
         "(s) | peak (MB, largest) | kept (MB, largest) | elements tested | "
-        "growths\n---|---|---|---|---|---|---|---|---|---\n");
+        "growths | halo (largest) | hull\n"
+        "---|---|---|---|---|---|---|---|---|---|---|---\n");
     std::fflush(stdout);
 
     for (const int nRanks : {1, 2, 4, 8})
@@ -511,8 +514,9 @@ int sharesRun(const double nc)
             double build, peak, kept;
             std::size_t nPoints, nVertices, nCertified;
             int nGrowths;
+            std::size_t nHalo;
         };
-        result largest = {0, 0, 0, 0, 0, 0, 0};
+        result largest = {0, 0, 0, 0, 0, 0, 0, 0};
         for (int r = 0; r < nRanks; ++r)
         {
             int fd[2];
@@ -554,6 +558,22 @@ int sharesRun(const double nc)
                 res.nVertices = g.nVertices();
                 res.nCertified = sh.nCertified;
                 res.nGrowths = sh.nGrowths;
+                // The halo a step of this share takes (the far field at
+                // rest, as the virtual corners' fit then needs none of
+                // the hull's values): its vertices' values and its own
+                // control points' (those in its part of the space)
+                std::vector<char> taken(nControl, 0);
+                for (const int v : g.elements())
+                {
+                    const int k = g.controlOf(v);
+                    if (k >= 0) taken[k] = 1;
+                }
+                for (std::size_t k = 0; k < nControl; ++k)
+                {
+                    if (rankOf(&control[dim*k]) == r) taken[k] = 1;
+                }
+                res.nHalo =
+                    std::size_t(std::count(taken.begin(), taken.end(), 1));
                 if (write(fd[1], &res, sizeof res) != sizeof res) _exit(1);
                 _exit(0);
             }
@@ -576,16 +596,20 @@ int sharesRun(const double nc)
             largest.kept = std::max(largest.kept, res.kept);
             largest.nCertified = std::max(largest.nCertified, res.nCertified);
             largest.nGrowths = std::max(largest.nGrowths, res.nGrowths);
+            largest.nHalo = std::max(largest.nHalo, res.nHalo);
         }
         std::printf("%d | %zu | %zu | %.2f | %.2f | %.2f | %.0f | %.0f | %zu "
-            "| %d\n", nRanks, largest.nPoints, largest.nVertices,
+            "| %d | %zu | %zu\n", nRanks, largest.nPoints, largest.nVertices,
             largest.nVertices/(double(nControl)/nRanks), largest.build,
             hullTime, largest.peak, largest.kept, largest.nCertified,
-            largest.nGrowths);
-        std::printf("csv,shares,%zu,%d,%zu,%zu,%.6g,%.6g,%.6g,%.6g,%zu,%d\n",
+            largest.nGrowths, largest.nHalo, hull.size());
+        std::printf
+        (
+            "csv,shares,%zu,%d,%zu,%zu,%.6g,%.6g,%.6g,%.6g,%zu,%d,%zu,%zu\n",
             nControl, nRanks, largest.nPoints, largest.nVertices,
             largest.build, hullTime, largest.peak, largest.kept,
-            largest.nCertified, largest.nGrowths);
+            largest.nCertified, largest.nGrowths, largest.nHalo, hull.size()
+        );
         std::fflush(stdout);
     }
     return 0;
