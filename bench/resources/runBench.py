@@ -490,6 +490,21 @@ def parallelRuns(out, results, np):
     return text + more, bad + badShares
 
 
+def decomposition(np_, n, distributed):
+    """The edit of a graphUpdate fixed case for runDecomposed: np_
+    processors, hierarchical n, the graph distributed or replicated"""
+    def edit(case):
+        dmd = os.path.join(case, 'constant', 'dynamicMeshDict')
+        write(dmd, open(dmd).read().replace(
+            'graphUpdate fixed;', 'graphUpdate fixed; distributedGraph %s;'
+            % ('true' if distributed else 'false')))
+        dpd = os.path.join(case, 'system', 'decomposeParDict')
+        write(dpd, re.sub(r'n \([^)]*\)', 'n %s' % n, re.sub(
+            r'numberOfSubdomains\s+\d+', 'numberOfSubdomains %d' % np_,
+            open(dpd).read())))
+    return edit
+
+
 def distributedRuns(results):
     """The Table 1 case, graphUpdate fixed, on 2, 4 and 8 processors
     (oversubscribed beyond the cores: memory and graph sizes, not
@@ -506,22 +521,12 @@ def distributedRuns(results):
     nControl = None
     for np_, n in ((2, '(2 1 1)'), (4, '(2 2 1)'), (8, '(2 2 2)')):
         for distributed in (False, True):
-            def edit(case, np_=np_, n=n, distributed=distributed):
-                dmd = os.path.join(case, 'constant', 'dynamicMeshDict')
-                write(dmd, open(dmd).read().replace(
-                    'graphUpdate fixed;', 'graphUpdate fixed; '
-                    'distributedGraph %s;'
-                    % ('true' if distributed else 'false')))
-                dpd = os.path.join(case, 'system', 'decomposeParDict')
-                write(dpd, re.sub(r'n \([^)]*\)', 'n %s' % n, re.sub(
-                    r'numberOfSubdomains\s+\d+',
-                    'numberOfSubdomains %d' % np_, open(dpd).read())))
             label = 'distributed' if distributed else 'replicated'
             print('runBench: Table 1 fixed, %s graph, %d processors'
                   % (label, np_), flush=True)
             r, out, diff = runDecomposed(
                 serial['case'], serial['case'] + '_np%d_%s' % (np_, label),
-                np_, edit)
+                np_, decomposition(np_, n, distributed))
             if r is None:
                 rows.append('| %d | %s | %s | | | | | | | |'
                             % (np_, label, out))
@@ -608,20 +613,12 @@ def haloRuns(out, mesh, small):
         (np_, n, True) for np_, n in ((2, '(2 1 1)'), (4, '(2 2 1)'),
                                       (8, '(2 2 2)'))]
     for np_, n, distributed in runs if 'failed' not in serial else []:
-        def edit(c, np_=np_, n=n, distributed=distributed):
-            dmd = os.path.join(c, 'constant', 'dynamicMeshDict')
-            write(dmd, open(dmd).read().replace(
-                'graphUpdate fixed;', 'graphUpdate fixed; '
-                'distributedGraph %s;' % ('true' if distributed else 'false')))
-            dpd = os.path.join(c, 'system', 'decomposeParDict')
-            write(dpd, re.sub(r'n \([^)]*\)', 'n %s' % n, re.sub(
-                r'numberOfSubdomains\s+\d+',
-                'numberOfSubdomains %d' % np_, open(dpd).read())))
         graph = 'distributed' if distributed else 'replicated'
         print('runBench: the model pitched, %s graph, %d processors'
               % (graph, np_), flush=True)
         r, log, diff = runDecomposed(case, case.replace(
-            '_serial', '_np%d_%s' % (np_, graph)), np_, edit)
+            '_serial', '_np%d_%s' % (np_, graph)), np_,
+            decomposition(np_, n, distributed))
         if r is None:
             rows.append('| %d | %s | | | | | %s | |' % (np_, graph, log))
             bad.append('the model pitched, %s, %d processors %s'
