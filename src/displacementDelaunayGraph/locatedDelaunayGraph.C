@@ -108,12 +108,17 @@ Foam::locatedDelaunayGraph::locatedDelaunayGraph
 bool Foam::locatedDelaunayGraph::valid(const std::vector<double>& Y) const
 {
     // The same bits (a halo's targets are NaN where not taken, which ==
-    // would tell apart from themselves)
-    if
-    (
+    // would tell apart from themselves); a distributed graph's processors
+    // each have their own targets (a halo's), so all or none take the
+    // answer kept: the test below is a reduction
+    bool same =
         Y.size() == validAt_.size()
-     && std::memcmp(Y.data(), validAt_.data(), Y.size()*sizeof(double)) == 0
-    )
+     && std::memcmp(Y.data(), validAt_.data(), Y.size()*sizeof(double)) == 0;
+    if (distributed_)
+    {
+        same = returnReduce(same, andOp<bool>());
+    }
+    if (same)
     {
         return true;
     }

@@ -403,9 +403,10 @@ def overLaplacianHeatTransfer_oversetBoundaryIsAControlPatch(runDir):
     with one graph for both it deformed to 38.7 degrees of
     non-orthogonality), the worst non-orthogonality within 1e-3 degrees of
     the shipped solver's; on 2 processors (both regions cut) as in serial
-    to 1e-15"""
+    to 1e-15, and so with distributedGraph, whose steps take the halo
+    (each region's, in turn)"""
     cases = {}
-    for label in ('shipped', 'ours', 'parallel'):
+    for label in ('shipped', 'ours', 'parallel', 'distributed'):
         case = openfoamTutorial(runDir, OVERSET, label)
         shutil.rmtree(case.file('0'), ignore_errors=True)
         for entry, value in [('writeInterval', '2'), ('writeFormat', 'ascii'),
@@ -421,7 +422,12 @@ def overLaplacianHeatTransfer_oversetBoundaryIsAControlPatch(runDir):
             check(dropIn(case) == [('displacementLaplacian',
                                     'displacementDelaunayGraph')],
                   'not replaced')
-        if label == 'parallel':
+        if label == 'distributed':
+            dmd = case.file('constant', 'dynamicMeshDict')
+            with open(dmd, 'a') as f:
+                f.write('\ndisplacementDelaunayGraphCoeffs '
+                        '{ distributedGraph true; }\n')
+        if label in ('parallel', 'distributed'):
             decompose(case, 2, 'n (2 1 1);')
             cases[label] = (case, case.run('moveDynamicMesh', np_=2))
             case.run('reconstructPar')
@@ -456,12 +462,22 @@ def overLaplacianHeatTransfer_oversetBoundaryIsAControlPatch(runDir):
     check(nonOrth['ours'] <= nonOrth['shipped'] + 1e-3,
           'worst non-orthogonality %(ours)g against the shipped %(shipped)g'
           % nonOrth)
-    par = cases['parallel'][0]
-    check(par.times() == case.times(), 'parallel times %s' % par.times())
-    apart = max(np.abs(par.points(t) - case.points(t)).max() for t in times)
-    check(apart < 1e-15, 'parallel differs from serial by %.3g' % apart)
+    apart = 0
+    for label in ('parallel', 'distributed'):
+        par, log = cases[label]
+        check(par.times() == case.times(), '%s times %s'
+              % (label, par.times()))
+        apart = max([apart] + [np.abs(par.points(t) - case.points(t)).max()
+                               for t in times])
+        check(apart < 1e-15, '%s differs from serial by %.3g'
+              % (label, apart))
+        halos = re.findall(r'region \d: graph distributed.*control halo', log)
+        check(bool(halos) == (label == 'distributed'),
+              '%s: %d halo steps' % (label, len(halos)))
     return ('valid at %d written times; the overset mesh within %.2g of its '
             "motion of displacementLaplacian's, the background unmoved to "
             'the bit; worst non-orthogonality %.3g deg (shipped %.3g); '
-            '2 processors to %.2g'
-            % (len(times), worst, nonOrth['ours'], nonOrth['shipped'], apart))
+            '2 processors to %.2g, the graph replicated or distributed '
+            '(%d halo steps)'
+            % (len(times), worst, nonOrth['ours'], nonOrth['shipped'], apart,
+               len(halos)))
