@@ -144,10 +144,11 @@ def movingCone_graphScaleParallelMatchesSerial(runDir):
         'graphScale (1 0.1 0.1); mirrorSlipPatches true;')[1]
 
 
-def movingConeParallel(runDir, label, coeffs=''):
+def movingConeParallel(runDir, label, coeffs='', halo=None):
     """fixedNormalSlip top, serial against 2 processors cut across and
     along the cone, our coefficients coeffs: the points and the wedge
-    planes over the first 200 steps (1 mm)"""
+    planes over the first 200 steps (1 mm); halo (if given): whether the
+    decomposed runs take halo steps"""
     top = 'type fixedNormalSlip; n (0 1 0); value uniform (0 0 0);'
 
     def make(name):
@@ -168,6 +169,9 @@ def movingConeParallel(runDir, label, coeffs=''):
         decompose(par, 2, 'n %s;' % n)
         log = par.run('moveDynamicMesh', np_=2)
         stepsAllValid(log)
+        if halo is not None:
+            nHalo = len(re.findall(r'control halo', log))
+            check(bool(nHalo) == halo, '%s: %d halo steps' % (n, nHalo))
         par.run('reconstructPar')
         for t in times:
             ps, pp = serial.points(t), par.points(t)
@@ -214,6 +218,19 @@ def movingCone_distributedEveryStepParallelMatchesSerial(runDir):
         runDir, 'distributedEveryStep',
         'graphUpdate everyStep; mirrorSlipPatches true; '
         'distributedGraph true;')[1]
+
+
+@test
+def movingCone_distributedFixedParallelMatchesSerial(runDir):
+    """The same with the graph on points0 kept (graphUpdate fixed), the
+    top's images and each processor's share of it (distributedGraph): the
+    serial points. The cone is on the hull of the control points, whose
+    every point the virtual corners' fit reads, so no step takes the halo
+    alone: each gathers all."""
+    return movingConeParallel(
+        runDir, 'distributedFixed',
+        'graphUpdate fixed; mirrorSlipPatches true; distributedGraph true;',
+        halo=False)[1]
 
 
 def periodicPairs(case):
