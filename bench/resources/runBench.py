@@ -241,7 +241,7 @@ def parseBench(text):
         r'^benchMotionSolver: step \d+ solver (\S+) s', text, re.M))
     out['median'] = median(steps)
     split = {'build': 0.0, 'locate': 0.0, 'map': 0.0, 'near-wall blend': 0.0,
-             'mesh check': 0.0, 'control gather': 0.0}
+             'mesh check': 0.0, 'control gather': 0.0, 'control halo': 0.0}
     for line in re.findall(r'^displacementDelaunayGraph: graph .*$', text,
                            re.M):
         for key in split:
@@ -513,7 +513,7 @@ def distributedRuns(results):
     if 'case' not in serial:
         return '', []
     rows = ['| processors | graph | largest graph (vertices) | of nc/P | '
-            'builds | build, all steps (s) | control gather per step (s) | '
+            'builds | build, all steps (s) | control exchange per step (s) | '
             'solver per step (s) | largest processor\'s peak memory (MB) | '
             'largest difference from serial points |',
             '|---|---|---|---|---|---|---|---|---|---|']
@@ -551,7 +551,8 @@ def distributedRuns(results):
                         % (np_, label, largest,
                            largest/(nc/np_) if nc else 0, builds,
                            fmt(r['split']['build']),
-                           fmt(r['split']['control gather']/r['steps']),
+                           fmt((r['split']['control gather']
+                                + r['split']['control halo'])/r['steps']),
                            fmt(r['solverTotal']/r['steps']),
                            r.get('peakRSSLargest', 0), fmt(diff)))
     text = ('\n### The graph replicated and distributed, 2 to 8 '
@@ -563,8 +564,10 @@ def distributedRuns(results):
             'distributed (`distributedGraph true`): each its share, the '
             'elements of the whole graph that hold its points (issue #24, '
             'item 2). Build: the largest processor\'s, summed over the '
-            'steps; control gather: every processor gets all control '
-            'points\' positions each step (the slowest processor\'s).\n\n' % os.cpu_count() + '\n'.join(rows) + '\n')
+            'steps; control exchange: every processor gets all control '
+            'points\' positions each step, or with the graph distributed '
+            'on a step of a kept graph only those its share and the blend '
+            'read (the halo; the slowest processor\'s).\n\n' % os.cpu_count() + '\n'.join(rows) + '\n')
     return text, bad
 
 
@@ -647,12 +650,13 @@ def haloRuns(out, mesh, small):
             'rigidly by %g degrees in %d steps (the far field fixed), '
             '`graphUpdate fixed`, decomposed hierarchically; 4 and 8 '
             'processors oversubscribe the %s cores. With the graph '
-            'distributed, a step of a kept graph where no wall deforms and '
-            'the hull\'s control points are at rest takes only the values '
-            'of the control points the processor\'s share of the graph '
-            'reads and its own (the halo), sent by the processors that hold '
-            'them; any other step, and every step of a replicated graph, '
-            'gathers all (issue #24, item 2). Values: control points, not '
+            'distributed, a step of a kept graph where no wall starts to '
+            'deform and the hull\'s control points are at rest takes only '
+            'the values of the control points the processor\'s share of '
+            'the graph and the blend read and its own (the halo), sent by '
+            'the processors that hold them; any other step, and every step '
+            'of a replicated graph, gathers all (issue #24, item 2). '
+            'Values: control points, not '
             'their mirror images. Control exchange: the slowest '
             'processor\'s, halo or gather.'
             '\n\n' % (0.25*STEPS, STEPS, os.cpu_count())

@@ -387,6 +387,13 @@ public:
             return points_.size();
         }
 
+        //- The control points of the walls blended (apply reads Y at
+        //  these alone)
+        const std::vector<int>& walls() const
+        {
+            return walls_;
+        }
+
         //- The blend for control points at Y (nc, dim each): for each
         //  point, its share (added to share, n) and the walls' rigid
         //  motions of it by their shares (added to target, n points, dim

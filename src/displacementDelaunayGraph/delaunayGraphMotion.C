@@ -764,7 +764,8 @@ Foam::delaunayGraphMotion::constrain(const double* disp)
 std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
 (
     const locatedDelaunayGraph& from,
-    const std::vector<double>& Y
+    const std::vector<double>& Y,
+    const std::vector<char>* movingGroups
 )
 {
     if (nearWallScale_ <= 0)
@@ -787,7 +788,9 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
         min(label(nc), controls_->size() - controls_->nImages());
     const std::vector<char> moving
     (
-        delaunayGraph::nearWall::moving
+        movingGroups
+      ? *movingGroups
+      : delaunayGraph::nearWall::moving
         (
             from.graph().dim(), from.graph().points().data(), nOwn,
             groups.data(), Y.data()
@@ -838,6 +841,7 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
             if (g >= 0 && !nearWallGroups_[g]) g = -1;
         }
         // The old blend freed first: the two are not held at once
+        ++nBlends_;
         nearWall_.reset();
         nearWall_.reset
         (
@@ -1151,13 +1155,12 @@ bool Foam::delaunayGraphMotion::haloStep
     const delaunayGraph::buildOptions& options
 )
 {
-    // Each processor's share of a kept graph reads its own vertices alone;
-    // not a blend (once set up it reads every wall's control points), nor
-    // a graph written whole
+    // Each processor's share of a kept graph reads its own vertices alone
+    // (and a blend its walls'); not a graph written whole
     if
     (
         !Pstream::parRun() || !distributedGraph_ || !graphUpdate_.valid()
-     || nearWall_ || (writeGraph_ && time().writeTime())
+     || (writeGraph_ && time().writeTime())
     )
     {
         return false;
@@ -1181,8 +1184,9 @@ bool Foam::delaunayGraphMotion::haloStep
         return false;
     }
 
-    // The halo, once for the kept graphs: their vertices
-    if (haloGraphs_ != graphUpdate_->nGraphs())
+    // The halo, once for the kept graphs and the blend: the graphs'
+    // vertices, the blend's walls
+    if (haloGraphs_ != graphUpdate_->nGraphs() || haloBlends_ != nBlends_)
     {
         bitSet needed(controls_->size());
         for (const locatedDelaunayGraph* g : kept)
@@ -1194,8 +1198,16 @@ bool Foam::delaunayGraphMotion::haloStep
                 if (k >= 0) needed.set(k);
             }
         }
+        if (nearWall_)
+        {
+            for (const int k : nearWall_->walls())
+            {
+                needed.set(k);
+            }
+        }
         controls_->setHalo(needed.toc());
         haloGraphs_ = graphUpdate_->nGraphs();
+        haloBlends_ = nBlends_;
     }
     Y = controls_->haloPositions(prescribed);
     const label nd = space_->nDim();
@@ -1212,8 +1224,9 @@ bool Foam::delaunayGraphMotion::haloStep
         return false;
     }
 
-    // No wall deforms: nearWallDisplacement's test, over every processor's
-    // own control points
+    // The walls that deform: nearWallDisplacement's test, over every
+    // processor's own control points; each blended already (its walls in
+    // the halo), else the step makes a blend for it from all
     if (nearWallScale_ > 0)
     {
         const label nc = from->graph().nControlPoints();
@@ -1251,10 +1264,20 @@ bool Foam::delaunayGraphMotion::haloStep
                 combine(true), combine(false)
             )
         );
-        if (std::find(moving.begin(), moving.end(), 1) != moving.end())
+        for (std::size_t g = 0; g < moving.size(); ++g)
         {
-            return false;
+            if
+            (
+                moving[g]
+             && !(nearWall_ && g < nearWallGroups_.size() && nearWallGroups_[g])
+            )
+            {
+                return false;
+            }
         }
+        delaunayGraph::stopwatch watch;
+        nearWallStep_ = nearWallDisplacement(*from, Y, &moving);
+        stats.blendTime += watch.seconds();
     }
 
     // Mapped in one, else the step as it would be from all (the check's
@@ -1267,9 +1290,13 @@ bool Foam::delaunayGraphMotion::haloStep
     catch (const delaunayGraph::error&)
     {
         const scalar tMap = stats.mapTime, tCheck = stats.checkTime;
+        const scalar tBlend = stats.blendTime;
         stats = before;
         stats.mapTime = tMap;
         stats.checkTime = tCheck;
+        stats.blendTime = tBlend;
+        nearWallStep_.clear();
+        nearWallShare_.clear();
         return false;
     }
     return true;
@@ -1364,7 +1391,7 @@ void Foam::delaunayGraphMotion::solve()
         }
 
         // The near-wall blend of this step, once for every candidate (none
-        // in a halo's step: no wall deforms)
+        // in a halo's step: made there)
         delaunayGraph::stopwatch watch;
         nearWallStep_ =
             from ? nearWallDisplacement(*from, Y) : std::vector<double>();

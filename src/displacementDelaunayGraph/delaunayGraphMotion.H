@@ -192,6 +192,10 @@ private:
             label haloGraphs_ = -1;
             bool haloStep_ = false;
 
+            //- Blends made (nearWall_), and the one the halo is set for
+            label nBlends_ = 0;
+            label haloBlends_ = -1;
+
 
         // The accepted motion of the step (checkMeshMotion)
 
@@ -228,7 +232,8 @@ private:
             std::vector<double> nearWallDisplacement
             (
                 const locatedDelaunayGraph& from,
-                const std::vector<double>& Y
+                const std::vector<double>& Y,
+                const std::vector<char>* movingGroups = nullptr
             );
 
             //- disp with the step's blend: (1 - share) disp + the rigid

@@ -103,9 +103,10 @@ const option options[] =
         "in a decomposed run each processor builds only the elements of the "
         "graph of all control points that hold its own points (the same "
         "elements, from its control points and those near them), not the "
-        "whole graph; a step of a kept graph where no wall deforms takes "
-        "only the control points' values its share reads (the halo), any "
-        "other step gathers all",
+        "whole graph; a step of a kept graph takes only the control "
+        "points' values its share and the blend read (the halo) where no "
+        "wall starts to deform and the hull stays at rest, any other step "
+        "gathers all",
         true
     },
     {

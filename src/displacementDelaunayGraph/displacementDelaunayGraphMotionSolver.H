@@ -82,7 +82,10 @@ Description
     elements that hold its points (and, for the rotation-aware map, those
     around their vertices), from the control points near them, grown until
     no control point is inside their circumspheres (CGAL's exact test):
-    the serial graph's elements, vertex for vertex.
+    the serial graph's elements, vertex for vertex; a step of a kept graph
+    then takes only the control points' values its share and the near-wall
+    blend read (a halo), where the hull of the control points stays at
+    rest and no wall starts to deform.
 
 Usage
     Example of the motion solver specification in dynamicMeshDict:

@@ -122,8 +122,9 @@ def parallelMatchesSerial(runDir, name, method, coeffs, nProcs=2,
     """Decomposed runs give the serial points (reconstructPar); mustLog:
     a regular expression both logs must match. A distributed graph's
     processors take the values of their share's control points alone (the
-    halo) on a step of a kept graph where no wall deforms and the hull's
-    control points are at rest: halo, whether the run has such a step;
+    halo) on a step of a kept graph where no wall deforms but those
+    blended already and the hull's control points are at rest: halo,
+    whether the run has such a step;
     bodyCondition is set on the bodyPatches"""
     label = '%s%d%s%s' % (method, nProcs, '-corners' if corners else '',
                           '-body' if bodyCondition else '')
@@ -217,13 +218,13 @@ BENT = """
 def sphere3D_bentSphereParallelMatchesSerial(runDir):
     """A sphere bent and twisted (not affine), the default nearWall 2: the
     near-wall blend acts (the points differ from nearWall 0's), and
-    decomposed runs blend as the serial one"""
+    decomposed runs blend as the serial one (distributed, the second step
+    from the halo: the share's control points and the blend's walls')"""
     result = parallelMatchesSerial(runDir, 'sphere3D', 'hierarchical',
                                    'n (1 2 1); order xyz;',
                                    bodyCondition=BENT,
                                    mustLog=r'near-wall blend of [1-9]\d* '
-                                           r'\(point, wall\) pairs',
-                                   halo=False)
+                                           r'\(point, wall\) pairs')
     # The blend acted: without it the points differ
     blended = Case(os.path.join(
         runDir, 'sphere3D-serial-hierarchical2-body'
