@@ -11,8 +11,9 @@ import shutil
 
 import numpy as np
 
-from caseTestLib import (FAMILY, check, checkMesh, decompose, newCase,
-                         overlayCase, readPatchPointLabels, stepLines, test)
+from caseTestLib import (FAMILY, VARIANT, check, checkMesh, decompose,
+                         newCase, overlayCase, readPatchPointLabels,
+                         stepLines, test, variants)
 
 
 @test
@@ -32,6 +33,38 @@ def box2D_pimpleFoam(runDir):
     check(np.abs(p - p0).max() > 1e-3, 'mesh did not move')
     checkMesh(case, '0.05')
     return '5 PIMPLE steps, max continuity error %.2g' % max(cont)
+
+
+@test
+@variants('distributedGraph')
+def box2D_pimpleFoamParallelMatchesSerial(runDir):
+    """pimpleFoam on 2 processors moves the mesh as the serial run does
+    (the body's motion prescribed: the flow does not move it), to 1e-12;
+    with distributedGraph the steps after the first take the halo's values
+    alone, inside the flow solver's mesh update"""
+    serial = overlayCase('box2D', runDir, 'pimpleSerial', 'pimple2D')
+    serial.run('pimpleFoam')
+    par = overlayCase('box2D', runDir, 'pimpleParallel', 'pimple2D')
+    decompose(par, 2, 'n (2 1 1);')
+    log = par.run('pimpleFoam', np_=2)
+    check(log.rstrip().endswith('End') or 'Finalising parallel run' in log,
+          'pimpleFoam did not end')
+    par.run('reconstructPar')
+    p0, ps, pp = serial.points(), serial.points('0.05'), par.points('0.05')
+    moved = np.abs(ps - p0).max()
+    check(moved > 1e-3, 'the mesh did not move')
+    apart = np.abs(pp - ps).max()/moved
+    check(apart < 1e-12, 'parallel differs from serial by %.3g' % apart)
+    distributed = VARIANT.get('suffix') == 'distributedGraph'
+    halos = re.findall(r'control halo', log)
+    check(bool(halos) == distributed,
+          '%d halo steps of 5 with a %s graph' % (len(halos), 'distributed'
+                                                 if distributed else
+                                                 'replicated'))
+    checkMesh(par, '0.05')
+    return '2 processors move the mesh as serial to %.2g of its motion%s' \
+        % (apart, ', %d of 5 steps from the halo' % len(halos)
+           if distributed else '')
 
 
 @test
