@@ -338,6 +338,19 @@ Foam::List<Foam::vector> Foam::delaunayGraphControls::localValues
 }
 
 
+std::vector<double> Foam::delaunayGraphControls::atPoints0
+(
+    std::vector<double> values
+) const
+{
+    for (std::size_t i = 0; i < values.size(); ++i)
+    {
+        values[i] += points0_[i];
+    }
+    return values;
+}
+
+
 void Foam::delaunayGraphControls::mirror(std::vector<double>& result) const
 {
     // An image takes its original's value mirrored (a vector reflected)
@@ -393,23 +406,17 @@ std::vector<double> Foam::delaunayGraphControls::positions
     const UList<vector>& disp
 ) const
 {
-    std::vector<double> x(values(disp));
-    for (std::size_t i = 0; i < x.size(); ++i)
-    {
-        x[i] += points0_[i];
-    }
-    return x;
+    return atPoints0(values(disp));
 }
 
 
 void Foam::delaunayGraphControls::setHalo(const labelUList& needed)
 {
     // The originals of the images listed, and the own control points
-    const label nControls = gathered_.size();
-    bitSet taken(nControls);
+    bitSet taken(gathered_.size());
     for (const label k : needed)
     {
-        taken.set(k < nControls ? k : imageSources_[k - nControls]);
+        taken.set(original(k));
     }
     for (const label k : ownControls_)
     {
@@ -465,12 +472,7 @@ std::vector<double> Foam::delaunayGraphControls::haloPositions
     const UList<vector>& disp
 ) const
 {
-    std::vector<double> x(haloValues(disp));
-    for (std::size_t i = 0; i < x.size(); ++i)
-    {
-        x[i] += points0_[i];
-    }
-    return x;
+    return atPoints0(haloValues(disp));
 }
 
 
@@ -482,11 +484,10 @@ bool Foam::delaunayGraphControls::atRest
 {
     // Each control point's value is its candidate's (gathered_), tested
     // by the processor that holds that candidate
-    const label nControls = gathered_.size();
-    bitSet listed(nControls);
+    bitSet listed(gathered_.size());
     for (const label k : controlPoints)
     {
-        listed.set(k < nControls ? k : imageSources_[k - nControls]);
+        listed.set(original(k));
     }
     const label nd = space_.nDim();
     bool moves = false;

@@ -149,6 +149,16 @@ class delaunayGraphControls
         //- The images' values from their originals' (a vector reflected)
         void mirror(std::vector<double>& result) const;
 
+        //- Control point k itself, or the one it is the image of
+        label original(const label k) const
+        {
+            const label nControls = gathered_.size();
+            return k < nControls ? k : imageSources_[k - nControls];
+        }
+
+        //- Positions from values (nDim per control point): points0 added
+        std::vector<double> atPoints0(std::vector<double> values) const;
+
         //- No copy construct
         delaunayGraphControls(const delaunayGraphControls&) = delete;
 

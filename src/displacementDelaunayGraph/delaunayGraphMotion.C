@@ -761,6 +761,40 @@ Foam::delaunayGraphMotion::constrain(const double* disp)
 }
 
 
+std::vector<int> Foam::delaunayGraphMotion::wallGroups
+(
+    const locatedDelaunayGraph& from,
+    label& nOwn
+) const
+{
+    // Every control point by its patch, the mirror images with their
+    // originals' (so that the fits are symmetric about the sliding planes,
+    // whose points then slide as the images do; SnakeRiverCanyon: 28.2
+    // degrees at worst with them, 32.6 without)
+    const label nc = from.graph().nControlPoints();
+    const labelList& patchOf = controls_->groups();
+    std::vector<int> groups(patchOf.begin(), patchOf.end());
+    groups.resize(nc, -1);
+    nOwn = min(nc, controls_->size() - controls_->nImages());
+    return groups;
+}
+
+
+bool Foam::delaunayGraphMotion::blendCovers
+(
+    const std::vector<char>& moving
+) const
+{
+    bool covered = bool(nearWall_);
+    for (std::size_t g = 0; covered && g < moving.size(); ++g)
+    {
+        covered =
+            !moving[g] || (g < nearWallGroups_.size() && nearWallGroups_[g]);
+    }
+    return covered;
+}
+
+
 std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
 (
     const locatedDelaunayGraph& from,
@@ -772,20 +806,13 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
     {
         return std::vector<double>();
     }
-    // The walls: every control point by its patch, the mirror images
-    // with their originals' (so that the fits are symmetric about the
-    // sliding planes, whose points then slide as the images do;
-    // SnakeRiverCanyon: 28.2 degrees at worst with them, 32.6 without)
     const label nc = from.graph().nControlPoints();
-    const labelList& patchOf = controls_->groups();
-    std::vector<int> groups(patchOf.begin(), patchOf.end());
-    groups.resize(nc, -1);
+    label nOwn = 0;
+    std::vector<int> groups(wallGroups(from, nOwn));
 
     // Only the walls whose own motion is not affine (their images'
     // aside: an affine wall's mirrored is not affine): none, no blend
     // (and no set-up); one that starts to deform later, a blend made anew
-    const label nOwn =
-        min(label(nc), controls_->size() - controls_->nImages());
     const std::vector<char> moving
     (
         movingGroups
@@ -804,13 +831,7 @@ std::vector<double> Foam::delaunayGraphMotion::nearWallDisplacement
     // are of its own configuration, the same control points at Y (a
     // rebuild of the graph, at each step with everyStep, cost a set-up of
     // the blend each: 0.3 s of the Table 1 case's 0.69 s step)
-    bool covered = bool(nearWall_);
-    for (std::size_t g = 0; covered && g < moving.size(); ++g)
-    {
-        covered =
-            !moving[g] || (g < nearWallGroups_.size() && nearWallGroups_[g]);
-    }
-    if (!covered)
+    if (!blendCovers(moving))
     {
         nearWallGroups_.resize(max(nearWallGroups_.size(), moving.size()), 0);
         for (std::size_t g = 0; g < moving.size(); ++g)
@@ -1229,12 +1250,8 @@ bool Foam::delaunayGraphMotion::haloStep
     // the halo), else the step makes a blend for it from all
     if (nearWallScale_ > 0)
     {
-        const label nc = from->graph().nControlPoints();
-        const labelList& patchOf = controls_->groups();
-        std::vector<int> groups(patchOf.begin(), patchOf.end());
-        groups.resize(nc, -1);
-        const label nOwn =
-            min(label(nc), controls_->size() - controls_->nImages());
+        label nOwn = 0;
+        const std::vector<int> groups(wallGroups(*from, nOwn));
         const labelList& own = controls_->ownControls();
 
         const auto combine = [](const bool sum)
@@ -1264,16 +1281,13 @@ bool Foam::delaunayGraphMotion::haloStep
                 combine(true), combine(false)
             )
         );
-        for (std::size_t g = 0; g < moving.size(); ++g)
+        if
+        (
+            std::find(moving.begin(), moving.end(), 1) != moving.end()
+         && !blendCovers(moving)
+        )
         {
-            if
-            (
-                moving[g]
-             && !(nearWall_ && g < nearWallGroups_.size() && nearWallGroups_[g])
-            )
-            {
-                return false;
-            }
+            return false;
         }
         delaunayGraph::stopwatch watch;
         nearWallStep_ = nearWallDisplacement(*from, Y, &moving);

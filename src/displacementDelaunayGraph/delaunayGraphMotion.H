@@ -236,6 +236,18 @@ private:
                 const std::vector<char>* movingGroups = nullptr
             );
 
+            //- The control points' wall groups for graph from (one each
+            //  of its control points, an image its original's patch), and
+            //  how many are no images (nOwn)
+            std::vector<int> wallGroups
+            (
+                const locatedDelaunayGraph& from,
+                label& nOwn
+            ) const;
+
+            //- Whether a blend is made for every wall that moving flags
+            bool blendCovers(const std::vector<char>& moving) const;
+
             //- disp with the step's blend: (1 - share) disp + the rigid
             //  motions, or nullptr where there is none
             const double* blended
