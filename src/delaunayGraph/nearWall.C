@@ -649,7 +649,11 @@ nearWall::nearWall
         groupWalls[g].push_back(int(j));
     }
     double L = 0;
-    for (int a = 0; a < dim; ++a) L = std::max(L, hi[a] - lo_[a]);
+    for (int a = 0; a < dim; ++a)
+    {
+        L = std::max(L, hi[a] - lo_[a]);
+        centre_[a] = 0.5*(lo_[a] + hi[a]);
+    }
     trees_.resize(groupWalls.size());
     for (std::size_t g = 0; g < groupWalls.size(); ++g)
     {
@@ -996,7 +1000,8 @@ nearWall::nearWall
 
     // The anchors fitted and those they sum, in slots; and the fits'
     // static moments: the neighbours' moments moved to each anchor's
-    // origin (the same sums as their displacements' each step)
+    // origin (their displacements' each step are summed about the walls'
+    // centre and the sum moved)
     const std::size_t na = anchorWall_.size();
     std::vector<int> fitSlot(na, -1), sumSlot(na, -1);
     std::vector<int> nbrStart(1, 0), nbr;
@@ -1069,11 +1074,6 @@ nearWall::nearWall
     }
     members_.swap(members);
     memberStart_.swap(memberStart);
-    for (const int an : summed_)
-    {
-        const double* o = &X_[dim*anchorWall_[an]];
-        summedOrigin_.insert(summedOrigin_.end(), o, o + dim);
-    }
 }
 
 
@@ -1293,13 +1293,13 @@ bool nearWall::applyDim
         return false;
     }
 
-    // The rigid fit of the walls' motion at each anchor: rotation (dim x
-    // dim), the weighted centroid relative to the anchor, the mean
-    // displacement
+    // The rigid fit of the walls' motion at each anchor (rotation Rot, the
+    // weighted centroid ca from the anchor's origin o, the mean
+    // displacement cr), kept as the affine map it makes of a point x,
+    // A (x - centre) + b: A = Rot - I, b = cr - A (o + ca - centre), which
+    // the feet's maps sum as they are
     const std::size_t nf = fitted_.size(), ns = summed_.size();
-    // Rotation, centroids, and the anchor's origin (read with its fit by
-    // each foot that takes it)
-    const int np = dim*dim + 3*dim;
+    const int np = dim*dim + dim;
     std::vector<double>& fits = fitsWork_;
     fits.assign(np*nf, 0.0);
     auto deformingAnchor = [&](const int an)
@@ -1307,28 +1307,32 @@ bool nearWall::applyDim
         return bool(deforming[groups_[walls_[anchorWall_[an]]]]);
     };
 
-    // The summed anchors' displacement moments about their origins, each
-    // slot's together (Sr, then Sar: one place a neighbour reads)
+    // The summed anchors' displacement moments about the walls' centre,
+    // each slot's together (Sr, then Sar: one place a neighbour reads), so
+    // that a fit sums its neighbours' as they are and moves the sum to its
+    // origin once (a neighbour's own origin is not read)
     constexpr int nS = dim + dim*dim;
+    const double* c = centre_;
     std::vector<double>& S = slotWork_;
     S.assign(nS*ns, 0.0);
     // Each slot's, fit's and foot's result is one thread's, made in the
     // serial order; chunks handed out as threads finish (the anchors of
-    // walls that do not deform are skipped)
-    #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
+    // walls that do not deform are skipped). The slots in small chunks: the
+    // coarse levels' few anchors, last, hold most of the members
+    #pragma omp parallel for num_threads(threads) schedule(dynamic, 16)
     for (std::size_t sl = 0; sl < ns; ++sl)
     {
         if (!deformingAnchor(summed_[sl])) continue;
-        const double* o = &summedOrigin_[dim*sl];
-        double* Sr = &S[nS*sl];
-        double* Sar = Sr + dim;
+        // In registers, stored once: a slot's neighbours in S may be
+        // another thread's
+        double Sr[dim] = {}, Sar[dim*dim] = {};
         for (int s = memberStart_[sl]; s < memberStart_[sl + 1]; ++s)
         {
             const int j = members_[s];
             const double* Dj = &D[dim*j];
             for (int b = 0; b < dim; ++b)
             {
-                const double a = X_[dim*j + b] - o[b];
+                const double a = X_[dim*j + b] - c[b];
                 Sr[b] += Dj[b];
                 for (int e = 0; e < dim; ++e)
                 {
@@ -1336,6 +1340,8 @@ bool nearWall::applyDim
                 }
             }
         }
+        std::copy(Sr, Sr + dim, &S[nS*sl]);
+        std::copy(Sar, Sar + dim*dim, &S[nS*sl + dim]);
     }
 
     #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
@@ -1344,8 +1350,9 @@ bool nearWall::applyDim
         if (!deformingAnchor(fitted_[fs])) continue;
         const double* o = &X_[dim*anchorWall_[fitted_[fs]]];
 
-        // The neighbours' moments moved to this anchor's origin: the
-        // static ones made once, the displacements' now
+        // The neighbours' moments about this anchor's origin: the static
+        // ones made once, the displacements' summed about the centre and
+        // moved
         const double W = fitW_[fs];
         double Sa[3] = {0, 0, 0}, Saa[3][3] = {{0}};
         for (int b = 0; b < dim; ++b)
@@ -1359,23 +1366,22 @@ bool nearWall::applyDim
         double Sr0[3] = {0, 0, 0}, Sar0[3][3] = {{0}};
         for (int s = nbrStart_[fs]; s < nbrStart_[fs + 1]; ++s)
         {
-            const int sl = nbr_[s];
             const double om = nbrWeight_[s];
-            const double* Srb = &S[nS*sl];
-            const double* Sarb = Srb + dim;
-            const double* xb = &summedOrigin_[dim*sl];
-            double dl[3];
-            for (int b = 0; b < dim; ++b)
-            {
-                dl[b] = xb[b] - o[b];
-            }
+            const double* Srb = &S[nS*nbr_[s]];
             for (int b = 0; b < dim; ++b)
             {
                 Sr0[b] += om*Srb[b];
                 for (int e = 0; e < dim; ++e)
                 {
-                    Sar0[b][e] += om*(Sarb[dim*b + e] + dl[b]*Srb[e]);
+                    Sar0[b][e] += om*Srb[dim + dim*b + e];
                 }
+            }
+        }
+        for (int b = 0; b < dim; ++b)
+        {
+            for (int e = 0; e < dim; ++e)
+            {
+                Sar0[b][e] -= (o[b] - c[b])*Sr0[e];
             }
         }
 
@@ -1397,18 +1403,21 @@ bool nearWall::applyDim
         double* fit = &fits[np*fs];
         for (int b = 0; b < dim; ++b)
         {
-            for (int e = 0; e < dim; ++e) fit[dim*b + e] = Rot[b][e];
-            fit[dim*dim + b] = ca[b];
-            fit[dim*dim + dim + b] = cr[b];
-            fit[dim*dim + 2*dim + b] = o[b];
+            double m = cr[b];
+            for (int e = 0; e < dim; ++e)
+            {
+                fit[dim*b + e] = Rot[b][e] - (b == e);
+                m -= fit[dim*b + e]*(o[e] + ca[e] - c[e]);
+            }
+            fit[dim*dim + b] = m;
         }
     }
 
     // Each (foot, level)'s rigid motion of a point at xRel from the foot:
-    // the anchors' fits combined, A xRel + b (A: dim x dim, b: dim), for
-    // the anchor ja's fit  cr + (Rot - I)(xRel + X_f - X_ja - ca)
+    // the anchors' maps combined, A xRel + b (A: dim x dim, b: dim), with
+    // A the sum of theirs and b = A (X_f - centre) + the sum of theirs
     const std::size_t nfl = footLevelFoot_.size();
-    const int nm = dim*dim + dim;
+    constexpr int nm = dim*dim + dim;
     std::vector<double>& footMaps = footMapWork_;
     footMaps.assign(nm*nfl, 0.0);
     #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
@@ -1416,30 +1425,23 @@ bool nearWall::applyDim
     {
         const int f = footLevelFoot_[fl];
         if (!deforming[groups_[walls_[f]]]) continue;
-        double* A = &footMaps[nm*fl];
+        // In registers, stored once (as the slots)
+        double A[nm] = {};
         double* bf = A + dim*dim;
         for (int s = footLevelStart_[fl]; s < footLevelStart_[fl + 1]; ++s)
         {
-            const int fs = footLevelAnchor_[s];
             const double w = footLevelWeight_[s];
-            const double* fit = &fits[np*fs];
-            const double* xa = fit + dim*dim + 2*dim;
-            double y[3];
-            for (int b = 0; b < dim; ++b)
+            const double* fit = &fits[np*footLevelAnchor_[s]];
+            for (int b = 0; b < nm; ++b) A[b] += w*fit[b];
+        }
+        for (int b = 0; b < dim; ++b)
+        {
+            for (int e = 0; e < dim; ++e)
             {
-                y[b] = X_[dim*f + b] - xa[b] - fit[dim*dim + b];
-            }
-            for (int b = 0; b < dim; ++b)
-            {
-                double m = fit[dim*dim + dim + b] - y[b];
-                for (int e = 0; e < dim; ++e)
-                {
-                    m += fit[dim*b + e]*y[e];
-                    A[dim*b + e] += w*(fit[dim*b + e] - (b == e));
-                }
-                bf[b] += w*m;
+                bf[b] += A[dim*b + e]*(X_[dim*f + e] - c[e]);
             }
         }
+        std::copy(A, A + nm, &footMaps[nm*fl]);
     }
 
     // A point of two walls adds both: one thread

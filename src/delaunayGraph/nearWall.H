@@ -254,10 +254,6 @@ class nearWall
         std::vector<int> fitted_;
         std::vector<int> summed_;
 
-        //- The summed anchors' origins (dim each, in slots): read beside
-        //  their moments, not through anchorWall_ into X_
-        std::vector<double> summedOrigin_;
-
         //- Each summed anchor's members (wall indices), CSR
         std::vector<int> memberStart_;
         std::vector<int> members_;
@@ -290,10 +286,12 @@ class nearWall
         std::vector<int> blendFootLevel_;
         std::vector<double> blendLevelWeight_;
 
-        //- A tree of each wall group's points (wall indices), and the
-        //  walls' lowest corner
+        //- A tree of each wall group's points (wall indices), the walls'
+        //  lowest corner, and their bounding box's centre (the origin of
+        //  the moments summed each step)
         std::vector<pointTree> trees_;
         double lo_[3] = {0, 0, 0};
+        double centre_[3] = {0, 0, 0};
 
         double scale_;
 
