@@ -400,6 +400,20 @@ def table1(out, mesh, np, small):
                         fmt(rest),
                         fmt(r['solverTotal']), r['subSteps']))
 
+    # The first step's page faults at the probe's cost (each run's own)
+    first = ['| motion solver | first step (s) | page faults in it | their '
+             'cost (s) | first step less them (s) | a page fault (us) |',
+             '|---|---|---|---|---|---|']
+    for label, r in results.items():
+        if 'failed' in r or 'solverFirstFaults' not in r:
+            continue
+        cost = r['solverFirstFaults']*r['firstTouch']*1e-6
+        first.append('| %s | %s | %d | %s | %s | %s |'
+                     % (label, fmt(r['solverFirst']),
+                        r['solverFirstFaults'], fmt(cost),
+                        fmt(r['solverFirst'] - cost),
+                        fmt(r['firstTouch'], 2)))
+
     spring = results[SOLVERS[-1][0]].get('iterations', [])
     text = ('## Table 1 case: wing-body, %d tetrahedra (%d cells), %d points'
             '\n\nThe wing bent 20 deg about its root in %d steps of 1 deg '
@@ -419,7 +433,14 @@ def table1(out, mesh, np, small):
             + 'Spring analogy: Jacobi iterations per step %s (limit 50).\n\n'
             % (', '.join(str(i) for i in spring) if spring else '-')
             + '### Where displacementDelaunayGraph\'s time goes (20 steps)\n\n'
-            + '\n'.join(split) + '\n')
+            + '\n'.join(split) + '\n\n'
+            + '### The first step and the kernel\'s page faults\n\n'
+            'The minor page faults of each run\'s first step (its set-up\'s '
+            'fresh memory: a graph, a blend, a check, a matrix), at the cost '
+            'of one on this machine: benchMotionSolver\'s probe, the first '
+            'write of 64 MB less a second, per 4 KB page (it depends on the '
+            'machine and its virtualisation).\n\n'
+            + '\n'.join(first) + '\n')
     bad = [label for label, r in results.items()
            if label.startswith('delaunayGraph')
            and ('failed' in r or r['quality']['negative']

@@ -26,6 +26,15 @@ Description
     "benchMotionSolver:" line per figure, for bench/run to collect:
 
         solverTotal, solverFirst, solverMax   wall seconds of newPoints
+        solverFirstFaults                     minor page faults in the
+                                              first newPoints (the largest
+                                              over the processors)
+        firstTouch                            microseconds a 4 KB page of
+                                              fresh memory costs at its
+                                              first write (the kernel's
+                                              page fault, which depends
+                                              on the machine), measured on
+                                              64 MB at start
         movePointsTotal                       wall seconds of movePoints
         steps                                 time steps run
         meshRSS, peakRSS                      MB: resident after reading the
@@ -47,7 +56,12 @@ Usage
 #include "motionSolver.H"
 #include "clockTime.H"
 
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstring>
 #include <fstream>
+#include <memory>
 #include <string>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -68,6 +82,36 @@ double statusMB(const std::string& key)
         }
     }
     return 0;
+}
+
+
+//- Minor page faults of the process so far
+long minorFaults()
+{
+    struct rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_minflt;
+}
+
+
+//- Microseconds per 4 KB page of the first write to fresh memory, less
+//  that of writing it again: the page fault's cost
+double firstTouchMicroseconds()
+{
+    const std::size_t n = std::size_t(64) << 20;
+    std::unique_ptr<char[]> block(new char[n]);
+    auto seconds = [&]()
+    {
+        const auto start = std::chrono::steady_clock::now();
+        std::memset(block.get(), 1, n);
+        return std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - start
+        ).count();
+    };
+    const double first = seconds();
+    const double again = seconds();
+    return 1e6*(first - again)/(n/4096);
 }
 
 
@@ -93,10 +137,13 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
 
     const double meshRSS = returnReduce(statusMB("VmRSS"), sumOp<scalar>());
+    const double firstTouch =
+        returnReduce(firstTouchMicroseconds(), maxOp<scalar>());
 
     autoPtr<motionSolver> motionPtr = motionSolver::New(mesh);
 
     double solverTotal = 0, solverFirst = 0, solverMax = 0;
+    label solverFirstFaults = 0;
     double movePointsTotal = 0;
     label nSteps = 0;
 
@@ -104,10 +151,13 @@ int main(int argc, char *argv[])
     {
         Info<< "Time = " << runTime.timeName() << endl;
 
+        const long faults = minorFaults();
         const clockTime watch;
         tmp<pointField> newPoints(motionPtr->newPoints());
         const double tSolver =
             returnReduce(watch.timeIncrement(), maxOp<scalar>());
+        const label stepFaults =
+            returnReduce(label(minorFaults() - faults), maxOp<label>());
 
         mesh.movePoints(newPoints);
         const double tMove =
@@ -116,6 +166,7 @@ int main(int argc, char *argv[])
         if (nSteps == 0)
         {
             solverFirst = tSolver;
+            solverFirstFaults = stepFaults;
         }
         solverTotal += tSolver;
         solverMax = max(solverMax, tSolver);
@@ -146,6 +197,8 @@ int main(int argc, char *argv[])
     report("solverTotal", solverTotal, "s");
     report("solverFirst", solverFirst, "s");
     report("solverMax", solverMax, "s");
+    report("solverFirstFaults", solverFirstFaults, "");
+    report("firstTouch", firstTouch, "us");
     report("movePointsTotal", movePointsTotal, "s");
     report("meshRSS", meshRSS, "MB");
     report("peakRSS", returnReduce(statusMB("VmHWM"), sumOp<scalar>()), "MB");
