@@ -237,9 +237,12 @@ def parseBench(text):
                                  re.M):
         if key != 'step':
             out[key] = float(value)
-    steps = sorted(float(t) for t in re.findall(
-        r'^benchMotionSolver: step \d+ solver (\S+) s', text, re.M))
-    out['median'] = median(steps)
+    pairs = [(float(a), float(b)) for a, b in re.findall(
+        r'^benchMotionSolver: step \d+ solver (\S+) s, movePoints (\S+) s',
+        text, re.M)]
+    out['median'] = median(sorted(a for a, _ in pairs))
+    # The motion solver's work against movePoints on the same step
+    out['ratioMedian'] = median(sorted(a/b for a, b in pairs if b > 0))
     split = {'build': 0.0, 'locate': 0.0, 'map': 0.0, 'near-wall blend': 0.0,
              'mesh check': 0.0, 'control gather': 0.0, 'control halo': 0.0}
     for line in re.findall(r'^displacementDelaunayGraph: graph .*$', text,
@@ -358,28 +361,29 @@ def table1(out, mesh, np, small):
     rows = [
         '| motion solver | solver, 20 steps (s) | mean step (s) | x faster '
         '(mean) | median step (s) | x faster (median) | first step (s) | '
-        'movePoints per step (s) | whole step (s) | peak memory (MB) | '
+        'movePoints per step (s) | solver / movePoints, same step '
+        '(median, %) | whole step (s) | peak memory (MB) | '
         'above the mesh (MB) | max non-orth (deg) | max skewness | '
         'min volume | negative volumes |',
-        '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|',
-        '| (original mesh) | | | | | | | | | | | %.1f | %s | %s | %d |'
+        '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|',
+        '| (original mesh) | | | | | | | | | | | | %.1f | %s | %s | %d |'
         % (original['nonOrth'], fmt(original['skew']),
            fmt(original['minVol']), original['negative'])]
     for label, r in results.items():
         if 'failed' in r:
-            rows.append('| %s | %s | | | | | | | | | | | | | |'
+            rows.append('| %s | %s | | | | | | | | | | | | | | |'
                         % (label, r['failed']))
             continue
         n = r['steps']
         step = r['solverTotal']/n
         q = r['quality']
         rows.append(
-            '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %.0f | %.0f | '
-            '%.1f | %s | %s | %d |'
+            '| %s | %s | %s | %s | %s | %s | %s | %s | %.0f | %s | %.0f | '
+            '%.0f | %.1f | %s | %s | %d |'
             % (label, fmt(r['solverTotal']), fmt(step), fmt(refStep/step),
                fmt(r['median']), fmt(refMedian/r['median']),
                fmt(r['solverFirst']),
-               fmt(r['movePointsTotal']/n),
+               fmt(r['movePointsTotal']/n), 100*r['ratioMedian'],
                fmt((r['solverTotal'] + r['movePointsTotal'])/n),
                r['peakRSS'], r['peakRSS'] - r['meshRSS'], q['nonOrth'],
                fmt(q['skew']), fmt(q['minVol']), q['negative']))
