@@ -1310,7 +1310,10 @@ bool nearWall::applyDim
     // The summed anchors' displacement moments about the walls' centre,
     // each slot's together (Sr, then Sar: one place a neighbour reads), so
     // that a fit sums its neighbours' as they are and moves the sum to its
-    // origin once (a neighbour's own origin is not read)
+    // origin once (a neighbour's own origin is not read). The price: the
+    // moved sum's round-off relative to the walls' extent, not the fit's
+    // radius (the Table 1 bending's points within 1e-13 of the motion of
+    // the sums about each anchor's origin)
     constexpr int nS = dim + dim*dim;
     const double* c = centre_;
     std::vector<double>& S = slotWork_;
