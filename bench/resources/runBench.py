@@ -478,9 +478,10 @@ def runDecomposed(serialCase, case, np_, edit=None):
 
 def parallelRuns(out, results, np):
     rows = ['| motion solver | processors | solver per step (s) | speed-up | '
-            'movePoints per step (s) | peak memory, all processors (MB) | '
-            'largest difference from serial points |',
-            '|---|---|---|---|---|---|---|']
+            'median step (s) | movePoints per step (s) | solver / '
+            'movePoints, same step (median, %) | peak memory, all '
+            'processors (MB) | largest difference from serial points |',
+            '|---|---|---|---|---|---|---|---|---|']
     bad = []
     for label, solver, coeffs, libs, parallel in SOLVERS:
         serial = results[label]
@@ -490,7 +491,7 @@ def parallelRuns(out, results, np):
         r, why, diff = runDecomposed(serial['case'],
                                      serial['case'] + '_np%d' % np, np)
         if r is None:
-            rows.append('| %s | %d | %s | | | | |' % (label, np, why))
+            rows.append('| %s | %d | %s | | | | | | |' % (label, np, why))
             if label.startswith('delaunayGraph'):
                 bad.append('%s on %d processors %s' % (label, np, why))
             continue
@@ -499,14 +500,14 @@ def parallelRuns(out, results, np):
                        % (label, np, diff))
         s1 = serial['solverTotal']/serial['steps']
         sN = r['solverTotal']/r['steps']
-        rows.append('| %s | 1 | %s | 1 | %s | %.0f | |'
-                    % (label, fmt(s1),
+        rows.append('| %s | 1 | %s | 1 | %s | %s | %.0f | %.0f | |'
+                    % (label, fmt(s1), fmt(serial['median']),
                        fmt(serial['movePointsTotal']/serial['steps']),
-                       serial['peakRSS']))
-        rows.append('| %s | %d | %s | %s | %s | %.0f | %s |'
-                    % (label, np, fmt(sN), fmt(s1/sN),
-                       fmt(r['movePointsTotal']/r['steps']), r['peakRSS'],
-                       fmt(diff)))
+                       100*serial['ratioMedian'], serial['peakRSS']))
+        rows.append('| %s | %d | %s | %s | %s | %s | %.0f | %.0f | %s |'
+                    % (label, np, fmt(sN), fmt(s1/sN), fmt(r['median']),
+                       fmt(r['movePointsTotal']/r['steps']),
+                       100*r['ratioMedian'], r['peakRSS'], fmt(diff)))
     text = ('## Parallel: the Table 1 case on 1 and %d processors\n\n'
             'Decomposed with hierarchical (%d 1 1); the spring analogy '
             'reference is serial only.\n\n' % (np, np)
