@@ -1298,10 +1298,11 @@ bool nearWall::applyDim
     // displacement cr), kept as the affine map it makes of a point x,
     // A (x - centre) + b: A = Rot - I, b = cr - A (o + ca - centre), which
     // the feet's maps sum as they are
+    // An affine map's numbers (A, then b), a fit's and a foot's alike
+    constexpr int nm = dim*dim + dim;
     const std::size_t nf = fitted_.size(), ns = summed_.size();
-    const int np = dim*dim + dim;
     std::vector<double>& fits = fitsWork_;
-    fits.assign(np*nf, 0.0);
+    fits.assign(nm*nf, 0.0);
     auto deformingAnchor = [&](const int an)
     {
         return bool(deforming[groups_[walls_[anchorWall_[an]]]]);
@@ -1403,7 +1404,7 @@ bool nearWall::applyDim
             }
         }
         rigidRotation(dim, M, Rot);
-        double* fit = &fits[np*fs];
+        double* fit = &fits[nm*fs];
         for (int b = 0; b < dim; ++b)
         {
             double m = cr[b];
@@ -1420,7 +1421,6 @@ bool nearWall::applyDim
     // the anchors' maps combined, A xRel + b (A: dim x dim, b: dim), with
     // A the sum of theirs and b = A (X_f - centre) + the sum of theirs
     const std::size_t nfl = footLevelFoot_.size();
-    constexpr int nm = dim*dim + dim;
     std::vector<double>& footMaps = footMapWork_;
     footMaps.assign(nm*nfl, 0.0);
     #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
@@ -1434,7 +1434,7 @@ bool nearWall::applyDim
         for (int s = footLevelStart_[fl]; s < footLevelStart_[fl + 1]; ++s)
         {
             const double w = footLevelWeight_[s];
-            const double* fit = &fits[np*footLevelAnchor_[s]];
+            const double* fit = &fits[nm*footLevelAnchor_[s]];
             for (int b = 0; b < nm; ++b) A[b] += w*fit[b];
         }
         for (int b = 0; b < dim; ++b)
