@@ -476,6 +476,17 @@ def runDecomposed(serialCase, case, np_, edit=None):
     return parseBench(text), text, pointsDifference(serialCase, case)
 
 
+def judgeDecomposed(what, r, why, diff, bad):
+    """A run of ours decomposed (runDecomposed's result): its failure or
+    its difference from the serial points listed in bad; whether it ran"""
+    if r is None:
+        bad.append('%s %s' % (what, why))
+        return False
+    if not diff < 1e-9:
+        bad.append('%s differs from serial by %g' % (what, diff))
+    return True
+
+
 def parallelRuns(out, results, np):
     rows = ['| motion solver | processors | solver per step (s) | speed-up | '
             'median step (s) | movePoints per step (s) | solver / '
@@ -490,14 +501,13 @@ def parallelRuns(out, results, np):
         print('runBench: %s (%d processors)' % (label, np), flush=True)
         r, why, diff = runDecomposed(serial['case'],
                                      serial['case'] + '_np%d' % np, np)
-        if r is None:
+        # OpenFOAM's solvers differ from their serial runs by design
+        ran = judgeDecomposed('%s on %d processors' % (label, np), r, why,
+                              diff, bad if label.startswith('delaunayGraph')
+                              else [])
+        if not ran:
             rows.append('| %s | %d | %s | | | | | | |' % (label, np, why))
-            if label.startswith('delaunayGraph'):
-                bad.append('%s on %d processors %s' % (label, np, why))
             continue
-        if label.startswith('delaunayGraph') and not diff < 1e-9:
-            bad.append('%s on %d processors differs from serial by %g'
-                       % (label, np, diff))
         s1 = serial['solverTotal']/serial['steps']
         sN = r['solverTotal']/r['steps']
         rows.append('| %s | 1 | %s | 1 | %s | %s | %.0f | %.0f | |'
@@ -553,15 +563,11 @@ def distributedRuns(results):
             r, out, diff = runDecomposed(
                 serial['case'], serial['case'] + '_np%d_%s' % (np_, label),
                 np_, decomposition(np_, n, distributed))
-            if r is None:
+            if not judgeDecomposed('Table 1 fixed, %s, %d processors'
+                                   % (label, np_), r, out, diff, bad):
                 rows.append('| %d | %s | %s | | | | | | | |'
                             % (np_, label, out))
-                bad.append('Table 1 fixed, %s, %d processors %s'
-                           % (label, np_, out))
                 continue
-            if not diff < 1e-9:
-                bad.append('Table 1 fixed, %s, %d processors differs from '
-                           'serial by %g' % (label, np_, diff))
             m = re.search(r'\(of (\d+) control points\)', out)
             if distributed and m:
                 nControl = int(m.group(1))
@@ -648,14 +654,10 @@ def haloRuns(out, mesh, small):
         r, log, diff = runDecomposed(case, case.replace(
             '_serial', '_np%d_%s' % (np_, graph)), np_,
             decomposition(np_, n, distributed))
-        if r is None:
+        if not judgeDecomposed('the model pitched, %s, %d processors'
+                               % (graph, np_), r, log, diff, bad):
             rows.append('| %d | %s | | | | | %s | |' % (np_, graph, log))
-            bad.append('the model pitched, %s, %d processors %s'
-                       % (graph, np_, log))
             continue
-        if not diff < 1e-9:
-            bad.append('the model pitched, %s, %d processors differs from '
-                       'serial by %g' % (graph, np_, diff))
         halos = re.findall(r'control halo (\S+) s \((\d+) of (\d+) '
                            r'values\)', log)
         gathers = re.findall(r'control gather (\S+) s', log)
