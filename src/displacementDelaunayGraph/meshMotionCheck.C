@@ -23,8 +23,11 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "meshMotionCheck.H"
+#include "processorPolyPatch.H"
+#include "foamCompat.H"
 
 #include <cstdlib>
+#include <limits>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -56,6 +59,99 @@ int Foam::meshMotionCheck::threadsFor(const label n)
 }
 
 
+void Foam::meshMotionCheck::vouchCoupled(const pointField& newPoints) const
+{
+    // Each side sends the points of each processor face, NaN where its cell
+    // does not vouch for it (NaN equals nothing). A face whose points come
+    // back as the same values, in the reverse order from some point (the
+    // other side's copy of the face, reversed), is vouched for by both: it
+    // is then a face between two cells that pass their own tests as an
+    // internal face is, so its orthogonality holds as there (the class
+    // description) and neither side needs the other's centre. A point
+    // moved apart on the two sides vouches for nothing: the exact path,
+    // with the centres exchanged, decides as before
+    const faceList& faces = mesh_.faces();
+    const label nInternal = mesh_.nInternalFaces();
+    const point none =
+        point::uniform(std::numeric_limits<scalar>::quiet_NaN());
+
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    for (const polyPatch& pp : foamCompat::boundary(mesh_))
+    {
+        if (!isA<processorPolyPatch>(pp))
+        {
+            continue;
+        }
+        label n = 0;
+        forAll(pp, i)
+        {
+            n += faces[pp.start() + i].size();
+        }
+        pointField sent(n);
+        n = 0;
+        forAll(pp, i)
+        {
+            const label b = pp.start() + i - nInternal;
+            for (const label pointi : faces[pp.start() + i])
+            {
+                sent[n++] = coupledVouch_[b] ? newPoints[pointi] : none;
+            }
+        }
+        UOPstream toOther
+        (
+            refCast<const processorPolyPatch>(pp).neighbProcNo(), buffers
+        );
+        toOther << sent;
+    }
+    buffers.finishedSends();
+
+    // Equal values, not within OpenFOAM's VSMALL (its ==), and quietly: a
+    // NaN equals nothing, without the floating-point trap that an ordered
+    // comparison of it raises
+    auto same = [](const point& x, const point& y)
+    {
+        return x.x() == y.x() && x.y() == y.y() && x.z() == y.z();
+    };
+    coupledValid_ = false;
+    for (const polyPatch& pp : foamCompat::boundary(mesh_))
+    {
+        if (!isA<processorPolyPatch>(pp))
+        {
+            continue;
+        }
+        UIPstream fromOther
+        (
+            refCast<const processorPolyPatch>(pp).neighbProcNo(), buffers
+        );
+        const pointField got(fromOther);
+        label n = 0;
+        forAll(pp, i)
+        {
+            const label b = pp.start() + i - nInternal;
+            const face& f = faces[pp.start() + i];
+            const label np = f.size();
+            const point* other = got.cdata() + n;
+            n += np;
+            if (!coupledVouch_[b])
+            {
+                continue;
+            }
+            bool found = false;
+            for (label r = 0; !found && r < np; ++r)
+            {
+                found = true;
+                for (label j = 0; found && j < np; ++j)
+                {
+                    found =
+                        same(other[j], newPoints[f[(r - j + np) % np]]);
+                }
+            }
+            coupledValid_[b] = found;
+        }
+    }
+}
+
+
 Foam::label Foam::meshMotionCheck::selectExact
 (
     const pointField& newPoints,
@@ -70,15 +166,16 @@ Foam::label Foam::meshMotionCheck::selectExact
     // a neighbour outside it) and those with a coupled face
     const label* tetPoints = tetPoints_.cdata();
     const label nMargin = marginCells_.size();
+    const label nInner = nMarginInner_;
     DynamicList<label>& exact = exactList_;
     exact.clear();
     const label nFast = fastCells_.size();
     label nPassed = 0, nFailed = 0;
-    #pragma omp parallel num_threads(threadsFor(nMargin + nFast))
+    #pragma omp parallel num_threads(threadsFor(nInner + nFast))
     {
     DynamicList<label> failed;
     #pragma omp for schedule(static) nowait reduction(+:nPassed, nFailed)
-    for (label i = 0; i < nMargin; ++i)
+    for (label i = 0; i < nInner; ++i)
     {
         const label celli = marginCells_[i];
         if (cells && !cells->test(celli))
@@ -137,6 +234,122 @@ Foam::label Foam::meshMotionCheck::selectExact
             exact.append(celli);
         }
     }
+
+    // The cells with processor faces: each vouches for its faces if it
+    // passes its own test (whatever the given cells: the other side's may
+    // be given), and passes if the other side vouches for each of them too
+    if (coupledExchange_ && vouchTest_)
+    {
+        const label nInternal = mesh_.nInternalFaces();
+        auto vouch = [&](const label celli, const bool valid)
+        {
+            const label e = cellFaceStart_[celli + 1];
+            for (label k = cellFaceStart_[celli]; k < e; ++k)
+            {
+                const label b = cellFaces_[k] - nInternal;
+                if (b >= 0 && coupled_[b])
+                {
+                    coupledVouch_[b] = valid;
+                }
+            }
+        };
+        auto vouched = [&](const label celli)
+        {
+            const label e = cellFaceStart_[celli + 1];
+            for (label k = cellFaceStart_[celli]; k < e; ++k)
+            {
+                const label b = cellFaces_[k] - nInternal;
+                if (b >= 0 && coupled_[b] && !coupledValid_[b])
+                {
+                    return false;
+                }
+            }
+            return true;
+        };
+
+        List<bool> tetValid(coupledTets_.size());
+        List<bool> marginValidity(nMargin - nInner);
+        forAll(coupledTets_, i)
+        {
+            const label celli = coupledTets_[i];
+            tetValid[i] =
+                fastValid(newPoints, tetPoints + 4*cellTet_[celli]);
+            vouch(celli, tetValid[i]);
+        }
+        for (label i = nInner; i < nMargin; ++i)
+        {
+            marginValidity[i - nInner] =
+                margins && marginValid(newPoints, i);
+            vouch(marginCells_[i], marginValidity[i - nInner]);
+        }
+
+        vouchCoupled(newPoints);
+
+        forAll(coupledTets_, i)
+        {
+            const label celli = coupledTets_[i];
+            if (cells && !cells->test(celli))
+            {
+                continue;
+            }
+            bool fast = tetValid[i] && vouched(celli);
+            const label e = cellFaceStart_[celli + 1];
+            for (label k = cellFaceStart_[celli]; fast && cells && k < e; ++k)
+            {
+                const label other = otherCell(cellFaces_[k], celli);
+                fast =
+                    other < 0
+                 || cells->test(other)
+                 || fastValid(newPoints, tetPoints + 4*cellTet_[other]);
+            }
+            if (!fast)
+            {
+                exact.append(celli);
+            }
+        }
+        for (label i = nInner; i < nMargin; ++i)
+        {
+            const label celli = marginCells_[i];
+            if (cells && !cells->test(celli))
+            {
+                continue;
+            }
+            if
+            (
+                marginValidity[i - nInner]
+             && vouched(celli)
+             && (!cells || neighboursIn(celli, *cells))
+            )
+            {
+                ++nPassed;
+            }
+            else
+            {
+                ++nFailed;
+                exact.append(celli);
+            }
+        }
+    }
+    else
+    {
+        // Nothing vouched for: all on the exact path
+        coupledValid_ = false;
+        for (const label celli : coupledTets_)
+        {
+            if (!cells || cells->test(celli))
+            {
+                exact.append(celli);
+            }
+        }
+        for (label i = nInner; i < nMargin; ++i)
+        {
+            if (!cells || cells->test(marginCells_[i]))
+            {
+                ++nFailed;
+                exact.append(marginCells_[i]);
+            }
+        }
+    }
     nExact_ = exact.size();
     nMarginPassed_ = nPassed;
 
@@ -165,8 +378,9 @@ bool Foam::meshMotionCheck::check
     // (meshMotionCheckExact.C)
     const label nFailed = selectExact(newPoints, cells, margins);
 
-    // Every processor takes part in the exact path's exchange of centres
-    if (exactList_.empty() && !anyCoupled_ && !Pstream::parRun())
+    // The exact path where any processor has cells on it: every processor
+    // takes part in its exchange of centres
+    if (!returnReduce(exactList_.size() > 0, orOp<bool>()))
     {
         accepted(newPoints, margins, nFailed);
         return false;
@@ -208,6 +422,8 @@ Foam::meshMotionCheck::meshMotionCheck(const polyMesh& mesh)
     mesh_(mesh),
     built_(false),
     anyCoupled_(false),
+    nMarginInner_(0),
+    coupledExchange_(false),
     marginPref_(0),
     margins_(false),
     marginBaseline_(-1),
@@ -218,6 +434,7 @@ Foam::meshMotionCheck::meshMotionCheck(const polyMesh& mesh)
     nMarginPassed_(0),
     nReferenceMoves_(0),
     marginTest_(true),
+    vouchTest_(true),
     marginScale_(1),
     mark_(0),
     nExact_(0)

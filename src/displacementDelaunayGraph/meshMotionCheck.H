@@ -66,8 +66,9 @@ Description
       (of the pyramid distance: sqrt(1e6 eps P D) + 1e4 eps P D/h, D the
       cell's diameter, h its thinnest face's area over perimeter, P the
       largest coordinate; a first-order estimate of the round-off of
-      OpenFOAM's formulae is about 1e3 times smaller). A rigid motion changes none of these in
-      exact arithmetic, so a cell that turns with a body passes. The
+      OpenFOAM's formulae is about 1e3 times smaller). A rigid motion
+      changes none of these in exact arithmetic, so a cell that turns with
+      a body passes. The
       reference moves to the accepted points when the cells failing the
       test beyond those failing just after the last move have cost as much
       as a move (computing the margins: about two exact checks); if since
@@ -78,6 +79,20 @@ Description
       geometry is computed in one pass. In a check of given cells a cell
       passes the test only if its face neighbours are given too (the
       orthogonality of a face to an unchecked cell is not implied).
+    - A cell with faces on processor patches (not a cyclic's) is decided
+      by its own test (the four-point test of a tetrahedron whose other
+      neighbours are tetrahedra, else the margin test) where the other
+      side vouches for each such face: each side sends the face's points
+      where its cell passes its own test (NaN where not), and a face whose
+      points come back as the same values, in the reverse order, is a
+      face between two cells that pass their tests, as an internal face
+      is: its orthogonality holds as there, and no centre need cross it.
+      A face not vouched for (a cell failing, or a point whose two copies
+      differ) puts the cells on both sides on the exact path, their
+      centres exchanged. Without this every cell with a processor face
+      took the exact path at every check: on the Table 1 case on 2
+      processors 5,546 of each one's 175,000 tetrahedra, the check 7.7 ms
+      a step against 5.4 now (bench/results/upkeep.md).
 
     The loops run on OpenMP threads (OMP_NUM_THREADS; one thread in a
     decomposed run unless it is set, and for loops of 20,000 items or
@@ -86,8 +101,9 @@ Description
     The exact path's arrays are allocated when it is first needed: a mesh
     of tetrahedra that pass the four-point test never needs them.
 
-    In a decomposed run every processor must call it (coupled faces
-    exchange cell centres). The topology is the mesh's at the first check:
+    In a decomposed run every processor must call it (processor faces
+    exchange their points, and coupled faces not vouched for cell
+    centres). The topology is the mesh's at the first check:
     after a topology change construct a new one (the solver does, in its
     updateMesh).
 
@@ -182,12 +198,31 @@ class meshMotionCheck
         //  from their four points when they pass the test
         mutable labelList fastCells_;
 
-        //- Cells with a coupled face: always on the exact path
+        //- Cells with a coupled face not on a processor patch (a cyclic's):
+        //  always on the exact path
         mutable labelList exactCells_;
 
+        //- Tetrahedra that would be fast but for their faces on processor
+        //  patches: decided from their four points where the other side
+        //  vouches for each such face too (vouchCoupled)
+        mutable labelList coupledTets_;
+
         //- The other cells: on the exact path unless they pass the margin
-        //  test
+        //  test; from nMarginInner_ on those with faces on processor
+        //  patches, which must also be vouched for by the other side
         mutable labelList marginCells_;
+        mutable label nMarginInner_;
+
+        //- Whether any processor has cells with processor faces that may
+        //  be vouched for (their exchange at every check, on every
+        //  processor)
+        mutable bool coupledExchange_;
+
+        //- Per boundary face, at each check: whether this side's cell
+        //  passes its own test (it vouches for the face), and whether both
+        //  sides do with the face's points the same values on both
+        mutable List<bool> coupledVouch_;
+        mutable List<bool> coupledValid_;
 
         //- Points of the margin test's cells, of cell i
         //  marginPoints_[marginPointStart_[i] ...]: the frame's three first
@@ -234,11 +269,12 @@ class meshMotionCheck
         //- Whether the margin test is used
         bool marginTest_;
 
+        //- Whether processor faces may be vouched for (tests only: off,
+        //  their cells take the exact path)
+        bool vouchTest_;
+
         //- The allowed residuals' factor (1; tests only)
         scalar marginScale_;
-
-        //- Owners of coupled faces: their centres go to the other side
-        mutable labelList coupledOwners_;
 
         //- Work space: face centres and areas (makeFaceCentresAndAreas),
         //  a bound on the distance from face::centre (0 on triangles),
@@ -351,6 +387,11 @@ class meshMotionCheck
             const UList<point>& neiCentres
         ) const;
 
+        //- Set coupledValid_ from coupledVouch_ and the faces' points at
+        //  newPoints, exchanged with the other sides (every processor
+        //  must call it)
+        void vouchCoupled(const pointField& newPoints) const;
+
         //- Select the cells of the exact path into exactList_: the fast
         //  tetrahedra failing the four-point test, the margin cells
         //  failing the margin test (all, without margins) and the cells
@@ -379,7 +420,8 @@ class meshMotionCheck
     // (through meshMotionCheckTest)
 
         //- Set in cells the cells the margin test passes at newPoints
-        //  against the current reference (each must pass the exact path)
+        //  against the current reference, of those it decides alone (not
+        //  those with processor faces): each must pass the exact path
         void marginPassedCells
         (
             const pointField& newPoints,
@@ -408,12 +450,20 @@ class meshMotionCheck
             marginTest_ = use;
         }
 
-        //- Cells that get the margin test (neither fast tetrahedra nor
-        //  with a coupled face); builds the topology
+        //- Let processor faces be vouched for (the default) or not: the
+        //  same decisions, for a reference that does not depend on it.
+        //  The same on every processor
+        void vouchTest(const bool use)
+        {
+            vouchTest_ = use;
+        }
+
+        //- Cells that the margin test decides alone (neither fast
+        //  tetrahedra nor with a coupled face); builds the topology
         label nMarginCells() const
         {
             build();
-            return marginCells_.size();
+            return nMarginInner_;
         }
 
         //- Tetrahedra that may be decided from their four points; builds
@@ -422,6 +472,25 @@ class meshMotionCheck
         {
             build();
             return fastCells_.size();
+        }
+
+        //- Cells with processor faces that may be vouched for (tetrahedra
+        //  and margin cells); builds the topology
+        label nProcessorCells() const
+        {
+            build();
+            return coupledTets_.size() + marginCells_.size() - nMarginInner_;
+        }
+
+        //- Processor faces both sides vouched for in the last check
+        label nVouched() const
+        {
+            label n = 0;
+            for (const bool v : coupledValid_)
+            {
+                n += v;
+            }
+            return n;
         }
 
 

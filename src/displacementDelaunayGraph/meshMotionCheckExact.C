@@ -254,6 +254,12 @@ bool Foam::meshMotionCheck::cellInvalid
         }
         else if (coupled_[facei - nInternal])
         {
+            // A face both sides vouched for holds (vouchCoupled), and the
+            // other side has not computed its centre
+            if (coupledValid_[facei - nInternal])
+            {
+                continue;
+            }
             neiCc = neiCentres[facei - nInternal];
         }
         else
@@ -301,7 +307,8 @@ bool Foam::meshMotionCheck::exactInvalid
     }
 
     // Geometry of the exact cells, their face neighbours and the owners of
-    // coupled faces (their centres go to the other side): of them only, or
+    // coupled faces not vouched for (their centres go to the other side,
+    // whose cells there are on the exact path): of them only, or
     // of all where they are many (a pass in order is faster than one
     // gathered over a quarter of the mesh)
     DynamicList<label>& centred = centredList_;
@@ -329,9 +336,13 @@ bool Foam::meshMotionCheck::exactInvalid
                 }
             }
         }
-        for (const label celli : coupledOwners_)
+        const label nBoundary = coupled_.size();
+        for (label b = 0; b < nBoundary; ++b)
         {
-            addCell(celli);
+            if (coupled_[b] && !coupledValid_[b])
+            {
+                addCell(owner_[nInternal + b]);
+            }
         }
     }
     if (exact.size() == nCells || 4*centred.size() > nCells)

@@ -308,7 +308,9 @@ void Foam::meshMotionCheck::marginPassedCells
     {
         startCycle();
     }
-    forAll(marginCells_, i)
+    // Those it decides alone (a cell with processor faces needs the other
+    // side's word too)
+    for (label i = 0; i < nMarginInner_; ++i)
     {
         if (marginValid(newPoints, i))
         {

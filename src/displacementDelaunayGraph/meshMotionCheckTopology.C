@@ -22,6 +22,8 @@ Description
 
 #include "meshMotionCheck.H"
 
+#include "processorCyclicPolyPatch.H"
+
 #include "meshMotionCheckI.H"
 #include "foamCompat.H"
 
@@ -74,22 +76,28 @@ void Foam::meshMotionCheck::build() const
         cellFaces_[fill[nei[facei]]++] = facei;
     }
 
-    coupled_.setSize(foamCompat::nBoundaryFaces(mesh_));
+    // Coupled faces, and those on processor patches that join the same
+    // points (not a cyclic's, whose sides are transformed)
+    const label nBoundary = foamCompat::nBoundaryFaces(mesh_);
+    coupled_.setSize(nBoundary);
     coupled_ = false;
-    DynamicList<label> coupledOwners;
+    bitSet processorFace(nBoundary);
+    anyCoupled_ = false;
     for (const polyPatch& pp : foamCompat::boundary(mesh_))
     {
         if (pp.coupled())
         {
+            const bool processor =
+                isA<processorPolyPatch>(pp)
+             && !isA<processorCyclicPolyPatch>(pp);
             forAll(pp, i)
             {
                 coupled_[pp.start() + i - nInternal] = true;
-                coupledOwners.append(own[pp.start() + i]);
+                processorFace.set(pp.start() + i - nInternal, processor);
             }
+            anyCoupled_ = anyCoupled_ || pp.size() > 0;
         }
     }
-    anyCoupled_ = coupledOwners.size() > 0;
-    coupledOwners_.transfer(coupledOwners);
 
     // Tetrahedra: four points, the apex last, ordered so that a positive
     // determinant is a positive OpenFOAM volume (the first face's normal
@@ -143,47 +151,77 @@ void Foam::meshMotionCheck::build() const
 
     // Fast: tetrahedra whose internal faces are shared with tetrahedra and
     // with no coupled face (a boundary face needs only its area and its
-    // owner pyramid)
-    DynamicList<label> fastCells, otherCells;
+    // owner pyramid); coupled tetrahedra: as fast but for faces on
+    // processor patches
+    DynamicList<label> fastCells, coupledTets, otherCells;
     for (label celli = 0; celli < nCells; ++celli)
     {
         bool fast = cellTet_[celli] >= 0;
+        bool processor = false;
         const label e = cellFaceStart_[celli + 1];
         for (label k = cellFaceStart_[celli]; fast && k < e; ++k)
         {
             const label facei = cellFaces_[k];
-            fast =
-                facei < nInternal
-              ? cellTet_[otherCell(facei, celli)] >= 0
-              : !coupled_[facei - nInternal];
+            if (facei < nInternal)
+            {
+                fast = cellTet_[otherCell(facei, celli)] >= 0;
+            }
+            else if (coupled_[facei - nInternal])
+            {
+                fast = processorFace.test(facei - nInternal);
+                processor = true;
+            }
         }
-        (fast ? fastCells : otherCells).append(celli);
+        if (fast && processor)
+        {
+            coupledTets.append(celli);
+        }
+        else
+        {
+            (fast ? fastCells : otherCells).append(celli);
+        }
     }
     fastCells_.transfer(fastCells);
+    coupledTets_.transfer(coupledTets);
 
-    // Of the others, those with a coupled face stay exact (the other side
-    // needs their centres); the rest get the margin test, with their
-    // points from their faces
-    DynamicList<label> coupledCells, marginCells;
-    DynamicList<label> marginPoints;
-    marginPointStart_.setSize(otherCells.size() + 1);
-    marginPointStart_[0] = 0;
+    // Of the others, those with a coupled face not on a processor patch
+    // stay exact (the other side needs their centres); the rest get the
+    // margin test, with their points from their faces: first those without
+    // a coupled face, then those with processor faces (vouched for as a
+    // coupled tetrahedron's)
+    DynamicList<label> coupledCells, marginCells, processorCells;
     for (const label celli : otherCells)
     {
-        bool coupled = false;
+        bool coupled = false, processor = false;
         const label e = cellFaceStart_[celli + 1];
         for (label k = cellFaceStart_[celli]; k < e; ++k)
         {
-            const label facei = cellFaces_[k];
-            coupled = coupled
-             || (facei >= nInternal && coupled_[facei - nInternal]);
+            const label b = cellFaces_[k] - nInternal;
+            if (b >= 0 && coupled_[b])
+            {
+                (processorFace.test(b) ? processor : coupled) = true;
+            }
         }
         if (coupled)
         {
             coupledCells.append(celli);
-            continue;
         }
+        else
+        {
+            (processor ? processorCells : marginCells).append(celli);
+        }
+    }
+    nMarginInner_ = marginCells.size();
+    marginCells.append(processorCells);
+
+    DynamicList<label> marginPoints;
+    marginPointStart_.setSize(marginCells.size() + 1);
+    marginPointStart_[0] = 0;
+    forAll(marginCells, i)
+    {
+        const label celli = marginCells[i];
         const label s = marginPoints.size();
+        const label e = cellFaceStart_[celli + 1];
         for (label k = cellFaceStart_[celli]; k < e; ++k)
         {
             for (const label pointi : faces[cellFaces_[k]])
@@ -199,13 +237,24 @@ void Foam::meshMotionCheck::build() const
                 }
             }
         }
-        marginCells.append(celli);
-        marginPointStart_[marginCells.size()] = marginPoints.size();
+        marginPointStart_[i + 1] = marginPoints.size();
     }
+
+    // Every processor exchanges the faces it vouches for if any has cells
+    // that may
+    coupledExchange_ =
+        returnReduce
+        (
+            coupledTets_.size() + processorCells.size() > 0,
+            orOp<bool>()
+        );
+    coupledVouch_.setSize(nBoundary);
+    coupledVouch_ = false;
+    coupledValid_.setSize(nBoundary);
+    coupledValid_ = false;
     exactCells_.transfer(coupledCells);
     marginCells_.transfer(marginCells);
     marginPoints_.transfer(marginPoints);
-    marginPointStart_.setSize(marginCells_.size() + 1);
     marginEps_.setSize(marginCells_.size());
     marginTau_.setSize(marginCells_.size());
     marginE_.setSize(marginCells_.size());

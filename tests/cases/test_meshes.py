@@ -102,15 +102,24 @@ def meshCheckAgrees(runDir, name, dual=False, nProcs=1):
     g = re.search(r'Margin test: (\d+) cells, (\d+) passed a perturbation, '
                   r'.*rigid motions passed (\d+) of (\d+); twist: the '
                   r'reference moved (\d+) times; .* in (\d+) of 12', log)
+    v = re.search(r'Cells with processor faces (\d+), faces vouched for by '
+                  r'both sides (\d+) .*apart invalid in (\d+) of 2.*'
+                  r'invalid in (\d+) checks, their points alone \((\d+)\) '
+                  r'moved invalid in (\d+) of 6', log)
     return ('%s perturbations decided alike (%s valid, %s invalid); '
             '%s cells, %s tetrahedra with the four-point test, %s cells a '
             'perturbation on the exact path; margin test on %s cells: %s '
             'passed a perturbation, every one valid, rigid motions %s of '
             '%s, the twist\'s reference moved %s times, a bound 100x too '
-            'loose caught in %s of 12'
+            'loose caught in %s of 12; %s cells with processor faces, '
+            '%s of their faces vouched for by both sides over the checks, '
+            'processors moved apart invalid in %s of 2 '
+            'directions, those cells invalid in %s checks, their %s points '
+            'alone moved invalid in %s of 6'
             % (m.group(1), m.group(3), m.group(4), c.group(1), c.group(2),
                m.group(5), g.group(1), g.group(2), g.group(3), g.group(4),
-               g.group(5), g.group(6)))
+               g.group(5), g.group(6), v.group(1), v.group(2), v.group(3),
+               v.group(4), v.group(5), v.group(6)))
 
 
 @test

@@ -21,17 +21,27 @@ Description
     of a random third of the points, from harmless to tangling (a fraction
     of each point's shortest edge), checked on the whole mesh, on all cells
     as a subset and on the cells that hold a perturbed point, and by the
-    exact path alone (no margin test); then rigid motions (a random turn
-    and shift) with noise on every point, each with a fresh reference; then
-    a twist in 40 steps, the reference following the accepted steps. All
-    must decide alike every time, both outcomes must occur, every cell the
-    margin test passes must pass the exact path, nearly all cells (90 %)
-    of a noise-free rigid motion must pass the margin test and the twist
-    must move the reference; and with the allowed residuals a hundred
-    times too large, the exact path must catch invalid cells the margin
-    test passed (the check above could fail). Exits non-zero otherwise. Prints the cell
-    types and how many cells took the exact path and passed the margin
-    test.
+    exact path alone (no margin test, no processor face vouched for); the
+    same with perturbations that are functions of the points' positions,
+    so that a point shared by processors moves alike on each (as the
+    solver's points do: processor faces can then be vouched for by the
+    cells on both sides); each processor's points moved rigidly apart from
+    the others' (invalid across their faces one way at least); the points
+    of the cells with processor faces alone moved, alike on each side;
+    then rigid motions (a random turn and shift) with noise on every point,
+    each with a fresh reference; then a twist in 40 steps, the reference
+    following the accepted steps. The cells with processor faces are
+    checked as a subset too, against the exact path. All must decide alike
+    every time, both outcomes must occur, every cell the margin test passes
+    must pass the exact path, nearly all cells (90 %) of a noise-free rigid
+    motion must pass the margin test and the twist must move the
+    reference; with the allowed residuals a hundred times too large, the
+    exact path must catch invalid cells the margin test passed (the check
+    above could fail); in a decomposed run some processor faces must be
+    vouched for, and the processors apart, the cells with processor faces
+    and (where some points are theirs alone) their points moved must each
+    be invalid somewhere. Exits non-zero otherwise. Prints the cell types
+    and how many cells took the exact path and passed the margin test.
 
 \*---------------------------------------------------------------------------*/
 
@@ -41,6 +51,8 @@ Description
 #include "quaternion.H"
 #include "unitConversion.H"
 #include "boundBox.H"
+#include "syncTools.H"
+#include "processorPolyPatch.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -67,8 +79,25 @@ int main(int argc, char *argv[])
         << endl;
 
     // The exact path alone: the cells the margin test passes must pass it
+    // (and the cells with processor faces, nothing vouched for)
     meshMotionCheck exactOnly(mesh);
     meshMotionCheckTest::marginTest(exactOnly, false);
+    meshMotionCheckTest::vouchTest(exactOnly, false);
+
+    // The cells with processor faces: checked alone too, so that a wrong
+    // vouch shows even where other cells are invalid
+    bitSet processorCells(mesh.nCells());
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (isA<processorPolyPatch>(pp))
+        {
+            for (const label celli : pp.faceCells())
+            {
+                processorCells.set(celli);
+            }
+        }
+    }
+    label nProcessorInvalid = 0, nVouched = 0;
 
     label nAgree = 0, nValid = 0, nInvalid = 0, nDisagree = 0;
     label nExact = 0, nPassed = 0, nWrongPass = 0;
@@ -91,7 +120,15 @@ int main(int argc, char *argv[])
         meshMotionCheckTest::marginPassedCells(checker, p, passed);
         const label n = returnReduce(label(passed.count()), sumOp<label>());
         const bool wrong = exactOnly.invalid(p, passed);
+        const bool processorSome = checker.invalid(p, processorCells);
+        const bool processorExact = exactOnly.invalid(p, processorCells);
+        nProcessorInvalid += processorExact;
         const bool mine = checker.invalid(p);
+        nVouched +=
+            returnReduce
+            (
+                meshMotionCheckTest::nVouched(checker), sumOp<label>()
+            );
         nExact += checker.nExact();
         nPassed += n;
         if (wrong)
@@ -100,7 +137,11 @@ int main(int argc, char *argv[])
             Info<< "The margin test passed an invalid cell: " << what
                 << endl;
         }
-        if (whole == some && whole == all && whole == mine && whole == exact)
+        if
+        (
+            whole == some && whole == all && whole == mine && whole == exact
+         && processorSome == processorExact
+        )
         {
             ++nAgree;
         }
@@ -110,7 +151,9 @@ int main(int argc, char *argv[])
             Info<< "Disagree at " << what << ": checkMeshMotion " << whole
                 << ", meshMotionCheck on the moved cells " << some
                 << ", on all " << all << ", on the mesh " << mine
-                << ", exact path only " << exact << endl;
+                << ", exact path only " << exact << "; the cells with "
+                << "processor faces " << processorSome << ", by the exact "
+                << "path " << processorExact << endl;
         }
         (whole ? nInvalid : nValid) += 1;
         return n;
@@ -157,10 +200,149 @@ int main(int argc, char *argv[])
         }
     }
 
+    // Perturbations that are functions of a point's position and of the
+    // shortest edge at it on any processor: a point on a processor face
+    // moves alike on both sides, as the solver's points do, so that the
+    // coupled tetrahedra's faces can be vouched for (the perturbations
+    // above move each side's copy apart: the exact path decides there)
+    const boundBox bb(p0, true);
+    scalarField hShared(hMin);
+    syncTools::syncPointList(mesh, hShared, minEqOp<scalar>(), GREAT);
+    auto unit = [](const point& x, const label k)
+    {
+        const scalar s =
+            43758.5453
+           *std::sin(12.9898*x.x() + 78.233*x.y() + 37.719*x.z() + 1.618*k);
+        return s - std::floor(s);
+    };
+    for
+    (
+        const scalar amplitude
+      : {0.005, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.5}
+    )
+    {
+        for (label trial = 0; trial < 4; ++trial)
+        {
+            pointField p(p0);
+            bitSet moved(mesh.nPoints());
+            forAll(p, pointi)
+            {
+                const point& x = p0[pointi];
+                if (unit(x, 4*trial) < 1.0/3.0)
+                {
+                    const vector d
+                    (
+                        unit(x, 4*trial + 1) - 0.5,
+                        unit(x, 4*trial + 2) - 0.5,
+                        unit(x, 4*trial + 3) - 0.5
+                    );
+                    p[pointi] += amplitude*hShared[pointi]*d/(mag(d) + VSMALL);
+                    moved.set(pointi);
+                }
+            }
+            bitSet cells(mesh.nCells());
+            forAll(mesh.cellPoints(), celli)
+            {
+                for (const label pointi : mesh.cellPoints()[celli])
+                {
+                    if (moved.test(pointi))
+                    {
+                        cells.set(celli);
+                        break;
+                    }
+                }
+            }
+            decide
+            (
+                check, p, cells,
+                "shared amplitude " + name(amplitude) + " trial "
+              + name(trial)
+            );
+        }
+    }
+    // Each processor's points moved rigidly apart from the others' (its
+    // copies of the shared points are not theirs): every side valid alone,
+    // the faces between them decided by the centres across them, and
+    // invalid for at least one of the two directions (the vector between
+    // centres turned against some faces' normals)
+    label nApartInvalid = 0;
+    if (Pstream::parRun())
+    {
+        for (const scalar sign : {1.0, -1.0})
+        {
+            const vector shift =
+                sign*Pstream::myProcNo()*2*bb.mag()*vector(1, 0.7, 0.3);
+            const meshMotionCheck fresh(mesh);
+            const pointField p(p0 + shift);
+            decide
+            (
+                fresh, p, bitSet(mesh.nCells(), true),
+                "processors apart " + name(sign)
+            );
+            nApartInvalid += mesh.checkMeshMotion(p, false);
+        }
+    }
+
+    // The points of cells with processor faces alone, on every side,
+    // moved alike on each: only such cells change, so a wrong vouch for an
+    // invalid one makes a valid mesh of an invalid one
+    labelList onlyProcessor(mesh.nPoints(), 1);
+    forAll(onlyProcessor, pointi)
+    {
+        for (const label celli : mesh.pointCells()[pointi])
+        {
+            if (!processorCells.test(celli))
+            {
+                onlyProcessor[pointi] = 0;
+            }
+        }
+    }
+    syncTools::syncPointList(mesh, onlyProcessor, minEqOp<label>(), label(1));
+    label nOnly = 0;
+    forAll(onlyProcessor, pointi)
+    {
+        nOnly += onlyProcessor[pointi] && Pstream::parRun();
+    }
+    reduce(nOnly, sumOp<label>());
+    label nOnlyInvalid = 0;
+    for (const scalar amplitude : {0.5, 1.0, 2.0})
+    {
+        for (label trial = 0; trial < 2; ++trial)
+        {
+            pointField p(p0);
+            forAll(p, pointi)
+            {
+                const point& x = p0[pointi];
+                if (onlyProcessor[pointi] && Pstream::parRun())
+                {
+                    const vector d
+                    (
+                        unit(x, 4*trial + 5) - 0.5,
+                        unit(x, 4*trial + 6) - 0.5,
+                        unit(x, 4*trial + 7) - 0.5
+                    );
+                    p[pointi] += amplitude*hShared[pointi]*d/(mag(d) + VSMALL);
+                }
+            }
+            decide
+            (
+                check, p, bitSet(mesh.nCells(), true),
+                "processor cells' points amplitude " + name(amplitude)
+              + " trial " + name(trial)
+            );
+            nOnlyInvalid += mesh.checkMeshMotion(p, false);
+        }
+    }
+
+    const label nProcessorCells =
+        returnReduce
+        (
+            meshMotionCheckTest::nProcessorCells(check), sumOp<label>()
+        );
+
     // Rigid motions (turned about a random axis and point, moved), with
     // noise on every point: a turned cell passes the margin test as well
     // as one at rest, so without noise nearly all of them pass
-    const boundBox bb(p0, true);
     Random rigid(4321);
     const label nMargin =
         returnReduce
@@ -263,6 +445,13 @@ int main(int argc, char *argv[])
         << "allowed 100 times too much, it passed invalid cells in "
         << nCaught << " of 12 tangling perturbations" << endl;
 
+    Info<< "Cells with processor faces " << nProcessorCells << ", faces "
+        << "vouched for by both sides " << nVouched << " in the checks of "
+        << "the mesh; processors apart invalid in " << nApartInvalid
+        << " of 2 directions; the cells with processor faces invalid in "
+        << nProcessorInvalid << " checks, their points alone (" << nOnly
+        << ") moved invalid in " << nOnlyInvalid << " of 6" << endl;
+
     if (nDisagree || !nValid || !nInvalid || nWrongPass)
     {
         Info<< "FAILED" << endl;
@@ -274,6 +463,24 @@ int main(int argc, char *argv[])
             << "motion, never moved its reference, or the exact path "
             << "caught no cell of a bound a hundred times too loose"
             << endl;
+        return 1;
+    }
+
+    if (nProcessorCells && !nVouched)
+    {
+        Info<< "FAILED: no processor face was vouched for by both sides "
+            << endl;
+        return 1;
+    }
+    if
+    (
+        Pstream::parRun()
+     && (!nApartInvalid || !nProcessorInvalid || (nOnly && !nOnlyInvalid))
+    )
+    {
+        Info<< "FAILED: the processors moved apart were valid both ways, "
+            << "or the cells with processor faces never invalid (their "
+            << "points alone moved or not): nothing tested there" << endl;
         return 1;
     }
 

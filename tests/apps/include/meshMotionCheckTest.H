@@ -58,6 +58,13 @@ public:
             check.marginTest(use);
         }
 
+        //- Let processor faces be vouched for (the default) or not (the
+        //  same on every processor)
+        static void vouchTest(meshMotionCheck& check, const bool use)
+        {
+            check.vouchTest(use);
+        }
+
         //- Multiply the allowed residuals (1, the default; above 1 the
         //  margin test may pass invalid cells)
         static void marginScale(meshMotionCheck& check, const scalar scale)
@@ -81,6 +88,19 @@ public:
         static label nFast(const meshMotionCheck& check)
         {
             return check.nFast();
+        }
+
+        //- Cells with processor faces that may be vouched for (builds the
+        //  topology)
+        static label nProcessorCells(const meshMotionCheck& check)
+        {
+            return check.nProcessorCells();
+        }
+
+        //- Processor faces both sides vouched for in the last check
+        static label nVouched(const meshMotionCheck& check)
+        {
+            return check.nVouched();
         }
 
         //- Cells that get the margin test (builds the topology)
