@@ -90,9 +90,9 @@ Description
       A face not vouched for (a cell failing, or a point whose two copies
       differ) puts the cells on both sides on the exact path, their
       centres exchanged. Without this every cell with a processor face
-      took the exact path at every check: on the Table 1 case on 2
-      processors 5,546 of each one's 175,000 tetrahedra, the check 7.7 ms
-      a step against 5.4 now (bench/results/upkeep.md).
+      took the exact path at every check: on the bench's Table 1 case on
+      2 processors 5,546 of each one's 175,000 tetrahedra, the check a
+      third dearer (bench/results/upkeep.md).
 
     The loops run on OpenMP threads (OMP_NUM_THREADS; one thread in a
     decomposed run unless it is set, and for loops of 20,000 items or
