@@ -724,21 +724,26 @@ nearWall::nearWall
 
             const double* x = P + dim*p;
 
-            // The nearest wall of another motion: a wall no nearer than it
-            // adds nothing, and is searched no farther
-            double o2 = std::numeric_limits<double>::infinity();
-            if (nGroups && nObstacles)
-            {
-                int oJ = -1;
-                obstacleTree.nearest(x, 1, -1, &o2, &oJ);
-            }
-            for (int gi = 0; gi < nGroups && o2 > 0; ++gi)
+            for (int gi = 0; gi < nGroups; ++gi)
             {
                 const int g = pointGroups[gi];
                 double best2 = 0;
                 int bestJ = -1;
-                if (!trees_[g].nearest(x, 1, -1, &best2, &bestJ, o2)) continue;
-                if (bestJ < 0 || best2 == 0 || best2 >= o2) continue;
+                if (!trees_[g].nearest(x, 1, -1, &best2, &bestJ)) continue;
+                if (bestJ < 0 || best2 == 0) continue;
+
+                // The nearest wall of another motion, searched only as far
+                // as it matters: beyond 3 times the wall's distance the
+                // share is not faded (3.0104 times: any o2 found beyond
+                // that makes t = 1 exactly, as the nearest would). A wall
+                // no nearer than it adds nothing
+                double o2 = std::numeric_limits<double>::infinity();
+                if (nObstacles)
+                {
+                    int oJ = -1;
+                    obstacleTree.nearest(x, 1, -1, &o2, &oJ, 9.0625*best2);
+                }
+                if (best2 >= o2) continue;
 
                 double lambda = 0;
                 for (int k = 0; k < nv; ++k)
