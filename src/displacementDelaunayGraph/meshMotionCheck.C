@@ -66,7 +66,9 @@ void Foam::meshMotionCheck::vouchCoupled(const pointField& newPoints) const
     // back as the same values, in the reverse order from some point (the
     // other side's copy of the face, reversed), is vouched for by both: it
     // is then a face between two cells that pass their own tests as an
-    // internal face is, so its orthogonality holds as there (the class
+    // internal face is (but that each side computes it from its own order
+    // of the points: the same to round-off, far inside the tests'
+    // margins), so its orthogonality holds as there (the class
     // description) and neither side needs the other's centre. A point
     // moved apart on the two sides vouches for nothing: the exact path,
     // with the centres exchanged, decides as before
@@ -75,10 +77,12 @@ void Foam::meshMotionCheck::vouchCoupled(const pointField& newPoints) const
     const point none =
         point::uniform(std::numeric_limits<scalar>::quiet_NaN());
 
+    // Non-empty processor patches only, as syncTools exchanges them (an
+    // empty one may have no partner)
     PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
     for (const polyPatch& pp : foamCompat::boundary(mesh_))
     {
-        if (!isA<processorPolyPatch>(pp))
+        if (!isA<processorPolyPatch>(pp) || pp.empty())
         {
             continue;
         }
@@ -115,7 +119,7 @@ void Foam::meshMotionCheck::vouchCoupled(const pointField& newPoints) const
     coupledValid_ = false;
     for (const polyPatch& pp : foamCompat::boundary(mesh_))
     {
-        if (!isA<processorPolyPatch>(pp))
+        if (!isA<processorPolyPatch>(pp) || pp.empty())
         {
             continue;
         }
@@ -125,6 +129,16 @@ void Foam::meshMotionCheck::vouchCoupled(const pointField& newPoints) const
         );
         const pointField got(fromOther);
         label n = 0;
+        forAll(pp, i)
+        {
+            n += faces[pp.start() + i].size();
+        }
+        if (got.size() != n)
+        {
+            // Not the faces of this patch: nothing vouched for on it
+            continue;
+        }
+        n = 0;
         forAll(pp, i)
         {
             const label b = pp.start() + i - nInternal;
@@ -314,18 +328,18 @@ Foam::label Foam::meshMotionCheck::selectExact
             {
                 continue;
             }
-            if
-            (
+            const bool own =
                 marginValidity[i - nInner]
-             && vouched(celli)
-             && (!cells || neighboursIn(celli, *cells))
-            )
+             && (!cells || neighboursIn(celli, *cells));
+            if (own && vouched(celli))
             {
                 ++nPassed;
             }
             else
             {
-                ++nFailed;
+                // A failure of the margin test's own (which moves its
+                // reference), not of the other side's
+                nFailed += !own;
                 exact.append(celli);
             }
         }

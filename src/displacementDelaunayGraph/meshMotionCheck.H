@@ -86,7 +86,10 @@ Description
       where its cell passes its own test (NaN where not), and a face whose
       points come back as the same values, in the reverse order, is a
       face between two cells that pass their tests, as an internal face
-      is: its orthogonality holds as there, and no centre need cross it.
+      is (but that each side computes the face from its own order of the
+      points: the same to round-off of order eps P, about 1e3 times below
+      the tests' margins): its orthogonality holds as there, and no centre
+      need cross it.
       A face not vouched for (a cell failing, or a point whose two copies
       differ) puts the cells on both sides on the exact path, their
       centres exchanged. Without this every cell with a processor face
@@ -421,7 +424,8 @@ class meshMotionCheck
 
         //- Set in cells the cells the margin test passes at newPoints
         //  against the current reference, of those it decides alone (not
-        //  those with processor faces): each must pass the exact path
+        //  those with processor faces): each must pass the exact path.
+        //  Builds the topology (as nFast)
         void marginPassedCells
         (
             const pointField& newPoints,
@@ -459,7 +463,8 @@ class meshMotionCheck
         }
 
         //- Cells that the margin test decides alone (neither fast
-        //  tetrahedra nor with a coupled face); builds the topology
+        //  tetrahedra nor with a coupled face: not those with processor
+        //  faces); builds the topology (as nFast)
         label nMarginCells() const
         {
             build();
@@ -467,7 +472,8 @@ class meshMotionCheck
         }
 
         //- Tetrahedra that may be decided from their four points; builds
-        //  the topology
+        //  the topology (every processor must call it first: the build
+        //  reduces over them)
         label nFast() const
         {
             build();
@@ -475,7 +481,7 @@ class meshMotionCheck
         }
 
         //- Cells with processor faces that may be vouched for (tetrahedra
-        //  and margin cells); builds the topology
+        //  and margin cells); builds the topology (as nFast)
         label nProcessorCells() const
         {
             build();

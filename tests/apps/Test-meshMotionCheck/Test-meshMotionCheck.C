@@ -33,9 +33,9 @@ Description
     following the accepted steps. The cells with processor faces are
     checked as a subset too, against the exact path. All must decide alike
     every time, both outcomes must occur, every cell the margin test passes
-    must pass the exact path, nearly all cells (90 %) of a noise-free rigid
-    motion must pass the margin test and the twist must move the
-    reference; with the allowed residuals a hundred times too large, the
+    with its face neighbours must pass the exact path, nearly all cells
+    (90 %) of a noise-free rigid motion must pass the margin test and the
+    twist must move the reference; with the allowed residuals a hundred times too large, the
     exact path must catch invalid cells the margin test passed (the check
     above could fail); in a decomposed run some processor faces must be
     vouched for, and the processors apart, the cells with processor faces
@@ -119,16 +119,31 @@ int main(int argc, char *argv[])
         bitSet passed(mesh.nCells());
         meshMotionCheckTest::marginPassedCells(checker, p, passed);
         const label n = returnReduce(label(passed.count()), sumOp<label>());
-        const bool wrong = exactOnly.invalid(p, passed);
+        // Of them those whose face neighbours passed too: the test vouches
+        // for a cell's own pyramids, and a face's orthogonality is the sum
+        // of its two cells' (a passed cell beside a tangled one may fail
+        // there)
+        bitSet amongPassed(mesh.nCells());
+        for (const label celli : passed)
+        {
+            bool all = true;
+            for (const label other : mesh.cellCells()[celli])
+            {
+                all = all && passed.test(other);
+            }
+            amongPassed.set(celli, all);
+        }
+        const bool wrong = exactOnly.invalid(p, amongPassed);
         const bool processorSome = checker.invalid(p, processorCells);
         const bool processorExact = exactOnly.invalid(p, processorCells);
         nProcessorInvalid += processorExact;
         const bool mine = checker.invalid(p);
+        // Each face counted on both its sides
         nVouched +=
             returnReduce
             (
                 meshMotionCheckTest::nVouched(checker), sumOp<label>()
-            );
+            )/2;
         nExact += checker.nExact();
         nPassed += n;
         if (wrong)
