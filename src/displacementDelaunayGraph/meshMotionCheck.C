@@ -219,21 +219,11 @@ Foam::label Foam::meshMotionCheck::selectExact
         {
             continue;
         }
-        bool fast = fastValid(newPoints, tetPoints + 4*cellTet_[celli]);
-        for
+        if
         (
-            label k = cellFaceStart_[celli];
-            fast && cells && k < cellFaceStart_[celli+1];
-            ++k
+            !fastValid(newPoints, tetPoints + 4*cellTet_[celli])
+         || !neighboursFast(celli, newPoints, cells)
         )
-        {
-            const label other = otherCell(cellFaces_[k], celli);
-            fast =
-                other < 0
-             || cells->test(other)
-             || fastValid(newPoints, tetPoints + 4*cellTet_[other]);
-        }
-        if (!fast)
         {
             failed.append(celli);
         }
@@ -306,17 +296,12 @@ Foam::label Foam::meshMotionCheck::selectExact
             {
                 continue;
             }
-            bool fast = tetValid[i] && vouched(celli);
-            const label e = cellFaceStart_[celli + 1];
-            for (label k = cellFaceStart_[celli]; fast && cells && k < e; ++k)
-            {
-                const label other = otherCell(cellFaces_[k], celli);
-                fast =
-                    other < 0
-                 || cells->test(other)
-                 || fastValid(newPoints, tetPoints + 4*cellTet_[other]);
-            }
-            if (!fast)
+            if
+            (
+                !tetValid[i]
+             || !vouched(celli)
+             || !neighboursFast(celli, newPoints, cells)
+            )
             {
                 exact.append(celli);
             }

@@ -343,6 +343,16 @@ class meshMotionCheck
         //- Centre and volume of celli as makeCellCentresAndVols
         inline void makeCell(const label celli) const;
 
+        //- Whether every face neighbour of a tetrahedron outside the given
+        //  cells (none: all given) passes the four-point test: their shared
+        //  faces' orthogonality is implied only then
+        inline bool neighboursFast
+        (
+            const label celli,
+            const pointField& p,
+            const bitSet* cells
+        ) const;
+
         //- Whether a fast tetrahedron passes (its points, in order)
         inline static bool fastValid
         (

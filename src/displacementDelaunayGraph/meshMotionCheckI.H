@@ -83,6 +83,35 @@ inline bool Foam::meshMotionCheck::neighboursIn
 }
 
 
+inline bool Foam::meshMotionCheck::neighboursFast
+(
+    const label celli,
+    const pointField& p,
+    const bitSet* cells
+) const
+{
+    if (!cells)
+    {
+        return true;
+    }
+    const label e = cellFaceStart_[celli + 1];
+    for (label k = cellFaceStart_[celli]; k < e; ++k)
+    {
+        const label other = otherCell(cellFaces_[k], celli);
+        if
+        (
+            other >= 0
+         && !cells->test(other)
+         && !fastValid(p, tetPoints_.cdata() + 4*cellTet_[other])
+        )
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
 inline Foam::scalar Foam::meshMotionCheck::allowedResidual
 (
     const label i,

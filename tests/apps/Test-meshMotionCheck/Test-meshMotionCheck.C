@@ -174,6 +174,24 @@ int main(int argc, char *argv[])
         return n;
     };
 
+    // The cells that hold a moved point
+    auto cellsOf = [&](const bitSet& moved)
+    {
+        bitSet cells(mesh.nCells());
+        forAll(mesh.cellPoints(), celli)
+        {
+            for (const label pointi : mesh.cellPoints()[celli])
+            {
+                if (moved.test(pointi))
+                {
+                    cells.set(celli);
+                    break;
+                }
+            }
+        }
+        return cells;
+    };
+
     // Random perturbations of a third of the points
     Random rnd(1234);
     for
@@ -195,21 +213,9 @@ int main(int argc, char *argv[])
                     moved.set(pointi);
                 }
             }
-            bitSet cells(mesh.nCells());
-            forAll(mesh.cellPoints(), celli)
-            {
-                for (const label pointi : mesh.cellPoints()[celli])
-                {
-                    if (moved.test(pointi))
-                    {
-                        cells.set(celli);
-                        break;
-                    }
-                }
-            }
             decide
             (
-                check, p, cells,
+                check, p, cellsOf(moved),
                 "amplitude " + name(amplitude) + " trial " + name(trial)
             );
         }
@@ -255,21 +261,9 @@ int main(int argc, char *argv[])
                     moved.set(pointi);
                 }
             }
-            bitSet cells(mesh.nCells());
-            forAll(mesh.cellPoints(), celli)
-            {
-                for (const label pointi : mesh.cellPoints()[celli])
-                {
-                    if (moved.test(pointi))
-                    {
-                        cells.set(celli);
-                        break;
-                    }
-                }
-            }
             decide
             (
-                check, p, cells,
+                check, p, cellsOf(moved),
                 "shared amplitude " + name(amplitude) + " trial "
               + name(trial)
             );
