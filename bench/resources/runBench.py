@@ -240,9 +240,9 @@ def parseBench(text):
     pairs = [(float(a), float(b)) for a, b in re.findall(
         r'^benchMotionSolver: step \d+ solver (\S+) s, movePoints (\S+) s',
         text, re.M)]
-    out['median'] = median(sorted(a for a, _ in pairs))
+    out['median'] = median([a for a, _ in pairs])
     # The motion solver's work against movePoints on the same step
-    out['ratioMedian'] = median(sorted(a/b for a, b in pairs if b > 0))
+    out['ratioMedian'] = median([a/b for a, b in pairs if b > 0])
     split = {'build': 0.0, 'locate': 0.0, 'map': 0.0, 'near-wall blend': 0.0,
              'mesh check': 0.0, 'control gather': 0.0, 'control halo': 0.0}
     for line in re.findall(r'^displacementDelaunayGraph: graph .*$', text,

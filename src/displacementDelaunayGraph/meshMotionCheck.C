@@ -78,21 +78,29 @@ void Foam::meshMotionCheck::vouchCoupled(const pointField& newPoints) const
         point::uniform(std::numeric_limits<scalar>::quiet_NaN());
 
     // Non-empty processor patches only, as syncTools exchanges them (an
-    // empty one may have no partner)
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-    for (const polyPatch& pp : foamCompat::boundary(mesh_))
+    // empty one may have no partner), in the patches' order on both sides
+    auto exchanged = [](const polyPatch& pp)
     {
-        if (!isA<processorPolyPatch>(pp) || pp.empty())
-        {
-            continue;
-        }
+        return isA<processorPolyPatch>(pp) && !pp.empty();
+    };
+    auto nPatchPoints = [&](const polyPatch& pp)
+    {
         label n = 0;
         forAll(pp, i)
         {
             n += faces[pp.start() + i].size();
         }
-        pointField sent(n);
-        n = 0;
+        return n;
+    };
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    for (const polyPatch& pp : foamCompat::boundary(mesh_))
+    {
+        if (!exchanged(pp))
+        {
+            continue;
+        }
+        pointField sent(nPatchPoints(pp));
+        label n = 0;
         forAll(pp, i)
         {
             const label b = pp.start() + i - nInternal;
@@ -119,7 +127,7 @@ void Foam::meshMotionCheck::vouchCoupled(const pointField& newPoints) const
     coupledValid_ = false;
     for (const polyPatch& pp : foamCompat::boundary(mesh_))
     {
-        if (!isA<processorPolyPatch>(pp) || pp.empty())
+        if (!exchanged(pp))
         {
             continue;
         }
@@ -128,17 +136,12 @@ void Foam::meshMotionCheck::vouchCoupled(const pointField& newPoints) const
             refCast<const processorPolyPatch>(pp).neighbProcNo(), buffers
         );
         const pointField got(fromOther);
-        label n = 0;
-        forAll(pp, i)
-        {
-            n += faces[pp.start() + i].size();
-        }
-        if (got.size() != n)
+        if (got.size() != nPatchPoints(pp))
         {
             // Not the faces of this patch: nothing vouched for on it
             continue;
         }
-        n = 0;
+        label n = 0;
         forAll(pp, i)
         {
             const label b = pp.start() + i - nInternal;
@@ -177,7 +180,8 @@ Foam::label Foam::meshMotionCheck::selectExact
     // four-point test (in a subset, also those with a neighbour outside
     // it that fails: their shared face's orthogonality is not implied),
     // the others that fail the margin test (in a subset, also those with
-    // a neighbour outside it) and those with a coupled face
+    // a neighbour outside it), those with a coupled face not on a
+    // processor patch, and those with a processor face not vouched for
     const label* tetPoints = tetPoints_.cdata();
     const label nMargin = marginCells_.size();
     const label nInner = nMarginInner_;

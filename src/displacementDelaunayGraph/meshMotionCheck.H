@@ -407,9 +407,11 @@ class meshMotionCheck
 
         //- Select the cells of the exact path into exactList_: the fast
         //  tetrahedra failing the four-point test, the margin cells
-        //  failing the margin test (all, without margins) and the cells
-        //  with a coupled face, of all cells (cells null) or the given
-        //  ones. Returns the margin cells that failed
+        //  failing the margin test (all, without margins), the cells with
+        //  a coupled face not on a processor patch and those with a
+        //  processor face not vouched for (the exchange: every processor
+        //  must call it), of all cells (cells null) or the given ones.
+        //  Returns the margin cells that failed their own test
         label selectExact
         (
             const pointField& newPoints,

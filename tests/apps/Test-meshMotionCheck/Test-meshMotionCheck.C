@@ -35,9 +35,9 @@ Description
     every time, both outcomes must occur, every cell the margin test passes
     with its face neighbours must pass the exact path, nearly all cells
     (90 %) of a noise-free rigid motion must pass the margin test and the
-    twist must move the reference; with the allowed residuals a hundred times too large, the
-    exact path must catch invalid cells the margin test passed (the check
-    above could fail); in a decomposed run some processor faces must be
+    twist must move the reference; with the allowed residuals a hundred
+    times too large, the exact path must catch invalid cells the margin
+    test passed (the check above could fail); in a decomposed run some processor faces must be
     vouched for, and the processors apart, the cells with processor faces
     and (where some points are theirs alone) their points moved must each
     be invalid somewhere. Exits non-zero otherwise. Prints the cell types
@@ -53,6 +53,8 @@ Description
 #include "boundBox.H"
 #include "syncTools.H"
 #include "processorPolyPatch.H"
+
+#include <functional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -192,27 +194,49 @@ int main(int argc, char *argv[])
         return cells;
     };
 
+    // The points moved by amplitude h along the directions pick gives a
+    // point (false: not moved), and those moved
+    auto perturbed = [&]
+    (
+        const scalar amplitude,
+        const scalarField& h,
+        const std::function<bool(label, vector&)>& pick,
+        bitSet& moved
+    )
+    {
+        pointField p(p0);
+        moved = bitSet(mesh.nPoints());
+        vector d;
+        forAll(p, pointi)
+        {
+            if (pick(pointi, d))
+            {
+                p[pointi] += amplitude*h[pointi]*d/(mag(d) + VSMALL);
+                moved.set(pointi);
+            }
+        }
+        return p;
+    };
+    const scalar amplitudes[] =
+        {0.005, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.5};
+
     // Random perturbations of a third of the points
     Random rnd(1234);
-    for
-    (
-        const scalar amplitude
-      : {0.005, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.5}
-    )
+    auto randomPick = [&](label, vector& d)
+    {
+        if (rnd.sample01<scalar>() < 1.0/3.0)
+        {
+            d = rnd.sample01<vector>() - vector::uniform(0.5);
+            return true;
+        }
+        return false;
+    };
+    for (const scalar amplitude : amplitudes)
     {
         for (label trial = 0; trial < 8; ++trial)
         {
-            pointField p(p0);
-            bitSet moved(mesh.nPoints());
-            forAll(p, pointi)
-            {
-                if (rnd.sample01<scalar>() < 1.0/3.0)
-                {
-                    vector d(rnd.sample01<vector>() - vector::uniform(0.5));
-                    p[pointi] += amplitude*hMin[pointi]*d/(mag(d) + VSMALL);
-                    moved.set(pointi);
-                }
-            }
+            bitSet moved;
+            const pointField p(perturbed(amplitude, hMin, randomPick, moved));
             decide
             (
                 check, p, cellsOf(moved),
@@ -236,31 +260,33 @@ int main(int argc, char *argv[])
            *std::sin(12.9898*x.x() + 78.233*x.y() + 37.719*x.z() + 1.618*k);
         return s - std::floor(s);
     };
-    for
-    (
-        const scalar amplitude
-      : {0.005, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.6, 0.8, 1.0, 1.5}
-    )
+    // The direction of a point from its position, from the k-th sample on
+    auto sharedDirection = [&](const label pointi, const label k)
+    {
+        const point& x = p0[pointi];
+        return vector
+        (
+            unit(x, k) - 0.5, unit(x, k + 1) - 0.5, unit(x, k + 2) - 0.5
+        );
+    };
+    for (const scalar amplitude : amplitudes)
     {
         for (label trial = 0; trial < 4; ++trial)
         {
-            pointField p(p0);
-            bitSet moved(mesh.nPoints());
-            forAll(p, pointi)
+            auto sharedPick = [&](const label pointi, vector& d)
             {
-                const point& x = p0[pointi];
-                if (unit(x, 4*trial) < 1.0/3.0)
+                if (unit(p0[pointi], 4*trial) < 1.0/3.0)
                 {
-                    const vector d
-                    (
-                        unit(x, 4*trial + 1) - 0.5,
-                        unit(x, 4*trial + 2) - 0.5,
-                        unit(x, 4*trial + 3) - 0.5
-                    );
-                    p[pointi] += amplitude*hShared[pointi]*d/(mag(d) + VSMALL);
-                    moved.set(pointi);
+                    d = sharedDirection(pointi, 4*trial + 1);
+                    return true;
                 }
-            }
+                return false;
+            };
+            bitSet moved;
+            const pointField p
+            (
+                perturbed(amplitude, hShared, sharedPick, moved)
+            );
             decide
             (
                 check, p, cellsOf(moved),
@@ -318,21 +344,20 @@ int main(int argc, char *argv[])
     {
         for (label trial = 0; trial < 2; ++trial)
         {
-            pointField p(p0);
-            forAll(p, pointi)
+            auto processorPick = [&](const label pointi, vector& d)
             {
-                const point& x = p0[pointi];
                 if (onlyProcessor[pointi] && Pstream::parRun())
                 {
-                    const vector d
-                    (
-                        unit(x, 4*trial + 5) - 0.5,
-                        unit(x, 4*trial + 6) - 0.5,
-                        unit(x, 4*trial + 7) - 0.5
-                    );
-                    p[pointi] += amplitude*hShared[pointi]*d/(mag(d) + VSMALL);
+                    d = sharedDirection(pointi, 4*trial + 5);
+                    return true;
                 }
-            }
+                return false;
+            };
+            bitSet moved;
+            const pointField p
+            (
+                perturbed(amplitude, hShared, processorPick, moved)
+            );
             decide
             (
                 check, p, bitSet(mesh.nCells(), true),
